@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(heptaplan VERSION 0.1.0 DESCRIPTION "Smooth, certified point-to-point motion planning for planar arms" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HEPTAPLAN_BUILD_TESTS "Build the test suite" ON)
+option(HEPTAPLAN_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(heptaplan
+  src/geometry.cpp
+  src/world.cpp
+  src/kinematics.cpp
+  src/dynamics.cpp
+  src/polynomial.cpp
+  src/joint_path.cpp
+  src/certificate.cpp
+  src/genetic_algorithm.cpp
+  src/scene.cpp
+  src/path_search.cpp
+  src/time_scaling.cpp
+  src/planner.cpp
+  src/result_io.cpp
+  src/verify.cpp
+  src/study.cpp
+)
+target_include_directories(heptaplan PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(heptaplan
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_options(heptaplan PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(heptaplan_cli app/main.cpp)
+set_target_properties(heptaplan_cli PROPERTIES OUTPUT_NAME heptaplan)
+target_link_libraries(heptaplan_cli PRIVATE heptaplan CLI11::CLI11)
+target_compile_options(heptaplan_cli PRIVATE -Wall -Wextra -Wpedantic)
+
+if(HEPTAPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEPTAPLAN_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is not built")
+  endif()
+endif()

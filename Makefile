@@ -1,0 +1,31 @@
+# The two commands a new user needs: `make demo` and `make test`. Both install what is
+# missing (Debian packages), configure a Release build and build it first.
+BUILD ?= build
+JOBS  ?= 2
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	@tools/install-deps.sh
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD)/CMakeCache.txt
+
+build: deps configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+demo: build
+	$(BUILD)/heptaplan plan examples/paper_case_1.yaml -o out/paper_case_1
+
+bench: build
+	$(BUILD)/bench/heptaplan_bench
+
+clean:
+	rm -rf $(BUILD) out
