@@ -1,1 +1,161 @@
-int main() { return 0; }
+// heptaplan: plan, verify and study point-to-point motions of planar arms.
+// Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input.
+#include "heptaplan/planner.hpp"
+#include "heptaplan/result_io.hpp"
+#include "heptaplan/scene.hpp"
+#include "heptaplan/study.hpp"
+#include "heptaplan/verify.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+namespace fs = std::filesystem;
+using namespace heptaplan;
+
+namespace {
+
+constexpr int kSuccess = 0, kNotFound = 1, kBadInput = 2;
+
+struct PlanArgs {
+  std::string scene, out;
+  std::optional<std::uint64_t> seed;
+  bool quiet = false;
+};
+
+Scene load(const std::string& file, const std::optional<std::uint64_t>& seed) {
+  Scene scene = load_scene(file);
+  if (seed) scene.planner.seed = *seed;
+  return scene;
+}
+
+// The largest of a per-joint quantity as a share of its limit, e.g. "81% (joint 2)".
+std::string worst_share(const std::vector<double>& peak, const Robot& robot, double Link::*limit) {
+  std::size_t worst = 0;
+  double share = 0.0;
+  for (std::size_t k = 0; k < peak.size(); ++k) {
+    const double s = peak[k] / (robot.links[k].*limit);
+    if (s > share) share = s, worst = k;
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.1f%% (joint %zu)", 100.0 * share, worst + 1);
+  return buffer;
+}
+
+void print_summary(const Scene& s, const Result& r, const fs::path& out) {
+  std::printf("heptaplan: %s (%d links, %zu obstacles), seed %llu: %s\n", s.name.c_str(), s.robot.dof(),
+              s.world.polygons.size() + s.world.circles.size(), static_cast<unsigned long long>(r.seed),
+              to_string(r.status));
+  if (r.escape_generation)
+    std::printf("  path      escaped zero fitness at generation %d of %d\n", *r.escape_generation,
+                s.planner.path_generations);
+  else
+    std::printf("  path      never escaped zero fitness in %d generations\n", s.planner.path_generations);
+  if (r.path) {
+    std::printf("            fitness %.6f (joint distance", r.path_fitness);
+    for (double f : r.joint_distance) std::printf(" %.4f", f);
+    std::printf("), %ld paths rejected by the continuous certificate\n", r.path_rejected);
+    if (r.clearance) std::printf("            certified clearance %.6f m\n", *r.clearance);
+  }
+  if (r.duration) {
+    std::printf("  duration  T = %.4f s, fitness F2 = %.6f (%s search; feasible T in [%.4f, %.4f] s)\n",
+                *r.duration, r.trajectory_fitness,
+                s.planner.duration_search == DurationSearch::exact ? "exact" : "GA", r.feasible_min,
+                r.feasible_max);
+    std::printf("  peaks     velocity %s, acceleration %s, jerk %s, torque %s of the limit\n",
+                worst_share(r.peak->velocity, s.robot, &Link::max_velocity).c_str(),
+                worst_share(r.peak->acceleration, s.robot, &Link::max_acceleration).c_str(),
+                worst_share(r.peak->jerk, s.robot, &Link::max_jerk).c_str(),
+                worst_share(r.peak->torque, s.robot, &Link::max_torque).c_str());
+  } else if (r.path) {
+    std::printf("  duration  no T in [%g, %g] s meets every limit\n", s.planner.duration_min, s.planner.duration_max);
+  }
+  std::printf("  wrote     %s (%.1f ms planning)\n",
+              (out / (r.success() ? "{result.json,trajectory.csv}" : "result.json")).string().c_str(),
+              1e3 * r.total_seconds);
+}
+
+int run_plan(const PlanArgs& a) {
+  const Scene scene = load(a.scene, a.seed);
+  const Result result = plan(scene);
+  const fs::path out = a.out.empty() ? fs::path("out") / scene.name : fs::path(a.out);
+  write_outputs(out, scene, result);
+  if (!a.quiet) print_summary(scene, result, out);
+  return result.success() ? kSuccess : kNotFound;
+}
+
+int run_verify(const std::string& scene_file, const std::string& result_file) {
+  const Scene scene = load_scene(scene_file);
+  const Verification v = verify(scene, read_result(result_file));
+  for (const Check& c : v.checks)
+    std::printf("%s  %-52s %14.9g %s %-14.9g %s\n", c.passed ? "pass" : "FAIL", c.name.c_str(), c.measured,
+                c.at_least ? ">=" : "<=", c.limit, c.detail.c_str());
+  const auto failed = std::count_if(v.checks.begin(), v.checks.end(), [](const Check& c) { return !c.passed; });
+  std::printf("%s: %zu checks, %ld failed\n", v.passed() ? "verified" : "NOT verified", v.checks.size(),
+              static_cast<long>(failed));
+  return v.passed() ? kSuccess : kNotFound;
+}
+
+int run_study_command(const std::string& scene_file, int runs, std::uint64_t seed, const std::string& out_arg) {
+  const Scene scene = load_scene(scene_file);
+  const fs::path out = out_arg.empty() ? fs::path("out") / scene.name : fs::path(out_arg);
+  std::string csv = study_csv_header(scene.robot.dof());
+  const auto all = run_study(scene, runs, seed, [&](const StudyRun& run) { csv += study_csv_row(run); });
+  fs::create_directories(out);
+  write_atomically(out / "study.csv", csv);
+  std::printf("%s", study_table(all).c_str());
+  std::printf("wrote %s\n", (out / "study.csv").string().c_str());
+  return std::any_of(all.begin(), all.end(), [](const StudyRun& r) { return r.result.success(); }) ? kSuccess
+                                                                                                    : kNotFound;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"heptaplan: smooth, collision-free, kinodynamically feasible motions for planar arms"};
+  app.require_subcommand(1);
+
+  PlanArgs plan_args;
+  CLI::App* plan_cmd = app.add_subcommand("plan", "plan a motion for a scene");
+  plan_cmd->add_option("SCENE", plan_args.scene, "scene file (YAML or JSON)")->required();
+  plan_cmd->add_option("-o,--out", plan_args.out, "output folder (default out/<scene name>)");
+  plan_cmd->add_option("--seed", plan_args.seed, "random seed (overrides planner.seed)");
+  plan_cmd->add_flag("-q,--quiet", plan_args.quiet, "print nothing");
+
+  std::string verify_scene, verify_result;
+  CLI::App* verify_cmd = app.add_subcommand("verify", "re-check a result against its scene");
+  verify_cmd->add_option("SCENE", verify_scene, "scene file")->required();
+  verify_cmd->add_option("RESULT", verify_result, "result.json")->required();
+
+  std::string study_scene, study_out;
+  int study_runs = 4;
+  std::uint64_t study_seed = 1;
+  CLI::App* study_cmd = app.add_subcommand("study", "the paper's Table 2 over seeded runs");
+  study_cmd->add_option("SCENE", study_scene, "scene file")->required();
+  study_cmd->add_option("--runs", study_runs, "number of runs")->check(CLI::Range(1, 1000000));
+  study_cmd->add_option("--seed", study_seed, "seed of the first run");
+  study_cmd->add_option("-o,--out", study_out, "output folder (default out/<scene name>)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kSuccess : kBadInput;
+  }
+  try {
+    if (plan_cmd->parsed()) return run_plan(plan_args);
+    if (verify_cmd->parsed()) return run_verify(verify_scene, verify_result);
+    return run_study_command(study_scene, study_runs, study_seed, study_out);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "heptaplan: %s\n", e.what());
+  } catch (const ResultError& e) {
+    std::fprintf(stderr, "heptaplan: %s\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "heptaplan: error: %s\n", e.what());
+  }
+  return kBadInput;
+}

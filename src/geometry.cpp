@@ -1,1 +1,167 @@
-// placeholder: implementation in progress
+#include "heptaplan/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace heptaplan {
+
+namespace {
+
+// > 0 when c is left of the directed line a -> b, 0 when collinear.
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) { return cross(b - a, c - a); }
+
+// For p known to be collinear with s: whether it lies within the segment.
+bool within(const Segment& s, const Vec2& p) {
+  return std::min(s.a.x(), s.b.x()) <= p.x() && p.x() <= std::max(s.a.x(), s.b.x()) &&
+         std::min(s.a.y(), s.b.y()) <= p.y() && p.y() <= std::max(s.a.y(), s.b.y());
+}
+
+bool opposite(double u, double v) { return (u > 0 && v < 0) || (u < 0 && v > 0); }
+
+// True when the closed segments share at least one point.
+bool intersect(const Segment& s, const Segment& t) {
+  const double d1 = orient(t.a, t.b, s.a), d2 = orient(t.a, t.b, s.b);
+  const double d3 = orient(s.a, s.b, t.a), d4 = orient(s.a, s.b, t.b);
+  if (opposite(d1, d2) && opposite(d3, d4)) return true;
+  return (d1 == 0 && within(t, s.a)) || (d2 == 0 && within(t, s.b)) ||
+         (d3 == 0 && within(s, t.a)) || (d4 == 0 && within(s, t.b));
+}
+
+// Squared distance from p to s; one division at most, as this sits in the collision loop.
+double distance2(const Vec2& p, const Segment& s) {
+  const Vec2 d = s.b - s.a;
+  const Vec2 w = p - s.a;
+  const double t = w.dot(d);
+  if (t <= 0) return w.squaredNorm();
+  const double len2 = d.squaredNorm();
+  if (t >= len2) return (p - s.b).squaredNorm();
+  const double c = cross(d, w);
+  return c * c / len2;
+}
+
+bool on_boundary(const Segment& edge, const Vec2& p) {
+  return orient(edge.a, edge.b, p) == 0 && within(edge, p);
+}
+
+// Whether every vertex lies within tiny_area / |c0 cf| of the line through c0 and the vertex
+// cf farthest from it.
+bool flat(const std::vector<Vec2>& c, double tiny_area) {
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < c.size(); ++i)
+    if ((c[i] - c[0]).squaredNorm() > (c[far] - c[0]).squaredNorm()) far = i;
+  for (const Vec2& p : c)
+    if (std::abs(orient(c[0], c[far], p)) > tiny_area) return false;
+  return true;
+}
+
+// The first pair of edges that cross, touch or (adjacent ones) fold back over each other.
+// Edge i joins c[i] and c[i + 1]; keep maps c's indices to the caller's, for the message.
+std::optional<std::string> self_intersection(const std::vector<Vec2>& c,
+                                             const std::vector<std::size_t>& keep) {
+  const std::size_t n = c.size();
+  auto edge = [&](std::size_t i) { return Segment{c[i], c[(i + 1) % n]}; };
+  auto name = [&](std::size_t i) {
+    return std::to_string(keep[i]) + "-" + std::to_string(keep[(i + 1) % n]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = c[i];
+    const Vec2& b = c[(i + 1) % n];
+    const Vec2& d = c[(i + 2) % n];
+    if (orient(a, b, d) == 0 && (a - b).dot(d - b) > 0)
+      return "self-intersecting: edges " + name(i) + " and " + name((i + 1) % n) +
+             " overlap (0-based vertex indices)";
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing vertex
+      if (intersect(edge(i), edge(j)))
+        return "self-intersecting: edge " + name(i) + " crosses edge " + name(j) +
+               " (0-based vertex indices)";
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+double distance(const Vec2& p, const Segment& s) { return std::sqrt(distance2(p, s)); }
+
+double distance(const Segment& s, const Segment& t) {
+  if (intersect(s, t)) return 0.0;
+  // Disjoint segments: the closest pair always involves an endpoint of one of them.
+  return std::sqrt(std::min(
+      {distance2(s.a, t), distance2(s.b, t), distance2(t.a, s), distance2(t.b, s)}));
+}
+
+double distance(const Segment& s, const Circle& c) {
+  return std::max(0.0, distance(c.center, s) - c.radius);
+}
+
+double distance(const Segment& s, const Polygon& p) {
+  // A segment that enters the polygon without an endpoint inside must cross an edge, and one
+  // with an endpoint inside either crosses an edge or lies inside: one endpoint test suffices.
+  if (contains(p, s.a)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t n = p.vertices.size();
+  for (std::size_t i = 0; i < n && best > 0; ++i)
+    best = std::min(best, distance(s, Segment{p.vertices[i], p.vertices[(i + 1) % n]}));
+  return best;
+}
+
+bool contains(const Polygon& polygon, const Vec2& p) {
+  // Winding number with orientation tests only (no division), boundary checked exactly first.
+  const auto& v = polygon.vertices;
+  int winding = 0;
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % n];
+    if (on_boundary({a, b}, p)) return true;
+    if (a.y() <= p.y()) {
+      if (b.y() > p.y() && orient(a, b, p) > 0) ++winding;
+    } else if (b.y() <= p.y() && orient(a, b, p) < 0) {
+      --winding;
+    }
+  }
+  return winding != 0;
+}
+
+double signed_area(const Polygon& polygon) {
+  const auto& v = polygon.vertices;
+  double twice = 0.0;
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) twice += cross(v[i], v[(i + 1) % n]);
+  return 0.5 * twice;
+}
+
+Box bounding_box(const Polygon& polygon) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Box box{Vec2(inf, inf), Vec2(-inf, -inf)};
+  for (const Vec2& v : polygon.vertices) {
+    box.lo = box.lo.cwiseMin(v);
+    box.hi = box.hi.cwiseMax(v);
+  }
+  return box;
+}
+
+std::optional<std::string> polygon_defect(const Polygon& polygon) {
+  // Drop repeated consecutive vertices (cyclically), remembering original indices for messages.
+  const auto& v = polygon.vertices;
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (keep.empty() || v[i] != v[keep.back()]) keep.push_back(i);
+  while (keep.size() > 1 && v[keep.back()] == v[keep.front()]) keep.pop_back();
+  if (keep.size() < 3) return "fewer than 3 distinct vertices";
+
+  Polygon clean;
+  for (std::size_t i : keep) clean.vertices.push_back(v[i]);
+  const Box box = bounding_box(clean);
+  const double scale = (box.hi - box.lo).maxCoeff();
+  const double tiny_area = 1e-12 * scale * scale;
+  // Flat first, for a clearer message than the fold-backs a flat polygon also has; a zero
+  // signed area alone may be a bow-tie, reported as self-intersecting.
+  if (flat(clean.vertices, tiny_area)) return "zero area";
+  if (auto crossing = self_intersection(clean.vertices, keep)) return crossing;
+  if (std::abs(signed_area(clean)) <= tiny_area) return "zero area";
+  return std::nullopt;
+}
+
+}  // namespace heptaplan

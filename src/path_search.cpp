@@ -1,1 +1,100 @@
-// placeholder: implementation in progress
+#include "heptaplan/path_search.hpp"
+
+#include "heptaplan/world.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace heptaplan {
+
+int simpson_intervals(int samples) {
+  const int n = std::max(2, samples - 1);
+  return n + n % 2;
+}
+
+double travel_distance(const Coefficients& c, int intervals) {
+  const int m = intervals + intervals % 2;
+  const double h = 1.0 / m;
+  auto integrand = [&](double r) {
+    double d = 0.0;  // dtheta/dr by Horner
+    for (int i = 7; i >= 1; --i) d = d * r + i * c[static_cast<std::size_t>(i)];
+    return std::sqrt(1.0 + d * d);
+  };
+  double sum = integrand(0.0) + integrand(1.0);
+  for (int i = 1; i < m; ++i) sum += (i % 2 ? 4.0 : 2.0) * integrand(i * h);
+  return sum * h / 3.0;
+}
+
+PathFitness::PathFitness(const Scene& scene) : scene_(scene) {
+  const int n = std::max(2, scene.planner.samples);
+  r_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) r_[static_cast<std::size_t>(i)] = static_cast<double>(i) / (n - 1);
+}
+
+JointPath PathFitness::path(std::span<const double> genes) const {
+  return JointPath::from_genes(scene_.start, scene_.goal, genes);
+}
+
+double PathFitness::operator()(std::span<const double> genes) const {
+  const JointPath p = path(genes);
+  const Robot& robot = scene_.robot;
+  const int n = robot.dof();
+  std::array<double, 64> small{};
+  std::vector<double> large(n > 64 ? static_cast<std::size_t>(n) : 0);
+  std::span<double> theta = n <= 64 ? std::span<double>(small.data(), static_cast<std::size_t>(n))
+                                    : std::span<double>(large);
+  // Joint ranges first: they are cheap and reject most random chromosomes.
+  for (double r : r_) {
+    p.evaluate(r, 0, theta);
+    for (int k = 0; k < n; ++k) {
+      const Link& link = robot.links[static_cast<std::size_t>(k)];
+      if (theta[k] < link.joint_min || theta[k] > link.joint_max) return 0.0;
+    }
+  }
+  if (!scene_.world.empty()) {
+    for (double r : r_) {
+      p.evaluate(r, 0, theta);
+      if (arm_collides(robot, scene_.world, theta)) return 0.0;
+    }
+  }
+  const int intervals = simpson_intervals(static_cast<int>(r_.size()));
+  double total = 0.0;
+  for (const Coefficients& c : p.joints) total += travel_distance(c, intervals);
+  return 1.0 / total;
+}
+
+bool within_joint_limits(const Robot& robot, const JointPath& path) {
+  for (int k = 0; k < path.dof(); ++k) {
+    const auto [lo, hi] = path.range(k);
+    const Link& link = robot.links[static_cast<std::size_t>(k)];
+    if (lo < link.joint_min || hi > link.joint_max) return false;
+  }
+  return true;
+}
+
+PathSearchResult search_path(const Scene& scene) {
+  const PlannerOptions& o = scene.planner;
+  const PathFitness fitness(scene);
+  const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
+                     o.coefficient_min, o.coefficient_max,  o.seed};
+  const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
+  const Certify certify = [&](std::span<const double> genes) {
+    const JointPath p = fitness.path(genes);
+    return within_joint_limits(scene.robot, p) &&
+           certify_path(scene.robot, scene.world, p).collision_free();
+  };
+
+  PathSearchResult out;
+  out.ga = run_genetic_algorithm(2 * scene.robot.dof(), ga, evaluate, certify);
+  out.path = fitness.path(out.ga.best.genes);
+  out.found = out.ga.best.fitness > 0.0;
+  if (!out.found) return out;
+  out.fitness = out.ga.best.fitness;
+  const int intervals = simpson_intervals(o.samples);
+  for (const Coefficients& c : out.path.joints)
+    out.joint_distance.push_back(travel_distance(c, intervals));
+  out.certificate = certify_path(scene.robot, scene.world, out.path);
+  return out;
+}
+
+}  // namespace heptaplan

@@ -1,1 +1,92 @@
-// placeholder: implementation in progress
+#include "heptaplan/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace heptaplan {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+const char* to_string(Status status) {
+  switch (status) {
+    case Status::success: return "success";
+    case Status::no_collision_free_path: return "no_collision_free_path";
+    case Status::no_feasible_duration: return "no_feasible_duration";
+  }
+  return "unknown";
+}
+
+Peaks motion_peaks(const DurationProfile& p, double t) {
+  Peaks peaks;
+  for (int k = 0; k < p.dof; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    peaks.velocity.push_back(p.peak_velocity[i] / t);
+    peaks.acceleration.push_back(p.peak_acceleration[i] / (t * t));
+    peaks.jerk.push_back(p.peak_jerk[i] / (t * t * t));
+  }
+  peaks.torque.assign(static_cast<std::size_t>(p.dof), 0.0);
+  const double u = 1.0 / (t * t);
+  for (std::size_t at = 0; at < p.check_inertial.size(); ++at) {
+    double& peak = peaks.torque[at % static_cast<std::size_t>(p.dof)];
+    peak = std::max(peak, std::abs(p.check_inertial[at] * u + p.check_gravity[at]));
+  }
+  return peaks;
+}
+
+Result plan(const Scene& scene) {
+  const auto start = std::chrono::steady_clock::now();
+  Result result;
+  result.scene = scene.name;
+  result.seed = scene.planner.seed;
+  result.settings = scene.planner;
+
+  const PathSearchResult step1 = search_path(scene);
+  result.path_seconds = seconds_since(start);
+  result.path_history = step1.ga.history;
+  result.path_escape = step1.ga.escape;
+  result.path_evaluations = step1.ga.evaluations;
+  result.path_rejected = step1.ga.rejected;
+  if (step1.ga.escape) result.escape_generation = step1.ga.escape->generation;
+  if (!step1.found) {
+    result.status = Status::no_collision_free_path;
+    result.total_seconds = seconds_since(start);
+    return result;
+  }
+  result.path = step1.path;
+  result.path_fitness = step1.fitness;
+  result.joint_distance = step1.joint_distance;
+  if (!scene.world.empty()) result.clearance = step1.certificate.clearance_lower;
+  result.certificate_intervals = step1.certificate.intervals;
+
+  const auto step2_start = std::chrono::steady_clock::now();
+  const DurationProfile profile = duration_profile(scene.robot, step1.path, scene.planner.samples);
+  const DurationResult step2 = scene.planner.duration_search == DurationSearch::exact
+                                   ? exact_duration(scene.robot, profile, scene.planner)
+                                   : ga_duration(scene.robot, profile, scene.planner);
+  result.duration_seconds = seconds_since(step2_start);
+  if (step2.ga) {
+    result.duration_history = step2.ga->history;
+    result.duration_escape = step2.ga->escape;
+  }
+  result.feasible_min = step2.feasible_min;
+  result.feasible_max = step2.feasible_max;
+  result.binding = step2.binding;
+  if (!step2.found) {
+    result.status = Status::no_feasible_duration;
+    result.total_seconds = seconds_since(start);
+    return result;
+  }
+  result.status = Status::success;
+  result.duration = step2.duration;
+  result.trajectory_fitness = step2.fitness;
+  result.peak = motion_peaks(profile, step2.duration);
+  result.total_seconds = seconds_since(start);
+  return result;
+}
+
+}  // namespace heptaplan

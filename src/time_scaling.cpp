@@ -1,1 +1,242 @@
-// placeholder: implementation in progress
+#include "heptaplan/time_scaling.hpp"
+
+#include "heptaplan/dynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace heptaplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// When nothing limits T (a path that does not move), the shortest duration considered.
+constexpr double kShortestDuration = 1e-3;
+
+// Inertial and gravity torque parts at n evenly spaced points of r.
+void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<double>& inertial,
+                  std::vector<double>& gravity) {
+  const auto dof = static_cast<std::size_t>(robot.dof());
+  inertial.assign(static_cast<std::size_t>(n) * dof, 0.0);
+  gravity.assign(static_cast<std::size_t>(n) * dof, 0.0);
+  std::vector<double> q(dof), qd(dof), qdd(dof), zero(dof, 0.0);
+  const bool has_gravity = robot.gravity.squaredNorm() > 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double r = static_cast<double>(j) / (n - 1);
+    path.evaluate(r, 0, q);
+    path.evaluate(r, 1, qd);
+    path.evaluate(r, 2, qdd);
+    const std::size_t at = static_cast<std::size_t>(j) * dof;
+    inverse_dynamics(robot, q, qd, qdd, Vec2::Zero(), std::span(inertial).subspan(at, dof));
+    if (has_gravity)
+      inverse_dynamics(robot, q, zero, zero, robot.gravity, std::span(gravity).subspan(at, dof));
+  }
+}
+
+// min over u in [lo, hi] of |A u + G| for vectors A, G of `dof` elements.
+double min_norm(const double* a, const double* g, int dof, double lo, double hi) {
+  double aa = 0.0, ag = 0.0;
+  for (int k = 0; k < dof; ++k) {
+    aa += a[k] * a[k];
+    ag += a[k] * g[k];
+  }
+  const double u = aa > 0.0 ? std::clamp(-ag / aa, lo, hi) : lo;
+  double s = 0.0;
+  for (int k = 0; k < dof; ++k) s += (a[k] * u + g[k]) * (a[k] * u + g[k]);
+  return std::sqrt(s);
+}
+
+// Mean over the cost samples of min over u in [lo, hi] of the torque norm: a lower bound of
+// S(T) for every T with 1/T^2 in [lo, hi], and S(T) itself when lo == hi == 1/T^2.
+double torque_term(const DurationProfile& p, double lo, double hi) {
+  const std::size_t n = p.cost_inertial.size() / static_cast<std::size_t>(p.dof);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t at = j * static_cast<std::size_t>(p.dof);
+    sum += min_norm(&p.cost_inertial[at], &p.cost_gravity[at], p.dof, lo, hi);
+  }
+  return sum / static_cast<double>(n);
+}
+
+struct KinematicBound {
+  double duration = 0.0;  // the shortest T meeting every kinematic limit
+  std::string binding;
+};
+
+KinematicBound kinematic_bound(const Robot& robot, const DurationProfile& p) {
+  KinematicBound out;
+  auto consider = [&](double t, const char* what, int k) {
+    t *= 1.0 + kLimitMargin;
+    if (t > out.duration) {
+      out.duration = t;
+      out.binding = std::string(what) + " joint " + std::to_string(k + 1);
+    }
+  };
+  for (int k = 0; k < p.dof; ++k) {
+    const Link& l = robot.links[static_cast<std::size_t>(k)];
+    const auto i = static_cast<std::size_t>(k);
+    consider(p.peak_velocity[i] / l.max_velocity, "velocity", k);
+    consider(std::sqrt(p.peak_acceleration[i] / l.max_acceleration), "acceleration", k);
+    consider(std::cbrt(p.peak_jerk[i] / l.max_jerk), "jerk", k);
+  }
+  return out;
+}
+
+// The interval of u = 1/T^2 where every |A u + G| <= max_torque on the check grid.
+struct UInterval {
+  double lo = 0.0, hi = kInf;
+  std::string binding;  // the constraint that sets hi
+  bool empty() const { return !(lo <= hi); }
+};
+
+UInterval torque_feasible_u(const Robot& robot, const DurationProfile& p) {
+  UInterval u;
+  const std::size_t n = p.check_inertial.size() / static_cast<std::size_t>(p.dof);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (int k = 0; k < p.dof; ++k) {
+      const std::size_t at = j * static_cast<std::size_t>(p.dof) + static_cast<std::size_t>(k);
+      const double a = p.check_inertial[at], g = p.check_gravity[at];
+      const double limit = robot.links[static_cast<std::size_t>(k)].max_torque * (1.0 - kLimitMargin);
+      if (a == 0.0) {
+        if (std::abs(g) > limit) u.lo = kInf;
+        continue;
+      }
+      double lo = (-limit - g) / a, hi = (limit - g) / a;
+      if (a < 0.0) std::swap(lo, hi);
+      u.lo = std::max(u.lo, lo);
+      if (hi < u.hi) {
+        u.hi = hi;
+        const double r = static_cast<double>(j) / static_cast<double>(n - 1);
+        u.binding = "torque joint " + std::to_string(k + 1) + " at r = " + std::to_string(r);
+      }
+    }
+  }
+  return u;
+}
+
+bool kinematic_ok(const KinematicBound& kin, double duration) { return duration >= kin.duration; }
+
+bool torque_ok(const Robot& robot, const std::vector<double>& inertial,
+               const std::vector<double>& gravity, int dof, double duration) {
+  const double u = 1.0 / (duration * duration);
+  for (std::size_t at = 0; at < inertial.size(); ++at) {
+    const double limit = robot.links[at % static_cast<std::size_t>(dof)].max_torque * (1.0 - kLimitMargin);
+    if (std::abs(inertial[at] * u + gravity[at]) > limit) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples) {
+  DurationProfile p;
+  p.dof = robot.dof();
+  for (int k = 0; k < p.dof; ++k) {
+    p.peak_velocity.push_back(path.peak(k, 1));
+    p.peak_acceleration.push_back(path.peak(k, 2));
+    p.peak_jerk.push_back(path.peak(k, 3));
+  }
+  torque_parts(robot, path, kTorqueGrid, p.check_inertial, p.check_gravity);
+  torque_parts(robot, path, std::max(2, samples), p.cost_inertial, p.cost_gravity);
+  return p;
+}
+
+double duration_cost(const DurationProfile& p, double duration, double a) {
+  const double u = 1.0 / (duration * duration);
+  return a * duration + (1.0 - a) * torque_term(p, u, u);
+}
+
+double torque_ratio(const Robot& robot, const DurationProfile& p, double duration) {
+  const double u = 1.0 / (duration * duration);
+  double worst = 0.0;
+  for (std::size_t at = 0; at < p.check_inertial.size(); ++at) {
+    const double tau = p.check_inertial[at] * u + p.check_gravity[at];
+    worst = std::max(worst, std::abs(tau) / robot.links[at % static_cast<std::size_t>(p.dof)].max_torque);
+  }
+  return worst;
+}
+
+DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
+  DurationResult out;
+  const KinematicBound kin = kinematic_bound(robot, p);
+  UInterval u = torque_feasible_u(robot, p);
+  std::string binding = u.binding;
+  if (kin.duration > 0.0 && 1.0 / (kin.duration * kin.duration) <= u.hi) {
+    u.hi = 1.0 / (kin.duration * kin.duration);
+    binding = kin.binding;
+  }
+  if (o.duration_min > 0.0 && 1.0 / (o.duration_min * o.duration_min) <= u.hi) {
+    u.hi = 1.0 / (o.duration_min * o.duration_min);
+    binding = "duration_range";
+  }
+  if (std::isinf(u.hi)) {
+    u.hi = 1.0 / (kShortestDuration * kShortestDuration);
+    binding = "nothing (the path does not move)";
+  }
+  u.lo = std::max(u.lo, 1.0 / (o.duration_max * o.duration_max));
+  if (u.empty()) return out;
+
+  const double t_lo = 1.0 / std::sqrt(u.hi), t_hi = 1.0 / std::sqrt(u.lo);
+  out.found = true;
+  out.feasible_min = t_lo;
+  out.feasible_max = t_hi;
+  out.binding = binding;
+
+  // Best-first branch and bound on [t_lo, t_hi]; a T + (1 - a) S(T) >= a t1 + (1 - a) min S.
+  const double a = o.torque_weight;
+  auto cost = [&](double t) { return duration_cost(p, t, a); };
+  auto bound = [&](double t1, double t2) {
+    return a * t1 + (1.0 - a) * torque_term(p, 1.0 / (t2 * t2), 1.0 / (t1 * t1));
+  };
+  struct Piece {
+    double lower, t1, t2;
+    bool operator<(const Piece& other) const { return lower > other.lower; }
+  };
+  double best_t = t_lo, best = cost(t_lo);
+  if (const double c = cost(t_hi); c < best) best = c, best_t = t_hi;
+  std::priority_queue<Piece> queue;
+  queue.push({bound(t_lo, t_hi), t_lo, t_hi});
+  for (int iteration = 0; !queue.empty() && iteration < 200000; ++iteration) {
+    const Piece piece = queue.top();
+    if (piece.lower >= best - 1e-12 * best) break;
+    queue.pop();
+    const double mid = 0.5 * (piece.t1 + piece.t2);
+    if (!(mid > piece.t1 && mid < piece.t2)) continue;
+    if (const double c = cost(mid); c < best) best = c, best_t = mid;
+    queue.push({bound(piece.t1, mid), piece.t1, mid});
+    queue.push({bound(mid, piece.t2), mid, piece.t2});
+  }
+  out.duration = best_t;
+  out.fitness = 1.0 / best;
+  return out;
+}
+
+DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
+  const KinematicBound kin = kinematic_bound(robot, p);
+  const Fitness fitness = [&](std::span<const double> genes) {
+    const double t = genes[0];
+    if (!(t > 0.0) || !kinematic_ok(kin, t) ||
+        !torque_ok(robot, p.cost_inertial, p.cost_gravity, p.dof, t))
+      return 0.0;
+    return 1.0 / duration_cost(p, t, o.torque_weight);
+  };
+  const Certify certify = [&](std::span<const double> genes) {
+    return torque_ok(robot, p.check_inertial, p.check_gravity, p.dof, genes[0]);
+  };
+  // A stream of its own, so the duration search does not replay the path search's draws.
+  const GaOptions ga{o.population,   o.trajectory_generations, o.mutation_rate,
+                     o.selection_rate, o.duration_min,         o.duration_max,
+                     o.seed ^ 0x9E3779B97F4A7C15ull};
+  DurationResult out;
+  out.ga = run_genetic_algorithm(1, ga, fitness, certify);
+  out.found = out.ga->best.fitness > 0.0;
+  if (out.found) {
+    out.duration = out.ga->best.genes[0];
+    out.fitness = out.ga->best.fitness;
+    out.binding = "the paper's GA (not a bound)";
+  }
+  return out;
+}
+
+}  // namespace heptaplan

@@ -1,0 +1,52 @@
+// Step 1 of the paper: the joint path of least joint travelling distance whose links
+// never touch an obstacle and whose joints stay in range (Eqs. 8 and 9).
+#pragma once
+
+#include "heptaplan/certificate.hpp"
+#include "heptaplan/genetic_algorithm.hpp"
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/scene.hpp"
+
+#include <vector>
+
+namespace heptaplan {
+
+// Eq. 9, f = integral over [0, 1] of sqrt(1 + (dtheta/dr)^2) dr, by composite Simpson's rule
+// on `intervals` sub-intervals (rounded up to an even number).
+double travel_distance(const Coefficients& joint, int intervals);
+
+// Simpson sub-intervals used with `samples` checked points: samples - 1, rounded up to even.
+int simpson_intervals(int samples);
+
+// The paper's fitness of a chromosome (a6_1, a7_1, a6_2, ...), Eq. 8: 0 when a link touches an
+// obstacle or a joint leaves its range at one of `samples` evenly spaced points of r (the
+// death penalty), else 1 / (f_1 + ... + f_N).
+class PathFitness {
+ public:
+  explicit PathFitness(const Scene& scene);
+  double operator()(std::span<const double> genes) const;
+  JointPath path(std::span<const double> genes) const;
+
+ private:
+  const Scene& scene_;
+  std::vector<double> r_;  // the checked points
+};
+
+struct PathSearchResult {
+  bool found = false;                // a path passed the samples and the continuous certificate
+  JointPath path;                    // the best path (certified when found)
+  double fitness = 0.0;              // Eq. 8
+  std::vector<double> joint_distance;  // f_k of Eq. 9
+  GaResult ga;
+  Certificate certificate;           // of `path` (when found)
+};
+
+// The paper's GA with the death penalty. Every candidate that becomes the best is certified
+// continuously (certificate.hpp) and the joint ranges are checked exactly; one that fails is
+// marked infeasible and the search carries on.
+PathSearchResult search_path(const Scene& scene);
+
+// True when every joint of `path` stays within its limits for all r (exact extrema).
+bool within_joint_limits(const Robot& robot, const JointPath& path);
+
+}  // namespace heptaplan

@@ -1,0 +1,64 @@
+// The whole method: scene -> joint path (step 1) -> duration (step 2) -> a result whose
+// every claim has been checked.
+#pragma once
+
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/path_search.hpp"
+#include "heptaplan/scene.hpp"
+#include "heptaplan/time_scaling.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace heptaplan {
+
+enum class Status { success, no_collision_free_path, no_feasible_duration };
+const char* to_string(Status status);
+
+struct Peaks {  // largest |value| over the whole motion, per joint
+  std::vector<double> velocity, acceleration, jerk, torque;
+};
+
+struct Result {
+  std::string scene;
+  Status status = Status::no_collision_free_path;
+  std::uint64_t seed = 0;
+  PlannerOptions settings;
+
+  // Step 1.
+  std::optional<JointPath> path;       // present unless no path was found
+  double path_fitness = 0.0;
+  std::vector<double> joint_distance;
+  std::optional<int> escape_generation;
+  std::vector<double> path_history;
+  std::optional<GaIndividual> path_escape;
+  long path_evaluations = 0;
+  long path_rejected = 0;
+
+  // Step 2.
+  std::optional<double> duration;
+  double trajectory_fitness = 0.0;
+  std::optional<Peaks> peak;
+  std::vector<double> duration_history;
+  std::optional<GaIndividual> duration_escape;
+  double feasible_min = 0.0, feasible_max = 0.0;
+  std::string binding;
+
+  // Certificate.
+  std::optional<double> clearance;     // certified lower bound, within 1e-6 m; none without obstacles
+  long certificate_intervals = 0;
+
+  double path_seconds = 0.0, duration_seconds = 0.0, total_seconds = 0.0;
+
+  bool success() const { return status == Status::success; }
+};
+
+Result plan(const Scene& scene);
+
+// Peaks of a time-scaled path: exact for velocity, acceleration and jerk; torque on the
+// kTorqueGrid points.
+Peaks motion_peaks(const DurationProfile& profile, double duration);
+
+}  // namespace heptaplan

@@ -1,0 +1,39 @@
+// result.json and trajectory.csv, written whole or not at all, and read back.
+#pragma once
+
+#include "heptaplan/planner.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace heptaplan {
+
+// A result file that cannot be used. what() names the file and the key.
+class ResultError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string result_json(const Result& result);
+// One row per sample, evenly spaced in time from 0 to T inclusive.
+std::string trajectory_csv(const Robot& robot, const JointPath& path, double duration, int rows = 1001);
+
+// Writes `content` to `file` by way of a temporary file in the same folder and a rename.
+void write_atomically(const std::filesystem::path& file, const std::string& content);
+// result.json and (on success) trajectory.csv into `folder`, created if missing. Both are
+// written to temporary files first; nothing is renamed until both are complete.
+void write_outputs(const std::filesystem::path& folder, const Scene& scene, const Result& result);
+
+// What a checker needs of a result.json: status, coefficients, duration and the claims.
+struct ResultFile {
+  std::string status;
+  std::vector<Coefficients> coefficients;
+  std::optional<double> duration;
+  std::optional<double> path_fitness, trajectory_fitness, clearance;
+  std::optional<Peaks> peak;
+};
+ResultFile read_result(const std::filesystem::path& file);
+ResultFile parse_result(const std::string& text, const std::string& source);
+
+}  // namespace heptaplan

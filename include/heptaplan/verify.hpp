@@ -1,0 +1,30 @@
+// An independent re-check of a result against its scene: dense samples, the continuous
+// collision certificate, exact kinematic extrema, torque on a dense grid, and the result's
+// own claims.
+#pragma once
+
+#include "heptaplan/result_io.hpp"
+#include "heptaplan/scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace heptaplan {
+
+struct Check {
+  std::string name;    // e.g. "velocity joint 2"
+  double measured;     // what was measured
+  double limit;        // what it must not exceed (or be below, see `at_least`)
+  bool at_least;       // true: measured >= limit is required
+  bool passed;
+  std::string detail;
+};
+
+struct Verification {
+  std::vector<Check> checks;
+  bool passed() const;
+};
+
+Verification verify(const Scene& scene, const ResultFile& result);
+
+}  // namespace heptaplan

@@ -1,0 +1,153 @@
+#include "heptaplan/certificate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using namespace heptaplan;
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+const std::vector<double> start{0.0, 0.3, 0.2}, goal{2.2, 0.1, 0.5}, genes{3, -2, 1, 4, -5, 2};
+
+Robot arm(std::vector<double> lengths, double radius = 0.0) {
+  Robot robot;
+  for (double l : lengths) robot.links.push_back(Link{.length = l, .radius = radius});
+  return robot;
+}
+
+double clearance_at(const Robot& robot, const World& world, const JointPath& path, double r) {
+  std::vector<double> theta(path.dof());
+  path.evaluate(r, 0, theta);
+  return arm_clearance(robot, world, theta);
+}
+
+// Dense sampling, then a finer look around the lowest sample: the true minimum to ~1e-10.
+std::pair<double, double> sampled_minimum(const Robot& robot, const World& world,
+                                          const JointPath& path, int n = 100'000) {
+  double best = inf, at = 0;
+  auto look = [&](double r) {
+    const double c = clearance_at(robot, world, path, r);
+    if (c < best) best = c, at = r;
+  };
+  for (int i = 0; i <= n; ++i) look(double(i) / n);
+  const double centre = at;
+  for (int i = -1000; i <= 1000; ++i) look(std::clamp(centre + i * 1e-3 / n, 0.0, 1.0));
+  return {best, at};
+}
+
+// A thin radial wall: a rectangle from radius 0.5 to 0.9 around direction `angle`.
+Polygon wall(double angle, double width) {
+  const Vec2 e(std::cos(angle), std::sin(angle)), n(-e.y(), e.x());
+  return {{0.5 * e - 0.5 * width * n, 0.9 * e - 0.5 * width * n, 0.9 * e + 0.5 * width * n,
+           0.5 * e + 0.5 * width * n}};
+}
+
+}  // namespace
+
+TEST(Certificate, EmptyWorldIsFree) {
+  const JointPath path{{joint_polynomial(0.0, 3.0, 5.0, -2.0)}};
+  const Certificate c = certify_path(arm({1}), World{}, path);
+  EXPECT_TRUE(c.collision_free());
+  EXPECT_EQ(c.clearance_lower, inf);
+  EXPECT_EQ(c.clearance_upper, inf);
+}
+
+TEST(Certificate, CatchesAThinWallSweptBetweenSamples) {
+  // One link turning 3 rad, fastest at r = 0.5 (0.056 rad per 1/100 of r there). The wall
+  // sits between the samples r = 0.50 and 0.51, and off the midpoint r = 0.505 as well.
+  const Robot robot = arm({1});
+  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
+  const World world{.polygons = {wall(path.value(0, 0.5025), 0.002)}};
+  for (int i = 0; i <= 100; ++i) {
+    const double theta = path.value(0, i / 100.0);
+    ASSERT_FALSE(arm_collides(robot, world, std::span(&theta, 1))) << i;
+  }
+  const Certificate c = certify_path(robot, world, path);
+  EXPECT_EQ(c.verdict, CertificateVerdict::collision);
+  EXPECT_GT(c.witness, 0.50);
+  EXPECT_LT(c.witness, 0.505);
+  const double theta = path.value(0, c.witness);
+  EXPECT_TRUE(arm_collides(robot, world, std::span(&theta, 1)));
+  EXPECT_LE(c.clearance_upper, 0.0);
+  EXPECT_LE(c.clearance_lower, c.clearance_upper);
+}
+
+TEST(Certificate, FreePathClearanceIsTightAndSound) {
+  const Robot robot = arm({0.5, 0.4, 0.3}, 0.02);
+  // The arm sweeps the upper half plane; a disc near the start pose and one near the path.
+  const World world{.polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}},
+                    .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
+  const JointPath path = JointPath::from_genes(start, goal, genes);
+  const Certificate c = certify_path(robot, world, path);
+  ASSERT_EQ(c.verdict, CertificateVerdict::collision_free);
+  const auto [truth, at] = sampled_minimum(robot, world, path);
+  std::cout << "clearance " << truth << " at r = " << at << ", " << c.intervals << " intervals\n";
+  EXPECT_GT(truth, 0.0);
+  EXPECT_LE(c.clearance_lower, truth);
+  EXPECT_LE(truth, c.clearance_lower + 1e-6 + 1e-9);
+  EXPECT_LE(c.clearance_upper - c.clearance_lower, 1e-6);
+  EXPECT_GE(c.clearance_upper, truth - 1e-9);  // a measured value cannot be below the minimum
+  EXPECT_DOUBLE_EQ(clearance_at(robot, world, path, c.witness), c.clearance_upper);
+}
+
+TEST(Certificate, LooseToleranceNeedsFewerIntervals) {
+  const Robot robot = arm({0.5, 0.4, 0.3});
+  const World world{.circles = {Circle{{0.55, 1.2}, 0.1}}};
+  const JointPath path = JointPath::from_genes(start, goal, genes);
+  const Certificate tight = certify_path(robot, world, path);
+  const Certificate loose = certify_path(robot, world, path, {.tolerance = inf});
+  ASSERT_TRUE(tight.collision_free());
+  ASSERT_TRUE(loose.collision_free());
+  EXPECT_LT(loose.intervals, tight.intervals);
+  EXPECT_LE(loose.clearance_lower, tight.clearance_lower);
+  EXPECT_GT(loose.clearance_lower, 0.0);
+}
+
+TEST(Certificate, UndecidedWhenOutOfIntervals) {
+  const Robot robot = arm({1});
+  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
+  const World world{.circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
+  const Certificate c = certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
+  EXPECT_EQ(c.verdict, CertificateVerdict::undecided);
+  EXPECT_FALSE(c.collision_free());
+  EXPECT_LE(c.clearance_lower, c.clearance_upper);
+}
+
+TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {
+  const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
+  const World world{.polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}},
+                                 {{{-0.3, -0.9}, {0.3, -0.9}, {0.0, -0.6}}}},
+                    .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> gene(-20, 20);
+  int free = 0, collision = 0;
+  long intervals = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<double> genes(6);
+    for (double& g : genes) g = gene(rng);
+    const JointPath path = JointPath::from_genes(start, goal, genes);
+    const Certificate c = certify_path(robot, world, path);
+    ASSERT_NE(c.verdict, CertificateVerdict::undecided) << trial;
+    if (c.collision_free()) {
+      ++free;
+      intervals += c.intervals;
+      const double truth = sampled_minimum(robot, world, path, 20'000).first;
+      EXPECT_LE(c.clearance_lower, truth) << trial;
+      EXPECT_LE(truth, c.clearance_lower + 1e-6 + 1e-9) << trial;
+    } else {
+      ++collision;
+      EXPECT_LE(clearance_at(robot, world, path, c.witness), 0.0) << trial;
+    }
+  }
+  std::cout << free << " free (mean " << (free ? intervals / free : 0) << " intervals), "
+            << collision << " collide\n";
+  EXPECT_GT(free, 3);
+  EXPECT_GT(collision, 3);
+}

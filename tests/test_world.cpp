@@ -1,0 +1,129 @@
+#include "heptaplan/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using namespace heptaplan;
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double pi = std::numbers::pi;
+
+Robot arm(std::vector<double> lengths, double radius = 0.0) {
+  Robot robot;
+  for (double l : lengths) robot.links.push_back(Link{.length = l, .radius = radius});
+  return robot;
+}
+
+Polygon square(Vec2 lo, double side) {
+  return {{lo, lo + Vec2(side, 0), lo + Vec2(side, side), lo + Vec2(0, side)}};
+}
+
+// Reference clearances: forward kinematics written out, every obstacle tested, no pruning.
+std::vector<double> reference_clearances(const Robot& robot, const World& world,
+                                         const std::vector<double>& theta) {
+  std::vector<double> out;
+  Vec2 p = robot.base;
+  double phi = 0;
+  for (int k = 0; k < robot.dof(); ++k) {
+    phi += theta[k];
+    const Vec2 q = p + robot.links[k].length * Vec2(std::cos(phi), std::sin(phi));
+    double d = inf;
+    for (const Polygon& poly : world.polygons) d = std::min(d, distance(Segment{p, q}, poly));
+    for (const Circle& c : world.circles) d = std::min(d, distance(Segment{p, q}, c));
+    out.push_back(d - robot.links[k].radius);
+    p = q;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(World, EmptyWorldIsFarFromEverything) {
+  const Robot robot = arm({1, 1});
+  const World world;
+  const std::vector<double> theta{0.3, 0.4};
+  std::vector<double> c(2);
+  link_clearances(robot, world, theta, c);
+  EXPECT_EQ(c[0], inf);
+  EXPECT_EQ(c[1], inf);
+  EXPECT_EQ(arm_clearance(robot, world, theta), inf);
+  EXPECT_FALSE(arm_collides(robot, world, theta));
+  EXPECT_EQ(distance_to_world(Segment{{0, 0}, {1, 0}}, world), inf);
+}
+
+TEST(World, RelativeAnglesAndBase) {
+  // Link 1 from (1, 1) up to (1, 2); link 2 turns right to (2, 2).
+  Robot robot = arm({1, 1});
+  robot.base = Vec2(1, 1);
+  const World world{.circles = {Circle{{1.5, 2.5}, 0.25}}};
+  const std::vector<double> theta{pi / 2, -pi / 2};
+  std::vector<double> c(2);
+  link_clearances(robot, world, theta, c);
+  EXPECT_NEAR(c[0], std::sqrt(0.5) - 0.25, 1e-12);
+  EXPECT_NEAR(c[1], 0.25, 1e-12);
+  EXPECT_NEAR(arm_clearance(robot, world, theta), 0.25, 1e-12);
+}
+
+TEST(World, LinkInsideObstacleCollides) {
+  const Robot robot = arm({0.2});
+  const World world{.polygons = {square({-1, -1}, 2)}};  // the link never touches an edge
+  const std::vector<double> theta{0.7};
+  EXPECT_TRUE(arm_collides(robot, world, theta));
+  EXPECT_EQ(arm_clearance(robot, world, theta), 0.0);
+}
+
+TEST(World, TouchingIsCollision) {
+  const Robot robot = arm({1});
+  const World world{.polygons = {square({1, -1}, 2)}};  // the tip touches the left edge
+  const std::vector<double> theta{0.0};
+  EXPECT_TRUE(arm_collides(robot, world, theta));
+  const std::vector<double> away{0.5};
+  EXPECT_FALSE(arm_collides(robot, world, away));
+}
+
+TEST(World, CapsuleRadius) {
+  const World world{.circles = {Circle{{0.5, 0.3}, 0.1}}};  // 0.2 from the link's axis
+  const std::vector<double> theta{0.0};
+  EXPECT_NEAR(arm_clearance(arm({1}, 0.05), world, theta), 0.15, 1e-12);
+  EXPECT_FALSE(arm_collides(arm({1}, 0.05), world, theta));
+  EXPECT_FALSE(arm_collides(arm({1}, 0.1999), world, theta));
+  EXPECT_TRUE(arm_collides(arm({1}, 0.2), world, theta));  // clearance 0 is a collision
+  EXPECT_TRUE(arm_collides(arm({1}, 0.25), world, theta));
+  EXPECT_NEAR(arm_clearance(arm({1}, 0.25), world, theta), -0.05, 1e-12);
+}
+
+TEST(World, MatchesUnprunedReferenceOnRandomScenes) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), angle(0.0, 2 * pi), size(0.05, 0.6);
+  int collisions = 0;
+  for (int scene = 0; scene < 50; ++scene) {
+    World world;
+    for (int i = 0; i < 4; ++i) world.polygons.push_back(square({u(rng), u(rng)}, size(rng)));
+    world.polygons.push_back({{{u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}}});
+    for (int i = 0; i < 3; ++i) world.circles.push_back({{u(rng), u(rng)}, size(rng) / 2});
+    const Robot robot = arm({0.6, 0.5, 0.4}, scene % 2 ? 0.03 : 0.0);
+    for (int pose = 0; pose < 40; ++pose) {
+      const std::vector<double> theta{angle(rng), angle(rng), angle(rng)};
+      const std::vector<double> ref = reference_clearances(robot, world, theta);
+      std::vector<double> c(3);
+      link_clearances(robot, world, theta, c);
+      double min = inf;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_DOUBLE_EQ(c[k], ref[k]);
+        min = std::min(min, ref[k]);
+      }
+      EXPECT_DOUBLE_EQ(arm_clearance(robot, world, theta), min);
+      EXPECT_EQ(arm_collides(robot, world, theta), min <= 0);
+      collisions += min <= 0;
+    }
+  }
+  EXPECT_GT(collisions, 100);  // both outcomes occur
+  EXPECT_LT(collisions, 1900);
+}
