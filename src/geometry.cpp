@@ -56,8 +56,10 @@ bool flat(const std::vector<Vec2>& c, double tiny_area) {
   return true;
 }
 
-// The first pair of edges that cross, touch or (adjacent ones) fold back over each other.
-// Edge i joins c[i] and c[i + 1]; keep maps c's indices to the caller's, for the message.
+// The first pair of non-adjacent edges that cross or touch. Adjacent edges need no test: one
+// that folds back over its neighbour (with n >= 4, as flat polygons are caught before) puts a
+// vertex on a non-adjacent edge. Edge i joins c[i] and c[i + 1]; keep maps c's indices to the
+// caller's, for the message.
 std::optional<std::string> self_intersection(const std::vector<Vec2>& c,
                                              const std::vector<std::size_t>& keep) {
   const std::size_t n = c.size();
@@ -66,12 +68,6 @@ std::optional<std::string> self_intersection(const std::vector<Vec2>& c,
     return std::to_string(keep[i]) + "-" + std::to_string(keep[(i + 1) % n]);
   };
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = c[i];
-    const Vec2& b = c[(i + 1) % n];
-    const Vec2& d = c[(i + 2) % n];
-    if (orient(a, b, d) == 0 && (a - b).dot(d - b) > 0)
-      return "self-intersecting: edges " + name(i) + " and " + name((i + 1) % n) +
-             " overlap (0-based vertex indices)";
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing vertex
       if (intersect(edge(i), edge(j)))

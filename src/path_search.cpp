@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace heptaplan {
 
@@ -78,10 +79,14 @@ PathSearchResult search_path(const Scene& scene) {
   const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
                      o.coefficient_min, o.coefficient_max,  o.seed};
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
+  // Inside the search a proof of positive clearance is enough; the tight clearance is
+  // computed once, for the path returned.
+  CertificateOptions proof_only;
+  proof_only.tolerance = std::numeric_limits<double>::infinity();
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = fitness.path(genes);
     return within_joint_limits(scene.robot, p) &&
-           certify_path(scene.robot, scene.world, p).collision_free();
+           certify_path(scene.robot, scene.world, p, proof_only).collision_free();
   };
 
   PathSearchResult out;

@@ -36,12 +36,15 @@ void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<
 
 // min over u in [lo, hi] of |A u + G| for vectors A, G of `dof` elements.
 double min_norm(const double* a, const double* g, int dof, double lo, double hi) {
-  double aa = 0.0, ag = 0.0;
-  for (int k = 0; k < dof; ++k) {
-    aa += a[k] * a[k];
-    ag += a[k] * g[k];
+  double u = lo;
+  if (hi > lo) {
+    double aa = 0.0, ag = 0.0;
+    for (int k = 0; k < dof; ++k) {
+      aa += a[k] * a[k];
+      ag += a[k] * g[k];
+    }
+    if (aa > 0.0) u = std::clamp(-ag / aa, lo, hi);
   }
-  const double u = aa > 0.0 ? std::clamp(-ag / aa, lo, hi) : lo;
   double s = 0.0;
   for (int k = 0; k < dof; ++k) s += (a[k] * u + g[k]) * (a[k] * u + g[k]);
   return std::sqrt(s);
@@ -120,10 +123,11 @@ bool kinematic_ok(const KinematicBound& kin, double duration) { return duration 
 bool torque_ok(const Robot& robot, const std::vector<double>& inertial,
                const std::vector<double>& gravity, int dof, double duration) {
   const double u = 1.0 / (duration * duration);
-  for (std::size_t at = 0; at < inertial.size(); ++at) {
-    const double limit = robot.links[at % static_cast<std::size_t>(dof)].max_torque * (1.0 - kLimitMargin);
-    if (std::abs(inertial[at] * u + gravity[at]) > limit) return false;
-  }
+  const auto n = static_cast<std::size_t>(dof);
+  for (std::size_t row = 0; row < inertial.size(); row += n)
+    for (std::size_t k = 0; k < n; ++k)
+      if (std::abs(inertial[row + k] * u + gravity[row + k]) > robot.links[k].max_torque * (1.0 - kLimitMargin))
+        return false;
   return true;
 }
 
@@ -157,7 +161,9 @@ double torque_ratio(const Robot& robot, const DurationProfile& p, double duratio
   return worst;
 }
 
-DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
+// The exact feasible interval of T: kinematic bounds, the torque interval of u = 1/T^2 on
+// the check grid, and duration_range. Leaves out.found false when it is empty.
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
   DurationResult out;
   const KinematicBound kin = kinematic_bound(robot, p);
   UInterval u = torque_feasible_u(robot, p);
@@ -176,12 +182,17 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
   }
   u.lo = std::max(u.lo, 1.0 / (o.duration_max * o.duration_max));
   if (u.empty()) return out;
-
-  const double t_lo = 1.0 / std::sqrt(u.hi), t_hi = 1.0 / std::sqrt(u.lo);
   out.found = true;
-  out.feasible_min = t_lo;
-  out.feasible_max = t_hi;
+  out.feasible_min = 1.0 / std::sqrt(u.hi);
+  out.feasible_max = 1.0 / std::sqrt(u.lo);
   out.binding = binding;
+  return out;
+}
+
+DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
+  DurationResult out = feasible_durations(robot, p, o);
+  if (!out.found) return out;
+  const double t_lo = out.feasible_min, t_hi = out.feasible_max;
 
   // Best-first branch and bound on [t_lo, t_hi]; a T + (1 - a) S(T) >= a t1 + (1 - a) min S.
   const double a = o.torque_weight;
@@ -214,6 +225,9 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
 
 DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
   const KinematicBound kin = kinematic_bound(robot, p);
+  // The exact feasible interval is the yardstick reported beside the GA's answer, and the
+  // torque check on the full grid: that check holds exactly where T lies in the interval.
+  DurationResult out = feasible_durations(robot, p, o);
   const Fitness fitness = [&](std::span<const double> genes) {
     const double t = genes[0];
     if (!(t > 0.0) || !kinematic_ok(kin, t) ||
@@ -222,20 +236,16 @@ DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const P
     return 1.0 / duration_cost(p, t, o.torque_weight);
   };
   const Certify certify = [&](std::span<const double> genes) {
-    return torque_ok(robot, p.check_inertial, p.check_gravity, p.dof, genes[0]);
+    return out.found && genes[0] >= out.feasible_min && genes[0] <= out.feasible_max;
   };
   // A stream of its own, so the duration search does not replay the path search's draws.
   const GaOptions ga{o.population,   o.trajectory_generations, o.mutation_rate,
                      o.selection_rate, o.duration_min,         o.duration_max,
                      o.seed ^ 0x9E3779B97F4A7C15ull};
-  DurationResult out;
   out.ga = run_genetic_algorithm(1, ga, fitness, certify);
   out.found = out.ga->best.fitness > 0.0;
-  if (out.found) {
-    out.duration = out.ga->best.genes[0];
-    out.fitness = out.ga->best.fitness;
-    out.binding = "the paper's GA (not a bound)";
-  }
+  out.duration = out.found ? out.ga->best.genes[0] : 0.0;
+  out.fitness = out.ga->best.fitness;
   return out;
 }
 

@@ -42,11 +42,20 @@ std::pair<double, double> sampled_minimum(const Robot& robot, const World& world
   return {best, at};
 }
 
-// A thin radial wall: a rectangle from radius 0.5 to 0.9 around direction `angle`.
-Polygon wall(double angle, double width) {
+// A thin radial wall: a rectangle from radius `from` to `to` around direction `angle`.
+Polygon wall(double angle, double width, double from = 0.5, double to = 0.9) {
   const Vec2 e(std::cos(angle), std::sin(angle)), n(-e.y(), e.x());
-  return {{0.5 * e - 0.5 * width * n, 0.9 * e - 0.5 * width * n, 0.9 * e + 0.5 * width * n,
-           0.5 * e + 0.5 * width * n}};
+  return {{from * e - 0.5 * width * n, to * e - 0.5 * width * n, to * e + 0.5 * width * n,
+           from * e + 0.5 * width * n}};
+}
+
+bool samples_collide(const Robot& robot, const World& world, const JointPath& path, int n) {
+  std::vector<double> theta(path.dof());
+  for (int i = 0; i <= n; ++i) {
+    path.evaluate(double(i) / n, 0, theta);
+    if (arm_collides(robot, world, theta)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -65,10 +74,7 @@ TEST(Certificate, CatchesAThinWallSweptBetweenSamples) {
   const Robot robot = arm({1});
   const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
   const World world{.polygons = {wall(path.value(0, 0.5025), 0.002)}};
-  for (int i = 0; i <= 100; ++i) {
-    const double theta = path.value(0, i / 100.0);
-    ASSERT_FALSE(arm_collides(robot, world, std::span(&theta, 1))) << i;
-  }
+  ASSERT_FALSE(samples_collide(robot, world, path, 100));
   const Certificate c = certify_path(robot, world, path);
   EXPECT_EQ(c.verdict, CertificateVerdict::collision);
   EXPECT_GT(c.witness, 0.50);
@@ -77,6 +83,20 @@ TEST(Certificate, CatchesAThinWallSweptBetweenSamples) {
   EXPECT_TRUE(arm_collides(robot, world, std::span(&theta, 1)));
   EXPECT_LE(c.clearance_upper, 0.0);
   EXPECT_LE(c.clearance_lower, c.clearance_upper);
+}
+
+TEST(Certificate, LooseToleranceStillCatchesTheWall) {
+  // With tolerance = inf nothing is refined once positive, so the motion bound must be sound,
+  // and here it is nearly tight: on [0.50, 0.51] the tip of this straight arm turns 0.0281 rad
+  // each side of r = 0.505, the bound V h allows 0.028125, and the wall's near face is 0.0255
+  // rad ahead of the midpoint's pose, face-on to the tip. A bound 10% low misses the wall.
+  // Link 2's bound must include link 1's rotation although its own joint is still.
+  const Robot robot = arm({0.5, 0.5});
+  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
+  const World world{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.6, 1.5)}};
+  ASSERT_FALSE(samples_collide(robot, world, path, 100));
+  const Certificate c = certify_path(robot, world, path, {.tolerance = inf});
+  EXPECT_EQ(c.verdict, CertificateVerdict::collision);
 }
 
 TEST(Certificate, FreePathClearanceIsTightAndSound) {
@@ -134,13 +154,16 @@ TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {
     for (double& g : genes) g = gene(rng);
     const JointPath path = JointPath::from_genes(start, goal, genes);
     const Certificate c = certify_path(robot, world, path);
+    const Certificate loose = certify_path(robot, world, path, {.tolerance = inf});
     ASSERT_NE(c.verdict, CertificateVerdict::undecided) << trial;
+    EXPECT_EQ(loose.verdict, c.verdict) << trial;
     if (c.collision_free()) {
       ++free;
       intervals += c.intervals;
       const double truth = sampled_minimum(robot, world, path, 20'000).first;
       EXPECT_LE(c.clearance_lower, truth) << trial;
       EXPECT_LE(truth, c.clearance_lower + 1e-6 + 1e-9) << trial;
+      EXPECT_LE(loose.clearance_lower, truth) << trial;
     } else {
       ++collision;
       EXPECT_LE(clearance_at(robot, world, path, c.witness), 0.0) << trial;

@@ -184,10 +184,14 @@ TEST(PolygonDefect, RejectsDegenerateAndSelfIntersecting) {
   EXPECT_EQ(defect({{{0, 0}, {1, 0}}}), "fewer than 3 distinct vertices");
   EXPECT_EQ(defect({{{0, 0}, {0, 0}, {1, 1}, {1, 1}, {0, 0}}}), "fewer than 3 distinct vertices");
   EXPECT_EQ(defect({{{0, 0}, {1, 1}, {2, 2}}}), "zero area");  // collinear
+  EXPECT_EQ(defect({{{0, 0}, {1, 0}, {3, 0}, {2, 0}}}), "zero area");  // flat, folding back
   EXPECT_EQ(defect({{{0, 0}, {1, 0}, {1, 1e-13}}}), "zero area");
   // Bow-tie: edge 0-1 crosses edge 2-3.
   EXPECT_EQ(defect({{{0, 0}, {1, 1}, {1, 0}, {0, 1}}}),
             "self-intersecting: edge 0-1 crosses edge 2-3 (0-based vertex indices)");
+  // A crossing with the closing edge.
+  EXPECT_EQ(defect({{{0, 0}, {1, 0}, {0, 1}, {1, 1}}}),
+            "self-intersecting: edge 1-2 crosses edge 3-0 (0-based vertex indices)");
   // A vertex touching a non-adjacent edge.
   EXPECT_NE(defect({{{0, 0}, {4, 0}, {4, 2}, {2, 0}, {0, 2}}}).find("self-intersecting"),
             std::string::npos);

@@ -47,6 +47,11 @@ struct DurationResult {
   std::optional<GaResult> ga;                // the paper's GA, when it was used
 };
 
+// The exact feasible interval of T (feasible_min, feasible_max, binding; found false when
+// empty): every kinematic limit exactly, torque on the check grid, and duration_range.
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile,
+                                  const PlannerOptions& options);
+
 // Global optimum of Eq. 11 over the exactly computed feasible interval of T: branch and bound
 // on T with a rigorous lower bound of the torque term on each sub-interval.
 DurationResult exact_duration(const Robot& robot, const DurationProfile& profile,
