@@ -89,14 +89,22 @@ TEST(Certificate, LooseToleranceStillCatchesTheWall) {
   // With tolerance = inf nothing is refined once positive, so the motion bound must be sound,
   // and here it is nearly tight: on [0.50, 0.51] the tip of this straight arm turns 0.0281 rad
   // each side of r = 0.505, the bound V h allows 0.028125, and the wall's near face is 0.0255
-  // rad ahead of the midpoint's pose, face-on to the tip. A bound 10% low misses the wall.
+  // rad ahead of the midpoint's pose, just inside the tip's reach (from radius 0.99), where
+  // points move almost as fast as the tip. A bound 10% low misses the wall.
   // Link 2's bound must include link 1's rotation although its own joint is still.
   const Robot robot = arm({0.5, 0.5});
   const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
-  const World world{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.6, 1.5)}};
-  ASSERT_FALSE(samples_collide(robot, world, path, 100));
-  const Certificate c = certify_path(robot, world, path, {.tolerance = inf});
-  EXPECT_EQ(c.verdict, CertificateVerdict::collision);
+  const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}};
+  ASSERT_FALSE(samples_collide(robot, fast, path, 100));
+  EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict,
+            CertificateVerdict::collision);
+  // Near r = 0 the joint is slow and the Taylor bound from the midpoint applies: on [0, 0.01]
+  // the tip turns 2.58e-5 rad beyond its pose at r = 0.005, the bound allows 2.63e-5, and the
+  // wall's near face is 2.25e-5 rad ahead. Each Taylor term matters.
+  const World slow{.polygons = {wall(path.value(0, 0.005) + 2.3e-5, 1e-6, 0.99, 1.5)}};
+  ASSERT_FALSE(samples_collide(robot, slow, path, 100));
+  EXPECT_EQ(certify_path(robot, slow, path, {.tolerance = inf}).verdict,
+            CertificateVerdict::collision);
 }
 
 TEST(Certificate, FreePathClearanceIsTightAndSound) {

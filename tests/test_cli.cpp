@@ -1,0 +1,202 @@
+// The command line as users and scripts see it: exit codes, files written whole or not at
+// all, messages that name the problem.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Outcome run(const std::string& args) {
+  const std::string command = std::string(HEPTAPLAN_CLI) + " " + args + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+std::string example(const std::string& name) { return std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name; }
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("heptaplan_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  fs::path dir_;
+};
+
+const char* const kRobot = R"(robot:
+  links:
+    - {length: 0.30, mass: 3.0, max_velocity: 3.0, max_acceleration: 8.0, max_jerk: 10.0, max_torque: 30.0}
+    - {length: 0.30, mass: 3.0, max_velocity: 3.0, max_acceleration: 8.0, max_jerk: 15.0, max_torque: 25.0}
+    - {length: 0.20, mass: 2.0, max_velocity: 3.0, max_acceleration: 8.0, max_jerk: 20.0, max_torque: 25.0}
+)";
+
+}  // namespace
+
+TEST_F(Cli, PlanWritesResultAndTrajectoryAndVerifyAgrees) {
+  const Outcome plan = run("plan " + example("free_space.yaml") + " -o " + (dir_ / "out").string());
+  ASSERT_EQ(plan.status, 0) << plan.out;
+  EXPECT_NE(plan.out.find("success"), std::string::npos);
+  const auto result = nlohmann::json::parse(read(dir_ / "out/result.json"));
+  EXPECT_EQ(result["status"], "success");
+  EXPECT_EQ(result["scene"], "free-space");
+  EXPECT_TRUE(result["clearance"].is_null());
+  const double duration = result["trajectory"]["duration"];
+
+  std::istringstream csv(read(dir_ / "out/trajectory.csv"));
+  std::string line, last;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("t,theta_1,theta_2,theta_3,velocity_1,", 0), 0u) << line;
+  EXPECT_NE(line.find("torque_3,x_ee,y_ee"), std::string::npos);
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows, last = line;
+  EXPECT_EQ(rows, 1001);
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), duration, 1e-9);
+
+  for (const auto& entry : fs::directory_iterator(dir_ / "out"))
+    EXPECT_TRUE(entry.path().filename() == "result.json" || entry.path().filename() == "trajectory.csv")
+        << "left behind: " << entry.path();
+
+  const Outcome verify = run("verify " + example("free_space.yaml") + " " + (dir_ / "out/result.json").string());
+  EXPECT_EQ(verify.status, 0) << verify.out;
+  EXPECT_NE(verify.out.find("verified"), std::string::npos);
+}
+
+TEST_F(Cli, SeedOptionOverridesTheSceneAndFailureExitsOne) {
+  // Seed 1 of paper case 1 never escapes zero fitness in 100 generations.
+  const Outcome plan = run("plan " + example("paper_case_1.yaml") + " --seed 1 -q -o " + (dir_ / "out").string());
+  EXPECT_EQ(plan.status, 1) << plan.out;
+  EXPECT_TRUE(plan.out.empty()) << "--quiet printed: " << plan.out;
+  const auto result = nlohmann::json::parse(read(dir_ / "out/result.json"));
+  EXPECT_EQ(result["status"], "no_collision_free_path");
+  EXPECT_EQ(result["seed"], 1);
+  EXPECT_TRUE(result["path"]["escape_generation"].is_null());
+  EXPECT_EQ(result["path"]["history"].size(), 100u);
+  EXPECT_FALSE(fs::exists(dir_ / "out/trajectory.csv"));
+  const Outcome verify = run("verify " + example("paper_case_1.yaml") + " " + (dir_ / "out/result.json").string());
+  EXPECT_EQ(verify.status, 1);
+}
+
+TEST_F(Cli, VerifyCatchesATamperedResult) {
+  ASSERT_EQ(run("plan " + example("paper_case_3.yaml") + " -q -o " + (dir_ / "out").string()).status, 0);
+  auto result = nlohmann::json::parse(read(dir_ / "out/result.json"));
+  result["trajectory"]["duration"] = result["trajectory"]["duration"].get<double>() * 0.8;  // too fast
+  write("fast.json", result.dump());
+  const Outcome fast = run("verify " + example("paper_case_3.yaml") + " " + (dir_ / "fast.json").string());
+  EXPECT_EQ(fast.status, 1);
+  EXPECT_NE(fast.out.find("FAIL"), std::string::npos);
+
+  result = nlohmann::json::parse(read(dir_ / "out/result.json"));
+  result["path"]["coefficients"][0][6] = result["path"]["coefficients"][0][6].get<double>() + 1.0;  // wrong goal
+  write("moved.json", result.dump());
+  EXPECT_EQ(run("verify " + example("paper_case_3.yaml") + " " + (dir_ / "moved.json").string()).status, 1);
+
+  result = nlohmann::json::parse(read(dir_ / "out/result.json"));
+  result["clearance"] = 0.5;  // an overstated claim
+  write("claim.json", result.dump());
+  EXPECT_EQ(run("verify " + example("paper_case_3.yaml") + " " + (dir_ / "claim.json").string()).status, 1);
+}
+
+TEST_F(Cli, VerifyRefusesMalformedResults) {
+  for (const char* text : {"", "{", "[]", R"({"status": "success"})", R"({"status": "won"})",
+                           R"({"status": "success", "path": {"coefficients": [[1, 2]]}, "trajectory": {"duration": 1}})",
+                           R"({"status": "success", "path": {"coefficients": [[0,0,0,0,0,0,0,0]]}, "trajectory": {"duration": -1}})"}) {
+    write("bad.json", text);
+    const Outcome r = run("verify " + example("free_space.yaml") + " " + (dir_ / "bad.json").string());
+    EXPECT_EQ(r.status, 2) << text << "\n" << r.out;
+    EXPECT_NE(r.out.find("bad.json"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(run("verify " + example("free_space.yaml") + " " + (dir_ / "missing.json").string()).status, 2);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("").status, 2);
+  EXPECT_EQ(run("fly").status, 2);
+  EXPECT_EQ(run("plan").status, 2);
+  EXPECT_EQ(run("plan " + example("free_space.yaml") + " --seed minus-one").status, 2);
+  EXPECT_EQ(run("--help").status, 0);
+}
+
+TEST_F(Cli, StudyWritesATableAndACsv) {
+  const Outcome r = run("study " + example("paper_case_1.yaml") + " --runs 4 --seed 1 -o " + (dir_ / "study").string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("success 2/4"), std::string::npos) << r.out;
+  std::istringstream csv(read(dir_ / "study/study.csv"));
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+}
+
+// Bad input: exit status 2, a message naming the problem, and nothing written.
+struct BadScene {
+  const char* name;
+  std::string text;  // "" with `missing_file` means the file does not exist
+  const char* expected;
+};
+
+class CliBadScene : public Cli, public ::testing::WithParamInterface<BadScene> {};
+
+TEST_P(CliBadScene, ExitsTwoNamesTheProblemAndWritesNothing) {
+  const BadScene& bad = GetParam();
+  const fs::path file = bad.text == "<missing>" ? dir_ / "no_such_scene.yaml" : write("scene.yaml", bad.text);
+  const fs::path out = dir_ / "out";
+  const Outcome r = run("plan " + file.string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.expected), std::string::npos) << "message: " << r.out;
+  EXPECT_NE(r.out.find(file.filename().string()), std::string::npos) << "message does not name the file: " << r.out;
+  EXPECT_FALSE(fs::exists(out)) << "output written for bad input";
+}
+
+const std::string kJoints = "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadScene,
+    ::testing::Values(
+        BadScene{"MissingKey", "robot:\n  links:\n    - {length: 0.3, mass: 3.0, max_velocity: 3, max_acceleration: 8, max_jerk: 10}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n", "max_torque"},
+        BadScene{"WrongType", std::string(kRobot) + "start: {joints: [0.3, one, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n", "start.joints[1]"},
+        BadScene{"NotANumber", std::string(kRobot) + "start: {joints: [0.3, .nan, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n", "start.joints[1]"},
+        BadScene{"Infinite", std::string(kRobot) + kJoints + "obstacles:\n  - circle: {center: [.inf, 0.5], radius: 0.1}\n", "obstacles[0].circle.center[0]"},
+        BadScene{"NegativeMass", "robot:\n  links:\n    - {length: 0.3, mass: -3.0, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n", "robot.links[0].mass"},
+        BadScene{"NegativeLimit", "robot:\n  links:\n    - {length: 0.3, mass: 3.0, max_velocity: -3, max_acceleration: 8, max_jerk: 10, max_torque: 30}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n", "robot.links[0].max_velocity"},
+        BadScene{"SelfIntersectingPolygon", std::string(kRobot) + kJoints + "obstacles:\n  - polygon: [[0.5, 0.5], [0.6, 0.6], [0.6, 0.5], [0.5, 0.6]]\n", "obstacles[0].polygon"},
+        BadScene{"DegeneratePolygon", std::string(kRobot) + kJoints + "obstacles:\n  - polygon: [[0.5, 0.5], [0.6, 0.6], [0.7, 0.7]]\n", "obstacles[0].polygon"},
+        BadScene{"StartInCollision", std::string(kRobot) + kJoints + "obstacles:\n  - circle: {center: [0.2866, 0.0887], radius: 0.02}\n", "start"},
+        BadScene{"GoalOutsideJointLimits", std::string(kRobot) + "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {joints: [2.1, 0.6, 7.0]}\n", "goal"},
+        BadScene{"UnreachablePose", std::string(kRobot) + "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {position: [1.5, 0.0], orientation: 0.0, elbow: up}\n", "goal"},
+        BadScene{"UnknownKey", std::string(kRobot) + kJoints + "planner: {popluation: 20}\n", "popluation"},
+        BadScene{"EmptyFile", "", "empty"},
+        BadScene{"NotYaml", "robot: [links: {\n  - ::: ]\n", "scene.yaml:"},
+        BadScene{"MissingFile", "<missing>", "cannot read"}),
+    [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
