@@ -1,2 +1,87 @@
+// Timings of a whole paper-mode plan of paper case 1 and of its parts.
+// Run: make bench  (or build/bench/heptaplan_bench --benchmark_repetitions=10)
+#include "heptaplan/certificate.hpp"
+#include "heptaplan/planner.hpp"
+#include "heptaplan/result_io.hpp"
+#include "heptaplan/verify.hpp"
+
 #include <benchmark/benchmark.h>
+
+using namespace heptaplan;
+
+namespace {
+
+Scene paper_case(DurationSearch search = DurationSearch::ga) {
+  Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
+  s.planner.duration_search = search;
+  return s;  // seed 3, as bundled: the path search escapes
+}
+
+const Result& solved() {
+  static const Result r = plan(paper_case(DurationSearch::exact));
+  return r;
+}
+
+void WholePlanPaperMode(benchmark::State& state) {
+  const Scene s = paper_case();
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s));
+}
+BENCHMARK(WholePlanPaperMode)->Unit(benchmark::kMillisecond);
+
+void WholePlanExactDuration(benchmark::State& state) {
+  const Scene s = paper_case(DurationSearch::exact);
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s));
+}
+BENCHMARK(WholePlanExactDuration)->Unit(benchmark::kMillisecond);
+
+void PathSearch(benchmark::State& state) {
+  const Scene s = paper_case();
+  for (auto _ : state) benchmark::DoNotOptimize(search_path(s));
+}
+BENCHMARK(PathSearch)->Unit(benchmark::kMillisecond);
+
+void PathFitnessOneChromosome(benchmark::State& state) {
+  const Scene s = paper_case();
+  const PathFitness fitness(s);
+  std::vector<double> genes;
+  for (const Coefficients& c : solved().path->joints) genes.insert(genes.end(), {c[6], c[7]});
+  for (auto _ : state) benchmark::DoNotOptimize(fitness(genes));  // a feasible one: all samples checked
+}
+BENCHMARK(PathFitnessOneChromosome)->Unit(benchmark::kMicrosecond);
+
+void ContinuousCertificate(benchmark::State& state) {
+  const Scene s = paper_case();
+  for (auto _ : state) benchmark::DoNotOptimize(certify_path(s.robot, s.world, *solved().path));
+}
+BENCHMARK(ContinuousCertificate)->Unit(benchmark::kMicrosecond);
+
+void DurationProfileOfPath(benchmark::State& state) {
+  const Scene s = paper_case();
+  for (auto _ : state) benchmark::DoNotOptimize(duration_profile(s.robot, *solved().path, s.planner.samples));
+}
+BENCHMARK(DurationProfileOfPath)->Unit(benchmark::kMicrosecond);
+
+void DurationGa(benchmark::State& state) {
+  const Scene s = paper_case();
+  const DurationProfile p = duration_profile(s.robot, *solved().path, s.planner.samples);
+  for (auto _ : state) benchmark::DoNotOptimize(ga_duration(s.robot, p, s.planner));
+}
+BENCHMARK(DurationGa)->Unit(benchmark::kMillisecond);
+
+void DurationExact(benchmark::State& state) {
+  const Scene s = paper_case();
+  const DurationProfile p = duration_profile(s.robot, *solved().path, s.planner.samples);
+  for (auto _ : state) benchmark::DoNotOptimize(exact_duration(s.robot, p, s.planner));
+}
+BENCHMARK(DurationExact)->Unit(benchmark::kMicrosecond);
+
+void Verify(benchmark::State& state) {
+  const Scene s = paper_case();
+  const ResultFile file = parse_result(result_json(solved()), "result.json");
+  for (auto _ : state) benchmark::DoNotOptimize(verify(s, file));
+}
+BENCHMARK(Verify)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
 BENCHMARK_MAIN();

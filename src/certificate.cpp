@@ -51,8 +51,9 @@ class Sweep {
     double phi = 0.0;
     double joint = 0.0;  // the bound for the joint at the start of link k
     for (int k = 0; k < path_.dof(); ++k) {
-      const double taylor = half * (std::abs(velocity_[k]) +
-                                    half * (0.5 * std::abs(acceleration_[k]) + half * jerk_[k] / 6));
+      const double taylor =
+          half * (std::abs(velocity_[k]) +
+                  half * (0.5 * std::abs(acceleration_[k]) + half * jerk_[k] / 6));
       phi += std::min(speed_[k] * half, taylor);
       out[k] = joint + robot_.links[k].length * std::min(phi, 2.0);
       joint = out[k];

@@ -85,8 +85,8 @@ double distance(const Vec2& p, const Segment& s) { return std::sqrt(distance2(p,
 double distance(const Segment& s, const Segment& t) {
   if (intersect(s, t)) return 0.0;
   // Disjoint segments: the closest pair always involves an endpoint of one of them.
-  return std::sqrt(std::min(
-      {distance2(s.a, t), distance2(s.b, t), distance2(t.a, s), distance2(t.b, s)}));
+  return std::sqrt(
+      std::min({distance2(s.a, t), distance2(s.b, t), distance2(t.a, s), distance2(t.b, s)}));
 }
 
 double distance(const Segment& s, const Circle& c) {

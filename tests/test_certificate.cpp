@@ -93,15 +93,16 @@ TEST(Certificate, LooseToleranceStillCatchesTheWall) {
   // points move almost as fast as the tip. A bound 10% low misses the wall.
   // Link 2's bound must include link 1's rotation although its own joint is still.
   const Robot robot = arm({0.5, 0.5});
-  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
+  const JointPath path{
+      {joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
   const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}};
   ASSERT_FALSE(samples_collide(robot, fast, path, 100));
   EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict,
             CertificateVerdict::collision);
   // Near r = 0 the joint is slow and the Taylor bound from the midpoint applies: on [0, 0.01]
-  // the tip turns 2.58e-5 rad beyond its pose at r = 0.005, the bound allows 2.63e-5, and the
-  // wall's near face is 2.25e-5 rad ahead. Each Taylor term matters.
-  const World slow{.polygons = {wall(path.value(0, 0.005) + 2.3e-5, 1e-6, 0.99, 1.5)}};
+  // the tip turns 2.583e-5 rad beyond its pose at r = 0.005, the bound allows 2.597e-5 (2.259e-5
+  // without the jerk term's 1/6), and the wall's near face is 2.43e-5 rad ahead.
+  const World slow{.polygons = {wall(path.value(0, 0.005) + 2.45e-5, 4e-7, 0.99, 1.5)}};
   ASSERT_FALSE(samples_collide(robot, slow, path, 100));
   EXPECT_EQ(certify_path(robot, slow, path, {.tolerance = inf}).verdict,
             CertificateVerdict::collision);
@@ -142,7 +143,8 @@ TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const Robot robot = arm({1});
   const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
   const World world{.circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
-  const Certificate c = certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
+  const Certificate c =
+      certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
   EXPECT_EQ(c.verdict, CertificateVerdict::undecided);
   EXPECT_FALSE(c.collision_free());
   EXPECT_LE(c.clearance_lower, c.clearance_upper);

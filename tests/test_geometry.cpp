@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
 #include <random>
 
 using namespace heptaplan;
@@ -28,7 +28,8 @@ bool ray_inside(const Polygon& poly, const Vec2& p) {
   const auto& v = poly.vertices;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
     if ((v[i].y() > p.y()) != (v[j].y() > p.y())) {
-      const double x = v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
+      const double x =
+          v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
       if (p.x() < x) inside = !inside;
     }
   }
@@ -70,12 +71,12 @@ TEST(PointSegment, KnownCases) {
 
 TEST(SegmentSegment, TouchingAndCollinear) {
   const Segment s{{0, 0}, {2, 0}};
-  EXPECT_EQ(distance(s, Segment{{1, 0}, {1, 1}}), 0.0);      // T-junction
-  EXPECT_EQ(distance(s, Segment{{2, 0}, {3, 5}}), 0.0);      // shared endpoint
-  EXPECT_EQ(distance(s, Segment{{1, -1}, {1, 1}}), 0.0);     // crossing
-  EXPECT_EQ(distance(s, Segment{{1, 0}, {5, 0}}), 0.0);      // collinear overlap
-  EXPECT_DOUBLE_EQ(distance(s, Segment{{3, 0}, {5, 0}}), 1.0);  // collinear, apart
-  EXPECT_DOUBLE_EQ(distance(s, Segment{{0, 1}, {2, 1}}), 1.0);  // parallel
+  EXPECT_EQ(distance(s, Segment{{1, 0}, {1, 1}}), 0.0);             // T-junction
+  EXPECT_EQ(distance(s, Segment{{2, 0}, {3, 5}}), 0.0);             // shared endpoint
+  EXPECT_EQ(distance(s, Segment{{1, -1}, {1, 1}}), 0.0);            // crossing
+  EXPECT_EQ(distance(s, Segment{{1, 0}, {5, 0}}), 0.0);             // collinear overlap
+  EXPECT_DOUBLE_EQ(distance(s, Segment{{3, 0}, {5, 0}}), 1.0);      // collinear, apart
+  EXPECT_DOUBLE_EQ(distance(s, Segment{{0, 1}, {2, 1}}), 1.0);      // parallel
   EXPECT_DOUBLE_EQ(distance(s, Segment{{1, 0.5}, {1, 0.5}}), 0.5);  // degenerate
 }
 
@@ -124,19 +125,19 @@ TEST(Contains, MatchesRayTestOnNonConvexPolygons) {
 TEST(Contains, BoundaryIsInside) {
   const Polygon l = l_shape();
   for (const Vec2& v : l.vertices) EXPECT_TRUE(contains(l, v));
-  EXPECT_TRUE(contains(l, Vec2(1.5, 1)));   // on a horizontal edge
-  EXPECT_TRUE(contains(l, Vec2(1, 1.5)));   // on a vertical edge of the notch
-  EXPECT_TRUE(contains(l, Vec2(0, 0.5)));   // on the left edge
+  EXPECT_TRUE(contains(l, Vec2(1.5, 1)));     // on a horizontal edge
+  EXPECT_TRUE(contains(l, Vec2(1, 1.5)));     // on a vertical edge of the notch
+  EXPECT_TRUE(contains(l, Vec2(0, 0.5)));     // on the left edge
   EXPECT_FALSE(contains(l, Vec2(1.5, 1.5)));  // in the notch
   EXPECT_FALSE(contains(l, Vec2(2.5, 1)));    // on the line of an edge, beyond it
 }
 
 TEST(SegmentPolygon, InsideTouchingAndOutside) {
   const Polygon l = l_shape();
-  EXPECT_EQ(distance(Segment{{0.2, 0.2}, {0.4, 0.3}}, l), 0.0);  // wholly inside
-  EXPECT_EQ(distance(Segment{{1.5, 1.5}, {1, 1.5}}, l), 0.0);    // ends on the boundary
-  EXPECT_EQ(distance(Segment{{1.5, 1.5}, {1, 1}}, l), 0.0);      // ends on the reflex vertex
-  EXPECT_EQ(distance(Segment{{-1, 0.5}, {3, 0.5}}, l), 0.0);     // passes through
+  EXPECT_EQ(distance(Segment{{0.2, 0.2}, {0.4, 0.3}}, l), 0.0);         // wholly inside
+  EXPECT_EQ(distance(Segment{{1.5, 1.5}, {1, 1.5}}, l), 0.0);           // ends on the boundary
+  EXPECT_EQ(distance(Segment{{1.5, 1.5}, {1, 1}}, l), 0.0);             // ends on the reflex vertex
+  EXPECT_EQ(distance(Segment{{-1, 0.5}, {3, 0.5}}, l), 0.0);            // passes through
   EXPECT_DOUBLE_EQ(distance(Segment{{1.5, 1.5}, {1.5, 1.9}}, l), 0.5);  // in the notch
   EXPECT_DOUBLE_EQ(distance(Segment{{3, 0}, {3, 1}}, l), 1.0);
 }
@@ -151,7 +152,8 @@ TEST(SegmentPolygon, MatchesDenseSampling) {
       double sampled = std::numeric_limits<double>::infinity();
       for (int i = 0; i <= n; ++i) {
         const Vec2 p = lerp(s, double(i) / n);
-        sampled = std::min(sampled, ray_inside(poly, p) ? 0.0 : sampled_boundary_distance(poly, p, n));
+        sampled =
+            std::min(sampled, ray_inside(poly, p) ? 0.0 : sampled_boundary_distance(poly, p, n));
       }
       const double exact = distance(s, poly);
       const double slack = (s.b - s.a).norm() / n + 4.0 / n;  // both samplings' spacing
@@ -176,14 +178,15 @@ TEST(PolygonDefect, ValidPolygons) {
   EXPECT_EQ(polygon_defect(l_shape()), std::nullopt);
   EXPECT_EQ(polygon_defect(star()), std::nullopt);
   // Repeated consecutive vertices (also last == first) and a collinear vertex are fine.
-  EXPECT_EQ(polygon_defect({{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}}}), std::nullopt);
+  EXPECT_EQ(polygon_defect({{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}}}),
+            std::nullopt);
 }
 
 TEST(PolygonDefect, RejectsDegenerateAndSelfIntersecting) {
   auto defect = [](Polygon p) { return polygon_defect(p).value_or("valid"); };
   EXPECT_EQ(defect({{{0, 0}, {1, 0}}}), "fewer than 3 distinct vertices");
   EXPECT_EQ(defect({{{0, 0}, {0, 0}, {1, 1}, {1, 1}, {0, 0}}}), "fewer than 3 distinct vertices");
-  EXPECT_EQ(defect({{{0, 0}, {1, 1}, {2, 2}}}), "zero area");  // collinear
+  EXPECT_EQ(defect({{{0, 0}, {1, 1}, {2, 2}}}), "zero area");          // collinear
   EXPECT_EQ(defect({{{0, 0}, {1, 0}, {3, 0}, {2, 0}}}), "zero area");  // flat, folding back
   EXPECT_EQ(defect({{{0, 0}, {1, 0}, {1, 1e-13}}}), "zero area");
   // Bow-tie: edge 0-1 crosses edge 2-3.
