@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -26,6 +27,14 @@ struct PlanArgs {
   std::optional<std::uint64_t> seed;
   bool quiet = false;
 };
+
+// out/<name>, with the name reduced to characters that cannot leave out/ or surprise a shell.
+fs::path default_folder(const std::string& name) {
+  std::string safe;
+  for (char c : name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  if (safe.empty() || safe.front() == '.') safe.insert(0, "_");
+  return fs::path("out") / safe;
+}
 
 Scene load(const std::string& file, const std::optional<std::uint64_t>& seed) {
   Scene scene = load_scene(file);
@@ -82,7 +91,7 @@ void print_summary(const Scene& s, const Result& r, const fs::path& out) {
 int run_plan(const PlanArgs& a) {
   const Scene scene = load(a.scene, a.seed);
   const Result result = plan(scene);
-  const fs::path out = a.out.empty() ? fs::path("out") / scene.name : fs::path(a.out);
+  const fs::path out = a.out.empty() ? default_folder(scene.name) : fs::path(a.out);
   write_outputs(out, scene, result);
   if (!a.quiet) print_summary(scene, result, out);
   return result.success() ? kSuccess : kNotFound;
@@ -102,7 +111,7 @@ int run_verify(const std::string& scene_file, const std::string& result_file) {
 
 int run_study_command(const std::string& scene_file, int runs, std::uint64_t seed, const std::string& out_arg) {
   const Scene scene = load_scene(scene_file);
-  const fs::path out = out_arg.empty() ? fs::path("out") / scene.name : fs::path(out_arg);
+  const fs::path out = out_arg.empty() ? default_folder(scene.name) : fs::path(out_arg);
   std::string csv = study_csv_header(scene.robot.dof());
   const auto all = run_study(scene, runs, seed, [&](const StudyRun& run) { csv += study_csv_row(run); });
   fs::create_directories(out);

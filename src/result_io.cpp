@@ -144,8 +144,8 @@ std::string trajectory_csv(const Robot& robot, const JointPath& path, double dur
     inverse_dynamics(robot, d[0], d[1], d[2], robot.gravity, tau);
     const Vec2 tip = joint_positions(robot, d[0]).back();
     out << number(r * duration);
-    for (const auto& v : {d[0], d[1], d[2], d[3], tau})
-      for (double x : v) out << ',' << number(x);
+    for (const std::vector<double>* v : {&d[0], &d[1], &d[2], &d[3], &tau})
+      for (double x : *v) out << ',' << number(x);
     out << ',' << number(tip.x()) << ',' << number(tip.y()) << '\n';
   }
   return out.str();
@@ -155,8 +155,9 @@ namespace {
 
 // The content in a temporary file beside `file`, flushed to disk; returns its path.
 std::filesystem::path write_temporary(const std::filesystem::path& file, const std::string& content) {
-  const std::filesystem::path tmp =
-      file.parent_path() / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::string name = file.filename().string();
+  name.append(".tmp.").append(std::to_string(::getpid()));
+  const std::filesystem::path tmp = file.parent_path() / std::string(".").append(name);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
@@ -228,12 +229,11 @@ ResultFile parse_result(const std::string& text, const std::string& source) {
   r.clearance = optional_finite(j, "clearance", source, "clearance");
   if (trajectory.contains("peak") && !trajectory["peak"].is_null()) {
     const json& peak = trajectory["peak"];
-    Peaks p;
-    p.velocity = number_list(member(peak, "velocity", source, "trajectory.peak.velocity"), source, "trajectory.peak.velocity");
-    p.acceleration = number_list(member(peak, "acceleration", source, "trajectory.peak.acceleration"), source, "trajectory.peak.acceleration");
-    p.jerk = number_list(member(peak, "jerk", source, "trajectory.peak.jerk"), source, "trajectory.peak.jerk");
-    p.torque = number_list(member(peak, "torque", source, "trajectory.peak.torque"), source, "trajectory.peak.torque");
-    r.peak = p;
+    auto list = [&](const char* name) {
+      const std::string key = std::string("trajectory.peak.") + name;
+      return number_list(member(peak, name, source, key), source, key);
+    };
+    r.peak = Peaks{list("velocity"), list("acceleration"), list("jerk"), list("torque")};
   }
   return r;
 }

@@ -1,9 +1,11 @@
 #include "heptaplan/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace heptaplan {
 
@@ -11,30 +13,12 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// A link segment with its bounding box, for cheap rejection of far obstacle edges.
-struct Probe {
-  Segment s;
+// An axis-aligned box; gap2 is a lower bound on the squared distance between its contents.
+// No default member initialisers: the stack buffer of 64 links below must cost nothing to make.
+struct Bounds {
   double xlo, xhi, ylo, yhi;
 
-  explicit Probe(const Segment& seg)
-      : s(seg),
-        xlo(std::min(seg.a.x(), seg.b.x())),
-        xhi(std::max(seg.a.x(), seg.b.x())),
-        ylo(std::min(seg.a.y(), seg.b.y())),
-        yhi(std::max(seg.a.y(), seg.b.y())) {}
-
-  // Squared gap between the probe's box and the box of edge pq: a lower bound on the squared
-  // distance between the link and the edge.
-  double gap2(const Vec2& p, const Vec2& q) const {
-    const double dx = std::max({0.0, std::min(p.x(), q.x()) - xhi, xlo - std::max(p.x(), q.x())});
-    const double dy = std::max({0.0, std::min(p.y(), q.y()) - yhi, ylo - std::max(p.y(), q.y())});
-    return dx * dx + dy * dy;
-  }
-};
-
-// A bounding box grown vertex by vertex, to skip the containment scan for far points.
-struct Bounds {
-  double xlo = inf, xhi = -inf, ylo = inf, yhi = -inf;
+  static Bounds empty() { return {inf, -inf, inf, -inf}; }
 
   void add(const Vec2& v) {
     xlo = std::min(xlo, v.x());
@@ -45,100 +29,142 @@ struct Bounds {
   bool has(const Vec2& v) const {
     return xlo <= v.x() && v.x() <= xhi && ylo <= v.y() && v.y() <= yhi;
   }
+  double gap2(const Bounds& o) const {
+    const double dx = std::max({0.0, o.xlo - xhi, xlo - o.xhi});
+    const double dy = std::max({0.0, o.ylo - yhi, ylo - o.yhi});
+    return dx * dx + dy * dy;
+  }
 };
 
-// min(best, distance from the probe to the polygon). Edges whose box is farther than best are
-// skipped; a link that reaches inside either crosses an edge or starts inside.
-double polygon_distance(const Probe& probe, const Polygon& p, double best) {
+Bounds bounds_of(const Vec2& a, const Vec2& b) {
+  return {std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
+          std::max(a.y(), b.y())};
+}
+
+Bounds bounds_of(const Polygon& p) {
+  Bounds box = Bounds::empty();
+  for (const Vec2& v : p.vertices) box.add(v);
+  return box;
+}
+
+// A link segment with its box.
+struct Probe {
+  Segment s;
+  Bounds box;
+};
+
+Probe probe(const Segment& s) { return {s, bounds_of(s.a, s.b)}; }
+
+// min(best, distance from the probe to polygon p with box pbox). Whatever a box shows to be
+// farther than best is skipped; a link that reaches inside crosses an edge or starts inside.
+double polygon_distance(const Probe& l, const Polygon& p, const Bounds& pbox, double best) {
+  if (l.box.gap2(pbox) > best * best) return best;
   const auto& v = p.vertices;
-  Bounds bounds;
+  for (std::size_t i = 0, n = v.size(); i < n && best > 0; ++i) {
+    const Vec2& q = v[(i + 1) % n];
+    if (l.box.gap2(bounds_of(v[i], q)) <= best * best)
+      best = std::min(best, distance(l.s, Segment{v[i], q}));
+  }
+  return best > 0 && pbox.has(l.s.a) && contains(p, l.s.a) ? 0.0 : best;
+}
+
+// Whether the probe comes within distance r of polygon p (touching counts).
+bool polygon_within(const Probe& l, const Polygon& p, const Bounds& pbox, double r) {
+  if (l.box.gap2(pbox) > r * r) return false;
+  const auto& v = p.vertices;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     const Vec2& q = v[(i + 1) % n];
-    bounds.add(q);
-    if (probe.gap2(v[i], q) <= best * best) best = std::min(best, distance(probe.s, {v[i], q}));
+    if (l.box.gap2(bounds_of(v[i], q)) <= r * r && distance(l.s, Segment{v[i], q}) <= r)
+      return true;
   }
-  return best > 0 && bounds.has(probe.s.a) && contains(p, probe.s.a) ? 0.0 : best;
+  return pbox.has(l.s.a) && contains(p, l.s.a);
 }
 
-// Whether the probe comes within distance r of the polygon (touching counts).
-bool polygon_within(const Probe& probe, const Polygon& p, double r) {
-  const auto& v = p.vertices;
-  Bounds bounds;
-  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
-    const Vec2& q = v[(i + 1) % n];
-    bounds.add(q);
-    if (probe.gap2(v[i], q) <= r * r && distance(probe.s, {v[i], q}) <= r) return true;
+// The links at theta (p_0 = base, p_k = p_{k-1} + l_k e(phi_k)), on the stack up to 64 links:
+// the queries below are the searches' inner loop and must not allocate.
+class Links {
+ public:
+  Links(const Robot& robot, std::span<const double> theta) : n_(robot.links.size()) {
+    if (n_ > small_.size()) large_.resize(n_);
+    Probe* out = data();
+    Vec2 p = robot.base;
+    double phi = 0.0;
+    for (std::size_t k = 0; k < n_; ++k) {
+      phi += theta[k];
+      const Vec2 q = p + robot.links[k].length * Vec2(std::cos(phi), std::sin(phi));
+      out[k] = probe({p, q});
+      p = q;
+    }
   }
-  return bounds.has(probe.s.a) && contains(p, probe.s.a);
-}
+  std::span<const Probe> probes() const { return {data(), n_}; }
 
-// min(best, distance to the nearest obstacle); obstacles known to be farther than best are
-// skipped, so a small best is cheap.
-double nearest(const Segment& s, const World& world, double best) {
-  for (const Circle& c : world.circles) best = std::min(best, distance(s, c));
-  const Probe probe(s);
-  for (const Polygon& p : world.polygons) {
-    if (best <= 0) break;
-    best = polygon_distance(probe, p, best);
-  }
-  return best;
-}
+ private:
+  Probe* data() { return n_ > small_.size() ? large_.data() : small_.data(); }
+  const Probe* data() const { return n_ > small_.size() ? large_.data() : small_.data(); }
 
-// Whether some obstacle comes within distance r of the segment; stops at the first.
-bool within(const Segment& s, const World& world, double r) {
-  for (const Circle& c : world.circles)
-    if (distance(s, c) <= r) return true;
-  const Probe probe(s);
-  return std::any_of(world.polygons.begin(), world.polygons.end(),
-                     [&](const Polygon& p) { return polygon_within(probe, p, r); });
-}
-
-// Calls f(k, link segment) for each link in turn (forward kinematics without a buffer);
-// stops when f returns false.
-template <class F>
-void for_each_link(const Robot& robot, std::span<const double> theta, F&& f) {
-  Vec2 p = robot.base;
-  double phi = 0.0;
-  for (int k = 0; k < robot.dof(); ++k) {
-    phi += theta[k];
-    const Vec2 q = p + robot.links[k].length * Vec2(std::cos(phi), std::sin(phi));
-    if (!f(k, Segment{p, q})) return;
-    p = q;
-  }
-}
+  std::size_t n_;
+  std::array<Probe, 64> small_;
+  std::vector<Probe> large_;
+};
 
 }  // namespace
 
 double distance_to_world(const Segment& segment, const World& world) {
-  return nearest(segment, world, inf);
+  const Probe l = probe(segment);
+  double best = inf;
+  for (const Circle& c : world.circles) best = std::min(best, distance(segment, c));
+  for (const Polygon& p : world.polygons) best = polygon_distance(l, p, bounds_of(p), best);
+  return best;
 }
+
+// The loops run obstacle by obstacle so that each polygon's box is computed once per pose.
 
 void link_clearances(const Robot& robot, const World& world, std::span<const double> theta,
                      std::span<double> out) {
-  for_each_link(robot, theta, [&](int k, const Segment& s) {
-    out[k] = nearest(s, world, inf) - robot.links[k].radius;
-    return true;
-  });
+  const auto links = Links(robot, theta);
+  const auto probes = links.probes();
+  std::fill(out.begin(), out.end(), inf);
+  for (const Circle& c : world.circles)
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      out[k] = std::min(out[k], distance(probes[k].s, c));
+  for (const Polygon& p : world.polygons) {
+    const Bounds pbox = bounds_of(p);
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      out[k] = polygon_distance(probes[k], p, pbox, out[k]);
+  }
+  for (std::size_t k = 0; k < probes.size(); ++k) out[k] -= robot.links[k].radius;
 }
 
 double arm_clearance(const Robot& robot, const World& world, std::span<const double> theta) {
+  const auto links = Links(robot, theta);
+  const auto probes = links.probes();
   double clearance = inf;
-  for_each_link(robot, theta, [&](int k, const Segment& s) {
-    // Only obstacles nearer than the current minimum (plus this link's radius) can matter.
-    const double r = robot.links[k].radius;
-    clearance = std::min(clearance, nearest(s, world, clearance + r) - r);
-    return true;
-  });
+  for (const Circle& c : world.circles)
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      clearance = std::min(clearance, distance(probes[k].s, c) - robot.links[k].radius);
+  for (const Polygon& p : world.polygons) {
+    const Bounds pbox = bounds_of(p);
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      // Only what is nearer than the current minimum (plus this link's radius) can matter.
+      const double r = robot.links[k].radius;
+      clearance = std::min(clearance, polygon_distance(probes[k], p, pbox, clearance + r) - r);
+    }
+  }
   return clearance;
 }
 
 bool arm_collides(const Robot& robot, const World& world, std::span<const double> theta) {
-  bool hit = false;
-  for_each_link(robot, theta, [&](int k, const Segment& s) {
-    hit = within(s, world, robot.links[k].radius);
-    return !hit;
-  });
-  return hit;
+  const auto links = Links(robot, theta);
+  const auto probes = links.probes();
+  for (const Circle& c : world.circles)
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      if (distance(probes[k].s, c) <= robot.links[k].radius) return true;
+  for (const Polygon& p : world.polygons) {
+    const Bounds pbox = bounds_of(p);
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      if (polygon_within(probes[k], p, pbox, robot.links[k].radius)) return true;
+  }
+  return false;
 }
 
 }  // namespace heptaplan

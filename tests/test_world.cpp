@@ -127,3 +127,17 @@ TEST(World, MatchesUnprunedReferenceOnRandomScenes) {
   EXPECT_GT(collisions, 100);  // both outcomes occur
   EXPECT_LT(collisions, 1900);
 }
+
+TEST(World, MoreThan64Links) {
+  const Robot robot = arm(std::vector<double>(70, 0.02));  // past the stack buffer
+  const World world{.polygons = {square({0.9, -0.5}, 1)}, .circles = {Circle{{0.5, 0.5}, 0.1}}};
+  std::vector<double> theta(70, 0.0);
+  std::vector<double> c(70);
+  link_clearances(robot, world, theta, c);  // straight along +x, the tip 0.5 inside the square
+  EXPECT_EQ(c, reference_clearances(robot, world, theta));
+  EXPECT_TRUE(arm_collides(robot, world, theta));
+  EXPECT_EQ(arm_clearance(robot, world, theta), 0.0);
+  theta[0] = 0.6;  // the arm now ends near (1.16, 0.79), clear of both
+  EXPECT_FALSE(arm_collides(robot, world, theta));
+  EXPECT_GT(arm_clearance(robot, world, theta), 0.0);
+}
