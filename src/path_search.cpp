@@ -2,7 +2,6 @@
 
 #include "heptaplan/world.hpp"
 
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -28,8 +27,10 @@ double travel_distance(const Coefficients& c, int intervals) {
 
 PathFitness::PathFitness(const Scene& scene) : scene_(scene) {
   const int n = std::max(2, scene.planner.samples);
-  r_.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) r_[static_cast<std::size_t>(i)] = static_cast<double>(i) / (n - 1);
+  for (int i = 0; i < n; ++i) {
+    const double r = static_cast<double>(i) / (n - 1), b = r * r * r * (r - 1) * (r - 1) * (r - 1);
+    basis_.push_back({r * r * r * (10.0 + r * (-15.0 + 6.0 * r)), b, b * (r + 3.0)});
+  }
 }
 
 JointPath PathFitness::path(std::span<const double> genes) const {
@@ -37,30 +38,27 @@ JointPath PathFitness::path(std::span<const double> genes) const {
 }
 
 double PathFitness::operator()(std::span<const double> genes) const {
-  const JointPath p = path(genes);
   const Robot& robot = scene_.robot;
-  const int n = robot.dof();
-  std::array<double, 64> small{};
-  std::vector<double> large(n > 64 ? static_cast<std::size_t>(n) : 0);
-  std::span<double> theta = n <= 64 ? std::span<double>(small.data(), static_cast<std::size_t>(n))
-                                    : std::span<double>(large);
+  const auto n = static_cast<std::size_t>(robot.dof());
+  // Angles at every sample, row by row; kept for the collision pass.
+  thread_local std::vector<double> theta;
+  theta.resize(basis_.size() * n);
   // Joint ranges first: they are cheap and reject most random chromosomes.
-  for (double r : r_) {
-    p.evaluate(r, 0, theta);
-    for (int k = 0; k < n; ++k) {
-      const Link& link = robot.links[static_cast<std::size_t>(k)];
-      if (theta[k] < link.joint_min || theta[k] > link.joint_max) return 0.0;
+  for (std::size_t i = 0; i < basis_.size(); ++i) {
+    const auto [quintic, b6, b7] = basis_[i];
+    for (std::size_t k = 0; k < n; ++k) {
+      const double q = scene_.start[k] + (scene_.goal[k] - scene_.start[k]) * quintic + genes[2 * k] * b6 +
+                       genes[2 * k + 1] * b7;
+      if (q < robot.links[k].joint_min || q > robot.links[k].joint_max) return 0.0;
+      theta[i * n + k] = q;
     }
   }
-  if (!scene_.world.empty()) {
-    for (double r : r_) {
-      p.evaluate(r, 0, theta);
-      if (arm_collides(robot, scene_.world, theta)) return 0.0;
-    }
-  }
-  const int intervals = simpson_intervals(static_cast<int>(r_.size()));
+  if (!scene_.world.empty())
+    for (std::size_t i = 0; i < basis_.size(); ++i)
+      if (arm_collides(robot, scene_.world, std::span<const double>(theta.data() + i * n, n))) return 0.0;
+  const int intervals = simpson_intervals(static_cast<int>(basis_.size()));
   double total = 0.0;
-  for (const Coefficients& c : p.joints) total += travel_distance(c, intervals);
+  for (const Coefficients& c : path(genes).joints) total += travel_distance(c, intervals);
   return 1.0 / total;
 }
 

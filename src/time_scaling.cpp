@@ -15,15 +15,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kShortestDuration = 1e-3;
 
 // Inertial and gravity torque parts at n evenly spaced points of r.
-void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<double>& inertial,
-                  std::vector<double>& gravity) {
+void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<double>& r_out,
+                  std::vector<double>& inertial, std::vector<double>& gravity) {
   const auto dof = static_cast<std::size_t>(robot.dof());
   inertial.assign(static_cast<std::size_t>(n) * dof, 0.0);
   gravity.assign(static_cast<std::size_t>(n) * dof, 0.0);
   std::vector<double> q(dof), qd(dof), qdd(dof), zero(dof, 0.0);
   const bool has_gravity = robot.gravity.squaredNorm() > 0.0;
+  r_out.resize(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     const double r = static_cast<double>(j) / (n - 1);
+    r_out[static_cast<std::size_t>(j)] = r;
     path.evaluate(r, 0, q);
     path.evaluate(r, 1, qd);
     path.evaluate(r, 2, qdd);
@@ -93,14 +95,15 @@ struct UInterval {
   bool empty() const { return !(lo <= hi); }
 };
 
-UInterval torque_feasible_u(const Robot& robot, const DurationProfile& p) {
+// Over torque parts at points r (row-major [j * dof + k]).
+UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inertial,
+                            const std::vector<double>& gravity, const std::vector<double>& r) {
   UInterval u;
-  const std::size_t n = p.check_inertial.size() / static_cast<std::size_t>(p.dof);
-  for (std::size_t j = 0; j < n; ++j) {
-    for (int k = 0; k < p.dof; ++k) {
-      const std::size_t at = j * static_cast<std::size_t>(p.dof) + static_cast<std::size_t>(k);
-      const double a = p.check_inertial[at], g = p.check_gravity[at];
-      const double limit = robot.links[static_cast<std::size_t>(k)].max_torque * (1.0 - kLimitMargin);
+  const auto dof = static_cast<std::size_t>(robot.dof());
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    for (std::size_t k = 0; k < dof; ++k) {
+      const double a = inertial[j * dof + k], g = gravity[j * dof + k];
+      const double limit = robot.links[k].max_torque * (1.0 - kLimitMargin);
       if (a == 0.0) {
         if (std::abs(g) > limit) u.lo = kInf;
         continue;
@@ -110,25 +113,11 @@ UInterval torque_feasible_u(const Robot& robot, const DurationProfile& p) {
       u.lo = std::max(u.lo, lo);
       if (hi < u.hi) {
         u.hi = hi;
-        const double r = static_cast<double>(j) / static_cast<double>(n - 1);
-        u.binding = "torque joint " + std::to_string(k + 1) + " at r = " + std::to_string(r);
+        u.binding = "torque joint " + std::to_string(k + 1) + " at r = " + std::to_string(r[j]);
       }
     }
   }
   return u;
-}
-
-bool kinematic_ok(const KinematicBound& kin, double duration) { return duration >= kin.duration; }
-
-bool torque_ok(const Robot& robot, const std::vector<double>& inertial,
-               const std::vector<double>& gravity, int dof, double duration) {
-  const double u = 1.0 / (duration * duration);
-  const auto n = static_cast<std::size_t>(dof);
-  for (std::size_t row = 0; row < inertial.size(); row += n)
-    for (std::size_t k = 0; k < n; ++k)
-      if (std::abs(inertial[row + k] * u + gravity[row + k]) > robot.links[k].max_torque * (1.0 - kLimitMargin))
-        return false;
-  return true;
 }
 
 }  // namespace
@@ -141,8 +130,8 @@ DurationProfile duration_profile(const Robot& robot, const JointPath& path, int 
     p.peak_acceleration.push_back(path.peak(k, 2));
     p.peak_jerk.push_back(path.peak(k, 3));
   }
-  torque_parts(robot, path, kTorqueGrid, p.check_inertial, p.check_gravity);
-  torque_parts(robot, path, std::max(2, samples), p.cost_inertial, p.cost_gravity);
+  torque_parts(robot, path, kTorqueGrid, p.check_r, p.check_inertial, p.check_gravity);
+  torque_parts(robot, path, std::max(2, samples), p.cost_r, p.cost_inertial, p.cost_gravity);
   return p;
 }
 
@@ -166,7 +155,7 @@ double torque_ratio(const Robot& robot, const DurationProfile& p, double duratio
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
   DurationResult out;
   const KinematicBound kin = kinematic_bound(robot, p);
-  UInterval u = torque_feasible_u(robot, p);
+  UInterval u = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
   std::string binding = u.binding;
   if (kin.duration > 0.0 && 1.0 / (kin.duration * kin.duration) <= u.hi) {
     u.hi = 1.0 / (kin.duration * kin.duration);
@@ -224,17 +213,18 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
 }
 
 DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
-  const KinematicBound kin = kinematic_bound(robot, p);
-  // The exact feasible interval is the yardstick reported beside the GA's answer, and the
-  // torque check on the full grid: that check holds exactly where T lies in the interval.
-  DurationResult out = feasible_durations(robot, p, o);
+  // Eq. 10 at the samples: T meets the kinematic limits and the torque limits at the samples
+  // exactly when T >= the kinematic bound and 1/T^2 lies in the samples' torque interval.
+  const double kinematic = kinematic_bound(robot, p).duration;
+  const UInterval at_samples = torque_feasible_u(robot, p.cost_inertial, p.cost_gravity, p.cost_r);
   const Fitness fitness = [&](std::span<const double> genes) {
-    const double t = genes[0];
-    if (!(t > 0.0) || !kinematic_ok(kin, t) ||
-        !torque_ok(robot, p.cost_inertial, p.cost_gravity, p.dof, t))
-      return 0.0;
+    const double t = genes[0], u = 1.0 / (t * t);
+    if (!(t > 0.0) || t < kinematic || u < at_samples.lo || u > at_samples.hi) return 0.0;
     return 1.0 / duration_cost(p, t, o.torque_weight);
   };
+  // The exact feasible interval is the yardstick reported beside the GA's answer, and the
+  // check on the full torque grid: that check holds exactly where T lies in the interval.
+  DurationResult out = feasible_durations(robot, p, o);
   const Certify certify = [&](std::span<const double> genes) {
     return out.found && genes[0] >= out.feasible_min && genes[0] <= out.feasible_max;
   };

@@ -7,6 +7,7 @@
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/scene.hpp"
 
+#include <array>
 #include <vector>
 
 namespace heptaplan {
@@ -29,7 +30,9 @@ class PathFitness {
 
  private:
   const Scene& scene_;
-  std::vector<double> r_;  // the checked points
+  // At each checked point r: the quintic 10r^3 - 15r^4 + 6r^5 and the shapes r^3 (r-1)^3 and
+  // r^3 (r-1)^3 (r+3) that a6 and a7 multiply (joint_path.hpp), so an angle costs 3 products.
+  std::vector<std::array<double, 3>> basis_;
 };
 
 struct PathSearchResult {

@@ -26,8 +26,8 @@ struct DurationProfile {
   std::vector<double> peak_acceleration;  // exact max |d2theta_k/dr2|
   std::vector<double> peak_jerk;          // exact max |d3theta_k/dr3|
   // Torque parts at points r_j, row-major [j * dof + k].
-  std::vector<double> check_inertial, check_gravity;  // on the kTorqueGrid points
-  std::vector<double> cost_inertial, cost_gravity;    // on the `samples` points (Eq. 11)
+  std::vector<double> check_r, check_inertial, check_gravity;  // the kTorqueGrid points
+  std::vector<double> cost_r, cost_inertial, cost_gravity;     // the `samples` points (Eq. 11)
 };
 
 DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples);
