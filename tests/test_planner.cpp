@@ -13,7 +13,7 @@ using namespace heptaplan;
 
 namespace {
 
-const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "free_space", "vertical_plane"};
+const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "free_space", "vertical_plane", "five_links"};
 
 Scene bundled(const std::string& name, std::uint64_t seed, DurationSearch search) {
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
@@ -97,4 +97,31 @@ TEST(VerticalPlane, TheTorqueLimitSetsTheShortestDuration) {
   for (int k = 0; k < 3; ++k) worst = std::max(worst, r.peak->torque[k] / s.robot.links[k].max_torque);
   EXPECT_GT(worst, 0.99);
   EXPECT_LE(worst, 1.0);
+}
+
+TEST(AnyNumberOfLinks, PlansAndVerifiesFromOneToEightLinks) {
+  for (int n = 1; n <= 8; ++n) {
+    Scene s;
+    s.name = "chain";
+    s.robot.gravity = n % 2 ? Vec2(0, -9.81) : Vec2::Zero();
+    for (int k = 0; k < n; ++k) {
+      Link l;
+      l.length = 0.6 / n;
+      l.mass = 2.0 / n;
+      l.inertia = l.mass * l.length * l.length / 12;
+      l.max_velocity = 3;
+      l.max_acceleration = 8;
+      l.max_jerk = 20;
+      l.max_torque = 50;
+      s.robot.links.push_back(l);
+      s.start.push_back(k == 0 ? 4.0 : 0.3);
+      s.goal.push_back(k == 0 ? 5.0 : 0.6);
+    }
+    s.world.circles.push_back({Vec2(0.0, 0.7), 0.05});
+    s.planner.duration_search = DurationSearch::exact;
+    const Result r = plan(s);
+    ASSERT_TRUE(r.success()) << n << " links";
+    EXPECT_EQ(r.path->dof(), n);
+    EXPECT_TRUE(verify(s, parse_result(result_json(r), "result.json")).passed()) << n << " links";
+  }
 }
