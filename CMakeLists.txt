@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HEPTAPLAN_BUILD_TESTS "Build the test suite" ON)
 option(HEPTAPLAN_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -25,6 +26,7 @@ add_library(heptaplan
   src/polynomial.cpp
   src/joint_path.cpp
   src/certificate.cpp
+  src/torque_certificate.cpp
   src/genetic_algorithm.cpp
   src/scene.cpp
   src/path_search.cpp
@@ -34,8 +36,10 @@ add_library(heptaplan
   src/verify.cpp
   src/study.cpp
 )
+add_library(heptaplan::heptaplan ALIAS heptaplan)
 target_include_directories(heptaplan PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heptaplan
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
@@ -46,8 +50,30 @@ set_target_properties(heptaplan_cli PROPERTIES OUTPUT_NAME heptaplan)
 target_link_libraries(heptaplan_cli PRIVATE heptaplan CLI11::CLI11)
 target_compile_options(heptaplan_cli PRIVATE -Wall -Wextra -Wpedantic)
 
+# `cmake --install build` puts the library, headers, CLI and a package config in place, so
+# another project can use find_package(heptaplan) and link heptaplan::heptaplan.
+include(CMakePackageConfigHelpers)
+install(TARGETS heptaplan EXPORT heptaplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS heptaplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/heptaplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT heptaplanTargets NAMESPACE heptaplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+configure_package_config_file(cmake/heptaplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+
 if(HEPTAPLAN_BUILD_TESTS)
   enable_testing()
+endif()
+
+option(HEPTAPLAN_BUILD_EXAMPLES "Build the example programs" ON)
+if(HEPTAPLAN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(HEPTAPLAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(HEPTAPLAN_BUILD_BENCH)
