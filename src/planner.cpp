@@ -49,6 +49,7 @@ Result plan(const Scene& scene) {
   result.path_seconds = seconds_since(start);
   result.path_history = step1.ga.history;
   result.path_escape = step1.ga.escape;
+  if (step1.found) result.path_evolved = step1.ga.best;
   result.path_evaluations = step1.ga.evaluations;
   result.path_rejected = step1.ga.rejected;
   if (step1.ga.escape) result.escape_generation = step1.ga.escape->generation;
@@ -72,6 +73,7 @@ Result plan(const Scene& scene) {
   if (step2.ga) {
     result.duration_history = step2.ga->history;
     result.duration_escape = step2.ga->escape;
+    if (step2.found) result.duration_evolved = step2.ga->best;
   }
   result.feasible_min = step2.feasible_min;
   result.feasible_max = step2.feasible_max;

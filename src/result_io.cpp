@@ -96,6 +96,7 @@ std::string result_json(const Result& r) {
   path["escape_generation"] = r.escape_generation ? json(*r.escape_generation) : json(nullptr);
   path["history"] = r.path_history;
   path["escape"] = individual_json(r.path_escape);
+  path["evolved"] = individual_json(r.path_evolved);
   path["evaluations"] = r.path_evaluations;
   path["rejected_by_certificate"] = r.path_rejected;
 
@@ -110,6 +111,7 @@ std::string result_json(const Result& r) {
   if (!r.duration_history.empty()) {
     trajectory["history"] = r.duration_history;
     trajectory["escape"] = individual_json(r.duration_escape);
+    trajectory["evolved"] = individual_json(r.duration_evolved);
   }
   json out = {{"scene", r.scene},
               {"status", to_string(r.status)},

@@ -184,13 +184,13 @@ class Certifier {
       const double max_torque = robot_.links[k].max_torque;
       const bool ok = bound <= limit_[k];  // false for NaN
       piece.proven = piece.proven && ok;
-      piece.key = std::max(piece.key, ok ? (limit_[k] > 0.0 ? bound / limit_[k] : 0.0) : kAboveOne);
+      const double key = limit_[k] > 0.0 ? bound / limit_[k] : bound > 0.0 ? inf : 0.0;
+      piece.key = std::max(piece.key, std::isnan(key) ? inf : ok ? key : std::max(key, kAboveOne));
       piece.upper = std::max(piece.upper, std::isnan(bound) ? inf : up(bound / max_torque));
       const Sample sample{mid_[k].mig() > limit_[k], down(mid_[k].mig() / max_torque), m, b - a,
                           static_cast<int>(k)};
       if (sample.better_than(worst_)) worst_ = sample;
     }
-    if (!piece.proven) piece.key = std::max(piece.key, kAboveOne);
     return piece;
   }
 

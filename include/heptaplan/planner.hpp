@@ -33,7 +33,8 @@ struct Result {
   std::vector<double> joint_distance;
   std::optional<int> escape_generation;
   std::vector<double> path_history;
-  std::optional<GaIndividual> path_escape;
+  std::optional<GaIndividual> path_escape;   // the first best with non-zero fitness
+  std::optional<GaIndividual> path_evolved;  // the final best, and the generation it appeared
   long path_evaluations = 0;
   long path_rejected = 0;
 
@@ -42,7 +43,8 @@ struct Result {
   double trajectory_fitness = 0.0;
   std::optional<Peaks> peak;
   std::vector<double> duration_history;
-  std::optional<GaIndividual> duration_escape;
+  std::optional<GaIndividual> duration_escape;   // the paper's GA only
+  std::optional<GaIndividual> duration_evolved;
   double feasible_min = 0.0, feasible_max = 0.0;
   std::string binding;
 
