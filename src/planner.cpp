@@ -1,5 +1,7 @@
 #include "heptaplan/planner.hpp"
 
+#include "heptaplan/torque_certificate.hpp"
+
 #include <chrono>
 #include <cmath>
 
@@ -21,7 +23,7 @@ const char* to_string(Status status) {
   return "unknown";
 }
 
-Peaks motion_peaks(const DurationProfile& p, double t) {
+Peaks motion_peaks(const Robot& robot, const DurationProfile& p, double t) {
   Peaks peaks;
   for (int k = 0; k < p.dof; ++k) {
     const auto i = static_cast<std::size_t>(k);
@@ -29,11 +31,15 @@ Peaks motion_peaks(const DurationProfile& p, double t) {
     peaks.acceleration.push_back(p.peak_acceleration[i] / (t * t));
     peaks.jerk.push_back(p.peak_jerk[i] / (t * t * t));
   }
-  peaks.torque.assign(static_cast<std::size_t>(p.dof), 0.0);
-  const double u = 1.0 / (t * t);
-  for (std::size_t at = 0; at < p.check_inertial.size(); ++at) {
-    double& peak = peaks.torque[at % static_cast<std::size_t>(p.dof)];
-    peak = std::max(peak, std::abs(p.check_inertial[at] * u + p.check_gravity[at]));
+  const auto dof = static_cast<std::size_t>(p.dof);
+  const double u = 1.0 / (t * t), spacing = 1.0 / (kTorqueGrid - 1);
+  for (std::size_t k = 0; k < dof; ++k) {
+    std::size_t best = 0;
+    for (std::size_t j = 0; j < p.check_r.size(); ++j)
+      if (std::abs(p.check_inertial[j * dof + k] * u + p.check_gravity[j * dof + k]) >
+          std::abs(p.check_inertial[best * dof + k] * u + p.check_gravity[best * dof + k]))
+        best = j;
+    peaks.torque.push_back(local_torque_peak(robot, p.path, t, static_cast<int>(k), p.check_r[best], spacing));
   }
   return peaks;
 }
@@ -78,6 +84,8 @@ Result plan(const Scene& scene) {
   result.feasible_min = step2.feasible_min;
   result.feasible_max = step2.feasible_max;
   result.binding = step2.binding;
+  result.torque_certified = step2.torque_certified;
+  result.torque_points_added = step2.torque_points_added;
   if (!step2.found) {
     result.status = Status::no_feasible_duration;
     result.total_seconds = seconds_since(start);
@@ -86,7 +94,7 @@ Result plan(const Scene& scene) {
   result.status = Status::success;
   result.duration = step2.duration;
   result.trajectory_fitness = step2.fitness;
-  result.peak = motion_peaks(profile, step2.duration);
+  result.peak = motion_peaks(scene.robot, profile, step2.duration);
   result.total_seconds = seconds_since(start);
   return result;
 }

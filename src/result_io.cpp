@@ -107,6 +107,8 @@ std::string result_json(const Result& r) {
   if (r.path) {
     trajectory["feasible_duration"] = {r.feasible_min, r.feasible_max};
     trajectory["binding"] = r.binding;
+    trajectory["torque_certified"] = r.torque_certified;
+    trajectory["torque_points_added"] = r.torque_points_added;
   }
   if (!r.duration_history.empty()) {
     trajectory["history"] = r.duration_history;

@@ -1,6 +1,7 @@
 #include "heptaplan/time_scaling.hpp"
 
 #include "heptaplan/dynamics.hpp"
+#include "heptaplan/torque_certificate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,27 +14,36 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // When nothing limits T (a path that does not move), the shortest duration considered.
 constexpr double kShortestDuration = 1e-3;
+// The certificate proves a little more than the solver asks, so a limit the solver makes bind
+// at max_torque (1 - kLimitMargin) can still be proven, with room for rounding.
+constexpr double kCertifyMargin = 0.5 * kLimitMargin;
+constexpr int kMaxCuttingRounds = 20;
 
-// Inertial and gravity torque parts at n evenly spaced points of r.
+// Appends the inertial and gravity torque parts at r to the rows of `inertial`, `gravity`.
+void add_torque_point(const Robot& robot, const JointPath& path, double r, std::vector<double>& r_out,
+                      std::vector<double>& inertial, std::vector<double>& gravity) {
+  const auto dof = static_cast<std::size_t>(robot.dof());
+  std::vector<double> q(dof), qd(dof), qdd(dof), zero(dof, 0.0);
+  path.evaluate(r, 0, q);
+  path.evaluate(r, 1, qd);
+  path.evaluate(r, 2, qdd);
+  r_out.push_back(r);
+  inertial.resize(inertial.size() + dof);
+  gravity.resize(gravity.size() + dof, 0.0);
+  inverse_dynamics(robot, q, qd, qdd, Vec2::Zero(), std::span(inertial).last(dof));
+  if (robot.gravity.squaredNorm() > 0.0)
+    inverse_dynamics(robot, q, zero, zero, robot.gravity, std::span(gravity).last(dof));
+}
+
+// The torque parts at n evenly spaced points of r.
 void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<double>& r_out,
                   std::vector<double>& inertial, std::vector<double>& gravity) {
   const auto dof = static_cast<std::size_t>(robot.dof());
-  inertial.assign(static_cast<std::size_t>(n) * dof, 0.0);
-  gravity.assign(static_cast<std::size_t>(n) * dof, 0.0);
-  std::vector<double> q(dof), qd(dof), qdd(dof), zero(dof, 0.0);
-  const bool has_gravity = robot.gravity.squaredNorm() > 0.0;
-  r_out.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) {
-    const double r = static_cast<double>(j) / (n - 1);
-    r_out[static_cast<std::size_t>(j)] = r;
-    path.evaluate(r, 0, q);
-    path.evaluate(r, 1, qd);
-    path.evaluate(r, 2, qdd);
-    const std::size_t at = static_cast<std::size_t>(j) * dof;
-    inverse_dynamics(robot, q, qd, qdd, Vec2::Zero(), std::span(inertial).subspan(at, dof));
-    if (has_gravity)
-      inverse_dynamics(robot, q, zero, zero, robot.gravity, std::span(gravity).subspan(at, dof));
-  }
+  r_out.reserve(static_cast<std::size_t>(n));
+  inertial.reserve(static_cast<std::size_t>(n) * dof);
+  gravity.reserve(static_cast<std::size_t>(n) * dof);
+  for (int j = 0; j < n; ++j)
+    add_torque_point(robot, path, static_cast<double>(j) / (n - 1), r_out, inertial, gravity);
 }
 
 // min over u in [lo, hi] of |A u + G| for vectors A, G of `dof` elements.
@@ -120,11 +130,38 @@ UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inert
   return u;
 }
 
+// u-interval a, narrowed to b; the binding is whichever sets the upper end.
+UInterval intersect(UInterval a, const UInterval& b) {
+  a.lo = std::max(a.lo, b.lo);
+  if (b.hi < a.hi) a.hi = b.hi, a.binding = b.binding;
+  return a;
+}
+
+// The interval of T that the kinematic limits, `torque` (an interval of u = 1/T^2) and
+// duration_range allow; found false when empty.
+DurationResult duration_interval(const KinematicBound& kin, UInterval u, const PlannerOptions& o) {
+  DurationResult out;
+  auto cap = [&](double t, const std::string& why) {
+    if (t > 0.0 && 1.0 / (t * t) <= u.hi) u.hi = 1.0 / (t * t), u.binding = why;
+  };
+  cap(kin.duration, kin.binding);
+  cap(o.duration_min, "duration_range");
+  if (std::isinf(u.hi)) cap(kShortestDuration, "nothing (the path does not move)");
+  u.lo = std::max(u.lo, 1.0 / (o.duration_max * o.duration_max));
+  if (u.empty()) return out;
+  out.found = true;
+  out.feasible_min = 1.0 / std::sqrt(u.hi);
+  out.feasible_max = 1.0 / std::sqrt(u.lo);
+  out.binding = u.binding;
+  return out;
+}
+
 }  // namespace
 
 DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples) {
   DurationProfile p;
   p.dof = robot.dof();
+  p.path = path;
   for (int k = 0; k < p.dof; ++k) {
     p.peak_velocity.push_back(path.peak(k, 1));
     p.peak_acceleration.push_back(path.peak(k, 2));
@@ -150,32 +187,32 @@ double torque_ratio(const Robot& robot, const DurationProfile& p, double duratio
   return worst;
 }
 
-// The exact feasible interval of T: kinematic bounds, the torque interval of u = 1/T^2 on
-// the check grid, and duration_range. Leaves out.found false when it is empty.
+// Cutting planes: the interval from the check grid (plus the points added so far) is certified
+// for all r at both ends; as |A u + G| is convex in u, that certifies every T in between. A
+// violation at an end adds its local torque peak as a constraint, and the interval is redone.
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
-  DurationResult out;
   const KinematicBound kin = kinematic_bound(robot, p);
-  UInterval u = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
-  std::string binding = u.binding;
-  if (kin.duration > 0.0 && 1.0 / (kin.duration * kin.duration) <= u.hi) {
-    u.hi = 1.0 / (kin.duration * kin.duration);
-    binding = kin.binding;
+  const UInterval grid = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
+  std::vector<double> extra_r, extra_inertial, extra_gravity;
+  for (int round = 0; round < kMaxCuttingRounds; ++round) {
+    DurationResult out = duration_interval(
+        kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
+    if (!out.found) return out;
+    bool certified = true;
+    for (const double t : {out.feasible_min, out.feasible_max}) {
+      const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin);
+      if (c.holds) continue;
+      certified = false;
+      if (c.undecided) return {};  // never seen: a limit met exactly to within rounding
+      add_torque_point(robot, p.path, c.witness, extra_r, extra_inertial, extra_gravity);
+    }
+    if (certified) {
+      out.torque_certified = true;
+      out.torque_points_added = static_cast<int>(extra_r.size());
+      return out;
+    }
   }
-  if (o.duration_min > 0.0 && 1.0 / (o.duration_min * o.duration_min) <= u.hi) {
-    u.hi = 1.0 / (o.duration_min * o.duration_min);
-    binding = "duration_range";
-  }
-  if (std::isinf(u.hi)) {
-    u.hi = 1.0 / (kShortestDuration * kShortestDuration);
-    binding = "nothing (the path does not move)";
-  }
-  u.lo = std::max(u.lo, 1.0 / (o.duration_max * o.duration_max));
-  if (u.empty()) return out;
-  out.found = true;
-  out.feasible_min = 1.0 / std::sqrt(u.hi);
-  out.feasible_max = 1.0 / std::sqrt(u.lo);
-  out.binding = binding;
-  return out;
+  return {};
 }
 
 DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {

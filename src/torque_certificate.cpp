@@ -1,6 +1,7 @@
 #include "heptaplan/torque_certificate.hpp"
 
 #include "heptaplan/dynamics.hpp"
+#include "torque_detail.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -205,7 +206,6 @@ class Certifier {
   std::vector<Interval> mid_, rate_, value_;
   Sample worst_;
 };
-
 
 // |tau_joint(r; T)| by the ordinary inverse dynamics.
 double torque_abs(const Robot& robot, const JointPath& path, double duration, int joint, double r,

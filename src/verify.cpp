@@ -4,6 +4,7 @@
 #include "heptaplan/dynamics.hpp"
 #include "heptaplan/path_search.hpp"
 #include "heptaplan/time_scaling.hpp"
+#include "heptaplan/torque_certificate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -129,6 +130,13 @@ void check_limits(Checks& c, const Robot& robot, const JointPath& p, const Resul
   }
 }
 
+void check_torque_everywhere(Checks& c, const Robot& robot, const JointPath& p, double t) {
+  const TorqueCertificate cert = certify_torque(robot, p, t, 0.0);
+  c.at_least("torque certificate (every r)", cert.holds ? 1.0 : 0.0, 1.0,
+             "largest |torque| / limit is at most " + std::to_string(cert.worst_upper) + " over " +
+                 std::to_string(cert.intervals) + " intervals" + (cert.undecided ? " (undecided)" : ""));
+}
+
 void check_claims(Checks& c, const Scene& s, const JointPath& p, const ResultFile& r) {
   const int intervals = simpson_intervals(s.planner.samples);
   double total = 0.0;
@@ -160,6 +168,7 @@ Verification verify(const Scene& scene, const ResultFile& result) {
   check_joint_ranges(c, scene.robot, path);
   check_collisions(c, scene, path, result);
   check_limits(c, scene.robot, path, result);
+  check_torque_everywhere(c, scene.robot, path, *result.duration);
   check_claims(c, scene, path, result);
   return c.take();
 }

@@ -2,6 +2,7 @@
 // paper's GA, and every returned T re-checked with inverse dynamics directly.
 #include "heptaplan/dynamics.hpp"
 #include "heptaplan/time_scaling.hpp"
+#include "heptaplan/torque_certificate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -173,6 +174,29 @@ TEST(TimeScaling, TorqueCanSetTheShortestDuration) {
   EXPECT_NEAR(torque_ratio(robot, prof, d.duration), 1.0, 1e-6);
   EXPECT_TRUE(feasible(robot, p, d.duration, 0.0));
   EXPECT_FALSE(feasible(robot, p, d.duration * (1 - 1e-6)));
+}
+
+TEST(TimeScaling, EveryReturnedDurationIsTorqueCertifiedBetweenGridPoints) {
+  // The grid alone lets torque through between its points; the cutting planes must not.
+  std::mt19937_64 rng(8);
+  int points_added = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Robot robot = paper_robot(trial % 2 ? Vec2(0, -9.81) : Vec2::Zero());
+    for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;  // torque binds
+    if (trial % 2) for (Link& l : robot.links) l.max_torque *= 3;
+    const JointPath p = random_path(rng);
+    const DurationProfile prof = duration_profile(robot, p, 101);
+    PlannerOptions o;
+    o.torque_weight = 1.0;
+    const DurationResult d = exact_duration(robot, prof, o);
+    ASSERT_TRUE(d.found);
+    EXPECT_TRUE(d.torque_certified);
+    points_added += d.torque_points_added;
+    for (double t : {d.feasible_min, d.duration, d.feasible_max})
+      EXPECT_TRUE(certify_torque(robot, p, t, 0.0).holds) << "trial " << trial << " T " << t;
+    EXPECT_GT(torque_ratio(robot, prof, d.duration), 1 - 1e-6) << "the torque limit should bind";
+  }
+  EXPECT_GT(points_added, 0) << "no grid violation was ever found: the test proves nothing";
 }
 
 TEST(TimeScaling, NoDurationWhenGravityAloneExceedsATorqueLimit) {

@@ -47,6 +47,8 @@ struct Result {
   std::optional<GaIndividual> duration_evolved;
   double feasible_min = 0.0, feasible_max = 0.0;
   std::string binding;
+  bool torque_certified = false;   // torque within its limit for all r, not just on the grid
+  int torque_points_added = 0;
 
   // Certificate.
   std::optional<double> clearance;     // certified lower bound, within 1e-6 m; none without obstacles
@@ -59,8 +61,8 @@ struct Result {
 
 Result plan(const Scene& scene);
 
-// Peaks of a time-scaled path: exact for velocity, acceleration and jerk; torque on the
-// kTorqueGrid points.
-Peaks motion_peaks(const DurationProfile& profile, double duration);
+// Peaks of a time-scaled path: exact for velocity, acceleration and jerk; torque at the largest
+// of the kTorqueGrid points, refined to the local maximum around it.
+Peaks motion_peaks(const Robot& robot, const DurationProfile& profile, double duration);
 
 }  // namespace heptaplan

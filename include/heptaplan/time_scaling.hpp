@@ -22,6 +22,7 @@ inline constexpr double kLimitMargin = 1e-9;
 // What step 2 needs of the path, computed once.
 struct DurationProfile {
   int dof = 0;
+  JointPath path;
   std::vector<double> peak_velocity;      // exact max |dtheta_k/dr|
   std::vector<double> peak_acceleration;  // exact max |d2theta_k/dr2|
   std::vector<double> peak_jerk;          // exact max |d3theta_k/dr3|
@@ -44,11 +45,15 @@ struct DurationResult {
   double fitness = 0.0;                      // F2 = 1 / duration_cost
   double feasible_min = 0.0, feasible_max = 0.0;  // the feasible set of T (exact solver)
   std::string binding;                       // which limit sets feasible_min
+  bool torque_certified = false;             // torque proven within its limit for all r, all T in the interval
+  int torque_points_added = 0;               // local torque peaks added to the check grid
   std::optional<GaResult> ga;                // the paper's GA, when it was used
 };
 
 // The exact feasible interval of T (feasible_min, feasible_max, binding; found false when
-// empty): every kinematic limit exactly, torque on the check grid, and duration_range.
+// empty): every kinematic limit exactly, duration_range, and torque on the check grid plus
+// the local peaks between grid points that the torque certificate finds, until every T in
+// the interval is certified for all r (torque_certified).
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile,
                                   const PlannerOptions& options);
 
