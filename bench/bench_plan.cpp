@@ -3,6 +3,7 @@
 #include "heptaplan/certificate.hpp"
 #include "heptaplan/planner.hpp"
 #include "heptaplan/result_io.hpp"
+#include "heptaplan/torque_certificate.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <benchmark/benchmark.h>
@@ -74,6 +75,12 @@ void DurationExact(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(exact_duration(s.robot, p, s.planner));
 }
 BENCHMARK(DurationExact)->Unit(benchmark::kMicrosecond);
+
+void TorqueCertificateAtSolvedDuration(benchmark::State& state) {
+  const Scene s = paper_case();
+  for (auto _ : state) benchmark::DoNotOptimize(certify_torque(s.robot, *solved().path, *solved().duration, 0.0));
+}
+BENCHMARK(TorqueCertificateAtSolvedDuration)->Unit(benchmark::kMicrosecond);
 
 void Verify(benchmark::State& state) {
   const Scene s = paper_case();

@@ -44,16 +44,23 @@ JointPath JointPath::from_genes(std::span<const double> start, std::span<const d
   return path;
 }
 
+// kFalling[d][i] = i! / (i - d)!, the factor the d-th derivative puts on the r^i term.
+constexpr auto kFalling = [] {
+  std::array<std::array<double, 8>, 8> f{};
+  for (int d = 0; d < 8; ++d)
+    for (int i = d; i < 8; ++i) {
+      f[d][i] = 1.0;
+      for (int j = 0; j < d; ++j) f[d][i] *= i - j;
+    }
+  return f;
+}();
+
 double JointPath::value(int joint, double r, int d) const {
   assert(d >= 0 && d <= 7);
   const Coefficients& c = joints[static_cast<std::size_t>(joint)];
-  // Horner on the derivative's coefficients i!/(i-d)! c_i.
+  const auto& factor = kFalling[static_cast<std::size_t>(d)];
   double y = 0.0;
-  for (int i = 7; i >= d; --i) {
-    double falling = 1.0;
-    for (int j = 0; j < d; ++j) falling *= i - j;
-    y = y * r + falling * c[static_cast<std::size_t>(i)];
-  }
+  for (int i = 7; i >= d; --i) y = y * r + factor[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(i)];
   return y;
 }
 

@@ -4,6 +4,7 @@
 #include "heptaplan/torque_certificate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -19,31 +20,32 @@ constexpr double kShortestDuration = 1e-3;
 constexpr double kCertifyMargin = 0.5 * kLimitMargin;
 constexpr int kMaxCuttingRounds = 20;
 
-// Appends the inertial and gravity torque parts at r to the rows of `inertial`, `gravity`.
-void add_torque_point(const Robot& robot, const JointPath& path, double r, std::vector<double>& r_out,
-                      std::vector<double>& inertial, std::vector<double>& gravity) {
+// Appends the inertial and gravity torque parts at each r to the rows of `inertial`, `gravity`.
+void add_torque_points(const Robot& robot, const JointPath& path, std::span<const double> rs,
+                       std::vector<double>& r_out, std::vector<double>& inertial, std::vector<double>& gravity) {
   const auto dof = static_cast<std::size_t>(robot.dof());
   std::vector<double> q(dof), qd(dof), qdd(dof), zero(dof, 0.0);
-  path.evaluate(r, 0, q);
-  path.evaluate(r, 1, qd);
-  path.evaluate(r, 2, qdd);
-  r_out.push_back(r);
-  inertial.resize(inertial.size() + dof);
-  gravity.resize(gravity.size() + dof, 0.0);
-  inverse_dynamics(robot, q, qd, qdd, Vec2::Zero(), std::span(inertial).last(dof));
-  if (robot.gravity.squaredNorm() > 0.0)
-    inverse_dynamics(robot, q, zero, zero, robot.gravity, std::span(gravity).last(dof));
+  const bool has_gravity = robot.gravity.squaredNorm() > 0.0;
+  inertial.reserve(inertial.size() + rs.size() * dof);
+  gravity.reserve(gravity.size() + rs.size() * dof);
+  for (const double r : rs) {
+    path.evaluate(r, 0, q);
+    path.evaluate(r, 1, qd);
+    path.evaluate(r, 2, qdd);
+    r_out.push_back(r);
+    inertial.resize(inertial.size() + dof);
+    gravity.resize(gravity.size() + dof, 0.0);
+    inverse_dynamics(robot, q, qd, qdd, Vec2::Zero(), std::span(inertial).last(dof));
+    if (has_gravity) inverse_dynamics(robot, q, zero, zero, robot.gravity, std::span(gravity).last(dof));
+  }
 }
 
 // The torque parts at n evenly spaced points of r.
 void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<double>& r_out,
                   std::vector<double>& inertial, std::vector<double>& gravity) {
-  const auto dof = static_cast<std::size_t>(robot.dof());
-  r_out.reserve(static_cast<std::size_t>(n));
-  inertial.reserve(static_cast<std::size_t>(n) * dof);
-  gravity.reserve(static_cast<std::size_t>(n) * dof);
-  for (int j = 0; j < n; ++j)
-    add_torque_point(robot, path, static_cast<double>(j) / (n - 1), r_out, inertial, gravity);
+  std::vector<double> rs(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) rs[static_cast<std::size_t>(j)] = static_cast<double>(j) / (n - 1);
+  add_torque_points(robot, path, rs, r_out, inertial, gravity);
 }
 
 // min over u in [lo, hi] of |A u + G| for vectors A, G of `dof` elements.
@@ -204,7 +206,7 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
       if (c.holds) continue;
       certified = false;
       if (c.undecided) return {};  // never seen: a limit met exactly to within rounding
-      add_torque_point(robot, p.path, c.witness, extra_r, extra_inertial, extra_gravity);
+      add_torque_points(robot, p.path, std::array{c.witness}, extra_r, extra_inertial, extra_gravity);
     }
     if (certified) {
       out.torque_certified = true;
