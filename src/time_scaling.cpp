@@ -193,6 +193,11 @@ double torque_ratio(const Robot& robot, const DurationProfile& p, double duratio
 // for all r at both ends; as |A u + G| is convex in u, that certifies every T in between. A
 // violation at an end adds its local torque peak as a constraint, and the interval is redone.
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
+  auto uncertified = [] {
+    DurationResult none;
+    none.binding = "torque could not be certified between grid points";
+    return none;
+  };
   const KinematicBound kin = kinematic_bound(robot, p);
   const UInterval grid = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
   std::vector<double> extra_r, extra_inertial, extra_gravity;
@@ -205,7 +210,7 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
       const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin);
       if (c.holds) continue;
       certified = false;
-      if (c.undecided) return {};  // never seen: a limit met exactly to within rounding
+      if (c.undecided) return uncertified();  // never seen: a limit met exactly to within rounding
       add_torque_points(robot, p.path, std::array{c.witness}, extra_r, extra_inertial, extra_gravity);
     }
     if (certified) {
@@ -214,7 +219,7 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
       return out;
     }
   }
-  return {};
+  return uncertified();
 }
 
 DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
