@@ -15,7 +15,7 @@ namespace {
 Scene paper_case(DurationSearch search = DurationSearch::ga) {
   Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
   s.planner.duration_search = search;
-  return s;  // seed 3, as bundled: the path search escapes
+  return s;  // seed 7, as bundled: the path search escapes
 }
 
 const Result& solved() {

@@ -14,3 +14,66 @@ foreach(source ${test_sources})
   add_dependencies(${name} heptaplan_cli)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
 endforeach()
+
+# Independent check: plan each bundled scene with the CLI, then re-check the output with
+# tools/check_result.py, a checker written from the contract alone (own dynamics, geometry and
+# quadrature). Needs python3 with PyYAML; /usr/bin/python3 is preferred (Debian's python3-yaml).
+find_program(HEPTAPLAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HEPTAPLAN_PYTHON python3)
+set(heptaplan_have_yaml FALSE)
+if(HEPTAPLAN_PYTHON)
+  execute_process(COMMAND ${HEPTAPLAN_PYTHON} -c "import yaml"
+    RESULT_VARIABLE heptaplan_yaml_rc OUTPUT_QUIET ERROR_QUIET)
+  if(heptaplan_yaml_rc EQUAL 0)
+    set(heptaplan_have_yaml TRUE)
+  endif()
+endif()
+if(NOT heptaplan_have_yaml)
+  message(STATUS "python3 with PyYAML not found: the independent result checks are not added")
+else()
+  # The test driver: plan SCENE into OUT, then run the checker; with TAMPER set, shrink the
+  # duration by 0.8 in a copy of result.json and require the checker to exit 1 on it.
+  set(heptaplan_check_driver ${CMAKE_CURRENT_BINARY_DIR}/independent_check.cmake)
+  file(WRITE ${heptaplan_check_driver} [=[
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CLI} plan ${SCENE} -o ${OUT} -q RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "heptaplan plan ${SCENE} exited ${rc}")
+endif()
+if(NOT TAMPER)
+  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "check_result.py exited ${rc} on ${OUT}")
+  endif()
+else()
+  file(MAKE_DIRECTORY ${OUT}/tampered)
+  execute_process(COMMAND ${PYTHON} -c
+    "import json,sys; r=json.load(open(sys.argv[1])); r['trajectory']['duration']*=0.8; json.dump(r,open(sys.argv[2],'w'))"
+    ${OUT}/result.json ${OUT}/tampered/result.json RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "could not write the tampered result")
+  endif()
+  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT}/tampered/result.json RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 1)
+    message(FATAL_ERROR "check_result.py exited ${rc} on a tampered result; expected 1")
+  endif()
+  message(STATUS "the tampered result was rejected, as it should be")
+endif()
+]=])
+  foreach(name paper_case_1 paper_case_3 free_space vertical_plane five_links tampered)
+    set(scene ${name})
+    set(tamper OFF)
+    if(name STREQUAL "tampered")
+      set(scene paper_case_1)
+      set(tamper ON)
+    endif()
+    add_test(NAME independent_${name}
+      COMMAND ${CMAKE_COMMAND}
+        -DCLI=$<TARGET_FILE:heptaplan_cli> -DPYTHON=${HEPTAPLAN_PYTHON}
+        -DCHECKER=${PROJECT_SOURCE_DIR}/tools/check_result.py
+        -DSCENE=${PROJECT_SOURCE_DIR}/examples/${scene}.yaml
+        -DOUT=${CMAKE_BINARY_DIR}/independent/${name} -DTAMPER=${tamper}
+        -P ${heptaplan_check_driver})
+    set_tests_properties(independent_${name} PROPERTIES TIMEOUT 600 LABELS independent)
+  endforeach()
+endif()

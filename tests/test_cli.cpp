@@ -149,9 +149,9 @@ TEST_F(Cli, UsageErrorsExitTwo) {
 }
 
 TEST_F(Cli, StudyWritesATableAndACsv) {
-  const Outcome r = run("study " + example("paper_case_1.yaml") + " --runs 4 --seed 1 -o " + (dir_ / "study").string());
+  const Outcome r = run("study " + example("paper_case_1.yaml") + " --runs 4 --seed 7 -o " + (dir_ / "study").string());
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("success 2/4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("success 3/4"), std::string::npos) << r.out;  // seed 8 fails
   std::istringstream csv(read(dir_ / "study/study.csv"));
   std::string line;
   int rows = -1;

@@ -2,7 +2,8 @@
 # Installs the Debian packages heptaplan needs, and only those that are missing.
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev
+          python3 python3-yaml)  # python: the independent checker, tools/check_result.py
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
