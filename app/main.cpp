@@ -102,7 +102,7 @@ int run_verify(const std::string& scene_file, const std::string& result_file) {
   const Verification v = verify(scene, read_result(result_file));
   for (const Check& c : v.checks)
     std::printf("%s  %-52s %14.9g %s %-14.9g %s\n", c.passed ? "pass" : "FAIL", c.name.c_str(), c.measured,
-                c.at_least ? ">=" : "<=", c.limit, c.detail.c_str());
+                c.relation, c.limit, c.detail.c_str());
   const auto failed = std::count_if(v.checks.begin(), v.checks.end(), [](const Check& c) { return !c.passed; });
   std::printf("%s: %zu checks, %ld failed\n", v.passed() ? "verified" : "NOT verified", v.checks.size(),
               static_cast<long>(failed));

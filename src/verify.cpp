@@ -20,22 +20,25 @@ constexpr double kClaimTolerance = 1e-6;     // relative disagreement between a 
 class Checks {
  public:
   void at_most(std::string name, double measured, double limit, std::string detail = {}) {
-    add(std::move(name), measured, limit, false, measured <= limit, std::move(detail));
+    add(std::move(name), measured, limit, "<=", measured <= limit, std::move(detail));
   }
   void at_least(std::string name, double measured, double limit, std::string detail = {}) {
-    add(std::move(name), measured, limit, true, measured >= limit, std::move(detail));
+    add(std::move(name), measured, limit, ">=", measured >= limit, std::move(detail));
+  }
+  void above(std::string name, double measured, double limit, std::string detail = {}) {
+    add(std::move(name), measured, limit, ">", measured > limit, std::move(detail));
   }
   // A number the result claims must agree with what was measured.
   void agrees(std::string name, double claimed, double measured) {
     const double error = std::abs(claimed - measured) / std::max(1.0, std::abs(measured));
-    add(std::move(name), error, kClaimTolerance, false, error <= kClaimTolerance,
+    add(std::move(name), error, kClaimTolerance, "<=", error <= kClaimTolerance,
         "claimed " + std::to_string(claimed) + ", measured " + std::to_string(measured));
   }
   Verification take() { return std::move(v_); }
 
  private:
-  void add(std::string name, double measured, double limit, bool at_least, bool passed, std::string detail) {
-    v_.checks.push_back({std::move(name), measured, limit, at_least, passed && std::isfinite(measured),
+  void add(std::string name, double measured, double limit, const char* relation, bool passed, std::string detail) {
+    v_.checks.push_back({std::move(name), measured, limit, relation, passed && std::isfinite(measured),
                          std::move(detail)});
   }
   Verification v_;
@@ -77,8 +80,8 @@ double dense_clearance(const Scene& s, const JointPath& p) {
 void check_collisions(Checks& c, const Scene& s, const JointPath& p, const ResultFile& r) {
   if (s.world.empty()) return;
   const double sampled = dense_clearance(s, p);
-  c.at_least("clearance at " + std::to_string(kDenseSamples) + " samples", sampled,
-             std::numeric_limits<double>::min(), "smallest distance from the arm to an obstacle, must be > 0");
+  c.above("clearance at " + std::to_string(kDenseSamples) + " samples", sampled, 0.0,
+          "smallest distance from the arm to an obstacle");
   const Certificate cert = certify_path(s.robot, s.world, p);
   c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +

@@ -14,8 +14,8 @@ namespace heptaplan {
 struct Check {
   std::string name;    // e.g. "velocity joint 2"
   double measured;     // what was measured
-  double limit;        // what it must not exceed (or be below, see `at_least`)
-  bool at_least;       // true: measured >= limit is required
+  double limit;        // what it is compared with
+  const char* relation;  // what must hold: "<=", ">=" or ">" (measured relation limit)
   bool passed;
   std::string detail;
 };
