@@ -11,17 +11,7 @@
 #include <numbers>
 #include <random>
 
-// Count heap allocations so "no allocation" is checked, not assumed.
-namespace {
-std::size_t allocations = 0;
-}
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.hpp"
 
 namespace heptaplan {
 namespace {

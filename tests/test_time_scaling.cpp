@@ -40,6 +40,17 @@ JointPath random_path(std::mt19937_64& rng) {
   return JointPath::from_genes(start, goal, genes);
 }
 
+// Torques of the path timed to T at r, straight from the inverse dynamics.
+std::vector<double> torque_at(const Robot& robot, const JointPath& p, double r, double t) {
+  std::vector<double> q(3), qd(3), qdd(3), tau(3);
+  p.evaluate(r, 0, q);
+  p.evaluate(r, 1, qd);
+  p.evaluate(r, 2, qdd);
+  for (int k = 0; k < 3; ++k) qd[k] /= t, qdd[k] /= t * t;
+  inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
+  return tau;
+}
+
 // Every limit at T, checked from scratch: exact kinematic peaks, torque on a fine grid.
 bool feasible(const Robot& robot, const JointPath& p, double t, double slack = 1e-12) {
   for (int k = 0; k < 3; ++k) {
@@ -48,14 +59,8 @@ bool feasible(const Robot& robot, const JointPath& p, double t, double slack = 1
         p.peak(k, 3) / (t * t * t) > l.max_jerk * (1 + slack))
       return false;
   }
-  std::vector<double> q(3), qd(3), qdd(3), tau(3);
   for (int i = 0; i < kTorqueGrid; ++i) {
-    const double r = i / double(kTorqueGrid - 1);
-    p.evaluate(r, 0, q);
-    p.evaluate(r, 1, qd);
-    p.evaluate(r, 2, qdd);
-    for (int k = 0; k < 3; ++k) qd[k] /= t, qdd[k] /= t * t;
-    inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
+    const std::vector<double> tau = torque_at(robot, p, i / double(kTorqueGrid - 1), t);
     for (int k = 0; k < 3; ++k)
       if (std::abs(tau[k]) > robot.links[k].max_torque * (1 + slack)) return false;
   }
@@ -79,14 +84,8 @@ TEST(TimeScaling, TorqueSplitsIntoInertialOverTSquaredPlusGravity) {
   const JointPath p = random_path(rng);
   const DurationProfile prof = duration_profile(robot, p, 101);
   const double t = 3.7;
-  std::vector<double> q(3), qd(3), qdd(3), tau(3);
   const int j = 4321;
-  const double r = j / double(kTorqueGrid - 1);
-  p.evaluate(r, 0, q);
-  p.evaluate(r, 1, qd);
-  p.evaluate(r, 2, qdd);
-  for (int k = 0; k < 3; ++k) qd[k] /= t, qdd[k] /= t * t;
-  inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
+  const std::vector<double> tau = torque_at(robot, p, j / double(kTorqueGrid - 1), t);
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(tau[k], prof.check_inertial[j * 3 + k] / (t * t) + prof.check_gravity[j * 3 + k], 1e-10);
 }
