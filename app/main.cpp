@@ -59,8 +59,8 @@ void print_summary(const Scene& s, const Result& r, const fs::path& out) {
   std::printf("heptaplan: %s (%d links, %zu obstacles), seed %llu: %s\n", s.name.c_str(), s.robot.dof(),
               s.world.polygons.size() + s.world.circles.size(), static_cast<unsigned long long>(r.seed),
               to_string(r.status));
-  if (r.escape_generation)
-    std::printf("  path      escaped zero fitness at generation %d of %d\n", *r.escape_generation,
+  if (r.escape_generation())
+    std::printf("  path      escaped zero fitness at generation %d of %d\n", *r.escape_generation(),
                 s.planner.path_generations);
   else
     std::printf("  path      never escaped zero fitness in %d generations\n", s.planner.path_generations);

@@ -58,7 +58,6 @@ Result plan(const Scene& scene) {
   if (step1.found) result.path_evolved = step1.ga.best;
   result.path_evaluations = step1.ga.evaluations;
   result.path_rejected = step1.ga.rejected;
-  if (step1.ga.escape) result.escape_generation = step1.ga.escape->generation;
   if (!step1.found) {
     result.status = Status::no_collision_free_path;
     result.total_seconds = seconds_since(start);

@@ -93,7 +93,7 @@ std::string result_json(const Result& r) {
   } else {
     path = {{"coefficients", nullptr}, {"fitness", 0.0}, {"joint_distance", nullptr}};
   }
-  path["escape_generation"] = r.escape_generation ? json(*r.escape_generation) : json(nullptr);
+  path["escape_generation"] = r.escape_generation() ? json(*r.escape_generation()) : json(nullptr);
   path["history"] = r.path_history;
   path["escape"] = individual_json(r.path_escape);
   path["evolved"] = individual_json(r.path_evolved);

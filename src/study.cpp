@@ -67,7 +67,9 @@ std::string study_csv_row(const StudyRun& run) {
   out << run.seed << ',' << to_string(r.status);
   for (const auto* i : {&r.path_escape, &r.path_evolved, &r.duration_escape, &r.duration_evolved})
     out << ',' << individual_cells(*i);
-  out << ',' << (r.duration ? std::to_string(*r.duration) : "") << ',' << r.path_seconds << ','
+  out << ',';
+  if (r.duration) out << *r.duration;
+  out << ',' << r.path_seconds << ','
       << r.duration_seconds << ',' << r.total_seconds << '\n';
   return out.str();
 }

@@ -112,6 +112,7 @@ UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inert
                             const std::vector<double>& gravity, const std::vector<double>& r) {
   UInterval u;
   const auto dof = static_cast<std::size_t>(robot.dof());
+  std::size_t binding_j = 0, binding_k = 0;
   for (std::size_t j = 0; j < r.size(); ++j) {
     for (std::size_t k = 0; k < dof; ++k) {
       const double a = inertial[j * dof + k], g = gravity[j * dof + k];
@@ -123,12 +124,11 @@ UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inert
       double lo = (-limit - g) / a, hi = (limit - g) / a;
       if (a < 0.0) std::swap(lo, hi);
       u.lo = std::max(u.lo, lo);
-      if (hi < u.hi) {
-        u.hi = hi;
-        u.binding = "torque joint " + std::to_string(k + 1) + " at r = " + std::to_string(r[j]);
-      }
+      if (hi < u.hi) u.hi = hi, binding_j = j, binding_k = k;
     }
   }
+  if (!std::isinf(u.hi))
+    u.binding = "torque joint " + std::to_string(binding_k + 1) + " at r = " + std::to_string(r[binding_j]);
   return u;
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace heptaplan {
 namespace {
@@ -94,20 +95,43 @@ void check_collisions(Checks& c, const Scene& s, const JointPath& p, const Resul
   }
 }
 
-// Largest |torque| per joint on the dense grid, from the real-time derivatives.
-std::vector<double> torque_peaks(const Robot& robot, const JointPath& p, double t) {
+// Calls f(tau) with the joint torques at `points` evenly spaced values of r, from the
+// real-time derivatives of the path timed to t.
+template <class F>
+void for_each_torque(const Robot& robot, const JointPath& p, double t, int points, F&& f) {
   const auto n = static_cast<std::size_t>(p.dof());
-  std::vector<double> q(n), qd(n), qdd(n), tau(n), peak(n, 0.0);
-  for (int i = 0; i < kTorqueGrid; ++i) {
-    const double r = static_cast<double>(i) / (kTorqueGrid - 1);
+  std::vector<double> q(n), qd(n), qdd(n), tau(n);
+  for (int i = 0; i < points; ++i) {
+    const double r = static_cast<double>(i) / (points - 1);
     p.evaluate(r, 0, q);
     p.evaluate(r, 1, qd);
     p.evaluate(r, 2, qdd);
     for (std::size_t k = 0; k < n; ++k) qd[k] /= t, qdd[k] /= t * t;
     inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
-    for (std::size_t k = 0; k < n; ++k) peak[k] = std::max(peak[k], std::abs(tau[k]));
+    f(std::as_const(tau));
   }
+}
+
+// Largest |torque| per joint on the dense grid.
+std::vector<double> torque_peaks(const Robot& robot, const JointPath& p, double t) {
+  std::vector<double> peak(static_cast<std::size_t>(p.dof()), 0.0);
+  for_each_torque(robot, p, t, kTorqueGrid, [&](const std::vector<double>& tau) {
+    for (std::size_t k = 0; k < peak.size(); ++k) peak[k] = std::max(peak[k], std::abs(tau[k]));
+  });
   return peak;
+}
+
+// Eq. 11's denominator a T + (1 - a) S, S the mean torque-vector norm over the samples.
+double trajectory_cost(const Scene& s, const JointPath& p, double t) {
+  const int points = std::max(2, s.planner.samples);
+  double sum = 0.0;
+  for_each_torque(s.robot, p, t, points, [&](const std::vector<double>& tau) {
+    double squares = 0.0;
+    for (double x : tau) squares += x * x;
+    sum += std::sqrt(squares);
+  });
+  const double a = s.planner.torque_weight;
+  return a * t + (1.0 - a) * sum / points;
 }
 
 void check_limits(Checks& c, const Robot& robot, const JointPath& p, const ResultFile& r) {
@@ -145,11 +169,8 @@ void check_claims(Checks& c, const Scene& s, const JointPath& p, const ResultFil
   double total = 0.0;
   for (const Coefficients& k : p.joints) total += travel_distance(k, intervals);
   if (r.path_fitness) c.agrees("claimed path fitness", *r.path_fitness, 1.0 / total);
-  if (r.trajectory_fitness) {
-    const DurationProfile profile = duration_profile(s.robot, p, s.planner.samples);
-    c.agrees("claimed trajectory fitness", *r.trajectory_fitness,
-             1.0 / duration_cost(profile, *r.duration, s.planner.torque_weight));
-  }
+  if (r.trajectory_fitness)
+    c.agrees("claimed trajectory fitness", *r.trajectory_fitness, 1.0 / trajectory_cost(s, p, *r.duration));
 }
 
 }  // namespace

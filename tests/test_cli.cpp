@@ -123,6 +123,13 @@ TEST_F(Cli, VerifyCatchesATamperedResult) {
   EXPECT_EQ(run("verify " + example("paper_case_3.yaml") + " " + (dir_ / "moved.json").string()).status, 1);
 
   result = nlohmann::json::parse(read(dir_ / "out/result.json"));
+  result["trajectory"]["fitness"] = result["trajectory"]["fitness"].get<double>() * 1.001;  // a wrong Eq. 11
+  write("fitness.json", result.dump());
+  const Outcome fitness = run("verify " + example("paper_case_3.yaml") + " " + (dir_ / "fitness.json").string());
+  EXPECT_EQ(fitness.status, 1);
+  EXPECT_NE(fitness.out.find("FAIL  claimed trajectory fitness"), std::string::npos) << fitness.out;
+
+  result = nlohmann::json::parse(read(dir_ / "out/result.json"));
   result["clearance"] = 0.5;  // an overstated claim
   write("claim.json", result.dump());
   EXPECT_EQ(run("verify " + example("paper_case_3.yaml") + " " + (dir_ / "claim.json").string()).status, 1);

@@ -78,10 +78,10 @@ TEST(PaperCases, ThePapersGaFailsOnSomeSeedsOfCaseOne) {
     (r.success() ? successes : failures)++;
     if (!r.success()) {
       EXPECT_EQ(r.status, Status::no_collision_free_path);
-      EXPECT_FALSE(r.escape_generation.has_value());
+      EXPECT_FALSE(r.escape_generation().has_value());
       EXPECT_EQ(r.path_history, std::vector<double>(100, 0.0));
     } else {
-      EXPECT_EQ(r.path_history[static_cast<std::size_t>(*r.escape_generation - 1)] > 0, true);
+      EXPECT_EQ(r.path_history[static_cast<std::size_t>(*r.escape_generation() - 1)] > 0, true);
     }
   }
   EXPECT_GT(failures, 0);

@@ -31,7 +31,6 @@ struct Result {
   std::optional<JointPath> path;       // present unless no path was found
   double path_fitness = 0.0;
   std::vector<double> joint_distance;
-  std::optional<int> escape_generation;
   std::vector<double> path_history;
   std::optional<GaIndividual> path_escape;   // the first best with non-zero fitness
   std::optional<GaIndividual> path_evolved;  // the final best, and the generation it appeared
@@ -57,6 +56,10 @@ struct Result {
   double path_seconds = 0.0, duration_seconds = 0.0, total_seconds = 0.0;
 
   bool success() const { return status == Status::success; }
+  // The first generation (1-based) whose best fitness is non-zero.
+  std::optional<int> escape_generation() const {
+    return path_escape ? std::optional<int>(path_escape->generation) : std::nullopt;
+  }
 };
 
 Result plan(const Scene& scene);
