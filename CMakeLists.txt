@@ -84,3 +84,8 @@ if(HEPTAPLAN_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: bench/ is not built")
   endif()
 endif()
+# heptaplan against OMPL (bench/ompl): built only when OMPL is found.
+option(HEPTAPLAN_BUILD_OMPL_BASELINE "Build the OMPL comparison (needs libompl-dev)" ON)
+if(HEPTAPLAN_BUILD_OMPL_BASELINE)
+  add_subdirectory(bench/ompl)
+endif()

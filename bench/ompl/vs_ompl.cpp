@@ -1,0 +1,457 @@
+// heptaplan against what users would pick instead: for every bundled scene, heptaplan's plan()
+// and OMPL's RRTConnect + simplifyMax (time-parameterised rest-to-rest two ways) over N seeds,
+// one table side by side, optionally a Markdown section and OMPL benchmark .log files.
+#include "benchmark_log.hpp"
+#include "ompl_baseline.hpp"
+#include "retime.hpp"
+
+#include "heptaplan/certificate.hpp"
+#include "heptaplan/planner.hpp"
+#include "heptaplan/result_io.hpp"
+#include "heptaplan/scene.hpp"
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace heptaplan;
+using namespace heptaplan::bench;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// One run of one method, in the table's terms.
+struct Run {
+  std::uint64_t seed = 0;
+  bool solved = false;      // the planner's own success (heptaplan: a certified trajectory)
+  bool trajectory = false;  // a time-parameterised trajectory exists
+  bool certified = false;   // heptaplan's continuous collision certificate holds for the path
+  double seconds = 0.0;     // wall time to the trajectory (OMPL: solve + simplify + retime)
+  double path_seconds = 0.0, retime_seconds = 0.0;
+  double length = kNan;     // Euclidean joint-space length (OMPL's measure)
+  Measures m;               // duration, joint travel, Eq. 9, peaks
+  double jerk_share = kNan, torque_share = kNan;
+  int status = 0;           // heptaplan Status or ompl PlannerStatus
+  long segments = 0, graph_states = 0, checks = 0;
+  double simplify_seconds = 0.0;
+};
+
+struct Method {
+  std::string name;  // planner name in the table and the .log
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::vector<Run> runs;
+};
+
+// Scenes with `planner:` keys overridden by "KEY=VALUE" (VALUE is YAML).
+Scene load_with(const fs::path& file, const std::vector<std::string>& sets) {
+  if (sets.empty()) return load_scene(file);
+  YAML::Node root = YAML::LoadFile(file.string());
+  for (const std::string& set : sets) {
+    const std::size_t eq = set.find('=');
+    if (eq == std::string::npos || eq == 0) throw SceneError("--set " + set + ": expected KEY=VALUE");
+    root["planner"][set.substr(0, eq)] = YAML::Load(set.substr(eq + 1));
+  }
+  YAML::Emitter out;
+  out << root;
+  return parse_scene(out.c_str(), file.string() + " with --set");
+}
+
+bool certified(const Scene& scene, const std::vector<JointPath>& pieces) {
+  CertificateOptions proof_only;  // a proof of positive clearance; its tightness is not needed
+  proof_only.tolerance = kInf;
+  for (const JointPath& p : pieces)
+    if (!certify_path(scene.robot, scene.world, p, proof_only).collision_free()) return false;
+  return true;
+}
+
+void shares(const Robot& robot, Run& run) {
+  run.jerk_share = worst_share(run.m.jerk, robot, &Link::max_jerk);
+  run.torque_share = worst_share(run.m.torque, robot, &Link::max_torque);
+}
+
+Method run_heptaplan(const Scene& base, int runs, const std::string& name) {
+  Method method{name, {}, {}};
+  const PlannerOptions& o = base.planner;
+  method.settings = {{"population", std::to_string(o.population)},
+                     {"path_generations", std::to_string(o.path_generations)},
+                     {"trajectory_generations", std::to_string(o.trajectory_generations)},
+                     {"samples", std::to_string(o.samples)},
+                     {"duration_search", o.duration_search == DurationSearch::exact ? "exact" : "ga"}};
+  for (int i = 1; i <= runs; ++i) {
+    Scene scene = base;
+    scene.planner.seed = static_cast<std::uint64_t>(i);
+    Run run;
+    run.seed = scene.planner.seed;
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = plan(scene);
+    run.seconds = seconds_since(start);
+    run.path_seconds = r.path_seconds;
+    run.retime_seconds = r.duration_seconds;
+    run.status = static_cast<int>(r.status);
+    run.solved = run.trajectory = r.success();
+    if (r.path) {
+      run.certified = certified(scene, {*r.path});
+      run.length = euclidean_length(*r.path);
+      run.m.joint_travel = joint_travel(*r.path);
+      run.m.eq9 = eq9_length(*r.path);
+      run.segments = 1;
+    }
+    if (r.success()) {
+      run.m.duration = *r.duration;
+      run.m.velocity = r.peak->velocity;
+      run.m.acceleration = r.peak->acceleration;
+      run.m.jerk = r.peak->jerk;
+      run.m.torque = r.peak->torque;
+      shares(scene.robot, run);
+    }
+    method.runs.push_back(run);
+  }
+  return method;
+}
+
+// OMPL over the seeds, each path retimed both ways: two methods sharing the planning runs.
+std::pair<Method, Method> run_ompl(const Scene& scene, int runs, const OmplOptions& base) {
+  const std::string planner = "geometric_RRTConnect+simplifyMax";
+  std::vector<std::pair<std::string, std::string>> settings = {
+      {"range", base.range > 0.0 ? log_real(base.range) : "OMPL default (0.2 x joint box diagonal)"},
+      {"longest_valid_segment_fraction", log_real(base.resolution)},
+      {"time_limit", log_real(base.time_limit)},
+      {"simplifier", "PathSimplifier::simplifyMax"}};
+  Method trapezoid{planner + "+trapezoid", settings, {}}, smooth{planner + "+smooth7", settings, {}};
+  trapezoid.settings.push_back({"retiming", "rest-to-rest trapezoid per segment (v, a limits)"});
+  smooth.settings.push_back({"retiming", "rest-to-rest 7th-degree smoothstep per segment (v, a, jerk, torque limits)"});
+  for (int i = 1; i <= runs; ++i) {
+    OmplOptions options = base;
+    options.seed = static_cast<std::uint32_t>(i);
+    const OmplRun o = plan_with_ompl(scene, options);
+    Run run;
+    run.seed = options.seed;
+    run.status = o.status;
+    run.solved = o.solved;
+    run.path_seconds = o.solve_seconds + o.simplify_seconds;
+    run.simplify_seconds = o.simplify_seconds;
+    run.graph_states = o.graph_states;
+    run.checks = o.validity_checks;
+    Run r_trap = run, r_smooth = run;
+    if (o.solved) {
+      std::vector<JointPath> lines;
+      for (std::size_t k = 1; k < o.path.size(); ++k) lines.push_back(straight_path(o.path[k - 1], o.path[k]));
+      run.certified = certified(scene, lines);
+      run.length = o.length;
+      run.segments = static_cast<long>(lines.size());
+      r_trap = run, r_smooth = run;
+
+      auto start = std::chrono::steady_clock::now();
+      const Trajectory t = trapezoid_retime(scene.robot, o.path);
+      r_trap.retime_seconds = seconds_since(start);
+      r_trap.trajectory = true;
+      r_trap.m = measure(scene.robot, t);
+      shares(scene.robot, r_trap);
+
+      start = std::chrono::steady_clock::now();
+      const SmoothRetime s = smooth_retime(scene.robot, o.path);
+      r_smooth.retime_seconds = seconds_since(start);
+      r_smooth.trajectory = s.found;
+      r_smooth.m = measure(scene.robot, s.trajectory);
+      r_smooth.m.joint_travel = r_trap.m.joint_travel;
+      if (s.found) shares(scene.robot, r_smooth);
+      else r_smooth.m.duration = kNan;
+    }
+    r_trap.seconds = r_trap.path_seconds + r_trap.retime_seconds;
+    r_smooth.seconds = r_smooth.path_seconds + r_smooth.retime_seconds;
+    trapezoid.runs.push_back(r_trap);
+    smooth.runs.push_back(r_smooth);
+  }
+  return {trapezoid, smooth};
+}
+
+// ---- statistics and the table ----
+
+double quantile(std::vector<double> v, double q) {  // nearest rank; median averages the middle two
+  std::erase_if(v, [](double x) { return std::isnan(x); });
+  if (v.empty()) return kNan;
+  std::sort(v.begin(), v.end());
+  if (q == 0.5) return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::max<std::size_t>(rank, 1) - 1];
+}
+
+template <class F>
+std::vector<double> column(const Method& m, F f, bool only_trajectories = true) {
+  std::vector<double> out;
+  for (const Run& r : m.runs)
+    if (!only_trajectories || r.trajectory) out.push_back(f(r));
+  return out;
+}
+
+struct Row {
+  std::string scene, method;
+  double success = 0, certified = kNan, median_ms = kNan, p90_ms = kNan, travel = kNan, eq9 = kNan,
+         duration = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan;
+};
+
+Row summarise(const std::string& scene, const Method& m) {
+  Row row{scene, m.name};
+  const double n = static_cast<double>(m.runs.size());
+  double ok = 0, cert = 0;
+  for (const Run& r : m.runs) ok += r.trajectory, cert += r.trajectory && r.certified;
+  row.success = 100.0 * ok / n;
+  if (ok > 0) row.certified = 100.0 * cert / ok;
+  row.median_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.seconds; }, false), 0.5);
+  row.p90_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.seconds; }, false), 0.9);
+  row.path_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.path_seconds; }, false), 0.5);
+  row.travel = quantile(column(m, [](const Run& r) { return r.m.joint_travel; }), 0.5);
+  row.eq9 = quantile(column(m, [](const Run& r) { return r.m.eq9; }), 0.5);
+  row.duration = quantile(column(m, [](const Run& r) { return r.m.duration; }), 0.5);
+  row.jerk = 100.0 * quantile(column(m, [](const Run& r) { return r.jerk_share; }), 0.5);
+  row.torque = 100.0 * quantile(column(m, [](const Run& r) { return r.torque_share; }), 0.5);
+  row.torque_max = 100.0 * quantile(column(m, [](const Run& r) { return r.torque_share; }), 1.0);
+  return row;
+}
+
+std::string fixed(double v, int digits) {
+  if (std::isnan(v)) return "-";
+  if (std::isinf(v)) return "unbounded";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+const std::vector<std::string> kHeader = {"scene",      "planner",   "traj. %", "certified %", "median ms", "p90 ms",
+                                          "path ms",    "travel rad", "Eq. 9",  "T s",         "jerk %",    "torque % (max)"};
+
+std::vector<std::string> cells(const Row& r) {
+  return {r.scene,
+          r.method,
+          fixed(r.success, 0),
+          fixed(r.certified, 0),
+          fixed(r.median_ms, 2),
+          fixed(r.p90_ms, 2),
+          fixed(r.path_ms, 2),
+          fixed(r.travel, 3),
+          fixed(r.eq9, 3),
+          fixed(r.duration, 3),
+          fixed(r.jerk, 0),
+          fixed(r.torque, 0) + " (" + fixed(r.torque_max, 0) + ")"};
+}
+
+void print_table(std::ostream& out, const std::vector<Row>& rows) {
+  std::vector<std::size_t> width(kHeader.size());
+  for (std::size_t c = 0; c < kHeader.size(); ++c) width[c] = kHeader[c].size();
+  for (const Row& r : rows) {
+    const auto cs = cells(r);
+    for (std::size_t c = 0; c < cs.size(); ++c) width[c] = std::max(width[c], cs[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cs) {
+    for (std::size_t c = 0; c < cs.size(); ++c) out << (c ? "  " : "") << std::setw(static_cast<int>(width[c])) << std::left << cs[c];
+    out << '\n';
+  };
+  line(kHeader);
+  for (const Row& r : rows) line(cells(r));
+}
+
+void markdown_table(std::ostream& out, const std::vector<Row>& rows) {
+  for (std::size_t c = 0; c < kHeader.size(); ++c) out << "| " << kHeader[c] << ' ';
+  out << "|\n";
+  for (std::size_t c = 0; c < kHeader.size(); ++c) out << (c < 2 ? "|---" : "|---:");
+  out << "|\n";
+  for (const Row& r : rows) {
+    for (const std::string& c : cells(r)) out << "| " << c << ' ';
+    out << "|\n";
+  }
+}
+
+// ---- machine, date, .log ----
+
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 && name[0] ? std::string(name) : "UNKNOWN";
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+std::string utc_now(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[64];
+  std::strftime(buffer, sizeof buffer, format, &tm);
+  return buffer;
+}
+
+LogPlanner log_planner(const Method& m, bool heptaplan) {
+  LogPlanner p{m.name, m.settings, {}, {}};
+  p.properties = {"time REAL",          "solved BOOLEAN",           "trajectory found BOOLEAN",
+                  "certified collision free BOOLEAN", "solution length REAL", "joint travel REAL",
+                  "eq9 length REAL",    "duration REAL",            "peak jerk ratio REAL",
+                  "peak torque ratio REAL", "path time REAL",       "retime time REAL",
+                  "seed INTEGER",       heptaplan ? "heptaplan status ENUM" : "status ENUM"};
+  if (!heptaplan)
+    for (const char* extra : {"simplification time REAL", "solution segments INTEGER", "graph states INTEGER",
+                              "state validity checks INTEGER"})
+      p.properties.push_back(extra);
+  for (const Run& r : m.runs) {
+    const bool traj = r.trajectory;
+    std::vector<std::string> v = {log_real(r.seconds),
+                                  log_bool(r.solved),
+                                  log_bool(traj),
+                                  r.solved ? log_bool(r.certified) : "",
+                                  r.solved ? log_real(r.length) : "",
+                                  r.solved ? log_real(r.m.joint_travel) : "",
+                                  traj ? log_real(r.m.eq9) : "",
+                                  traj ? log_real(r.m.duration) : "",
+                                  traj ? log_real(r.jerk_share) : "",
+                                  traj ? log_real(r.torque_share) : "",
+                                  log_real(r.path_seconds),
+                                  log_real(r.retime_seconds),
+                                  std::to_string(r.seed),
+                                  std::to_string(r.status)};
+    if (!heptaplan) {
+      v.push_back(log_real(r.simplify_seconds));
+      v.push_back(r.solved ? std::to_string(r.segments) : "");
+      v.push_back(std::to_string(r.graph_states));
+      v.push_back(std::to_string(r.checks));
+    }
+    p.runs.push_back(v);
+  }
+  return p;
+}
+
+void write_log(const fs::path& file, const Scene& scene, const std::vector<Method>& methods, const OmplOptions& o,
+               int runs, double total_seconds, const std::string& date) {
+  LogExperiment e;
+  e.version = HEPTAPLAN_VERSION;
+  e.name = scene.name;
+  e.properties = {{"dof INTEGER", std::to_string(scene.robot.dof())},
+                  {"obstacles INTEGER", std::to_string(scene.world.polygons.size() + scene.world.circles.size())}};
+  e.host = host_name();
+  e.date = date;
+  std::ostringstream setup;
+  setup << "heptaplan_vs_ompl: heptaplan plan() against " << ompl_version()
+        << " RRTConnect + PathSimplifier::simplifyMax, retimed rest-to-rest per segment.\n"
+        << "Seeds 1.." << runs << " (heptaplan planner.seed; ompl::RNG::setSeed before each OMPL run).\n"
+        << "State validity: heptaplan arm_collides; DiscreteMotionValidator at " << o.resolution
+        << " of the joint box diagonal.\n"
+        << "certified collision free: heptaplan's continuous collision certificate of the path.\n";
+  e.setup = setup.str();
+  e.cpuinfo = cpu_model() + "\n" + std::to_string(std::thread::hardware_concurrency()) + " hardware threads\n";
+  e.seed = 1;
+  e.time_limit = o.time_limit;
+  e.memory_limit = 0.0;
+  e.runs_per_planner = runs;
+  e.total_time = total_seconds;
+  std::vector<std::string> status = {"status"}, hstatus = {"heptaplan_status"};
+  for (const std::string& s : planner_status_names()) status.push_back(s);
+  for (const Status s : {Status::success, Status::no_collision_free_path, Status::no_feasible_duration})
+    hstatus.push_back(to_string(s));
+  e.enums = {status, hstatus};
+  for (const Method& m : methods) e.planners.push_back(log_planner(m, &m == &methods.front()));
+  std::ostringstream text;
+  write_benchmark_log(text, e);
+  write_atomically(file, text.str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"heptaplan against OMPL's RRTConnect + simplifier on the same scenes"};
+  int runs = 100;
+  std::vector<std::string> scenes, sets;
+  OmplOptions ompl;
+  std::string markdown, log_dir;
+  app.add_option("--runs", runs, "seeds 1..N per method")->check(CLI::PositiveNumber);
+  app.add_option("--scene", scenes, "scene files (default: examples/*.yaml)");
+  app.add_option("--set", sets, "override a planner setting of every scene, KEY=VALUE (e.g. optimizer=cmaes)");
+  app.add_option("--ompl-time", ompl.time_limit, "RRTConnect time limit per run, s")->check(CLI::PositiveNumber);
+  app.add_option("--resolution", ompl.resolution, "OMPL motion check step, fraction of the joint box diagonal")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--range", ompl.range, "RRTConnect range, rad (default: OMPL's)");
+  app.add_option("--markdown", markdown, "write a Markdown section (docs/benchmarks-ompl.md)");
+  app.add_option("--log-dir", log_dir, "write one OMPL benchmark .log per scene into this directory");
+  CLI11_PARSE(app, argc, argv);
+
+  if (scenes.empty()) {
+    for (const auto& f : fs::directory_iterator(fs::path(HEPTAPLAN_SOURCE_DIR) / "examples"))
+      if (f.path().extension() == ".yaml") scenes.push_back(f.path().string());
+    std::sort(scenes.begin(), scenes.end());
+  }
+  const std::string date = utc_now("%Y-%m-%dT%H:%M:%S");
+  std::string name = "heptaplan";
+  for (const std::string& s : sets) name += " " + s;
+
+  std::vector<Row> rows;
+  try {
+    if (!log_dir.empty()) fs::create_directories(log_dir);
+    for (const std::string& file : scenes) {
+      const Scene scene = load_with(file, sets);
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<Method> methods = {run_heptaplan(scene, runs, name)};
+      auto [trapezoid, smooth] = run_ompl(scene, runs, ompl);
+      methods.push_back(std::move(trapezoid));
+      methods.push_back(std::move(smooth));
+      const double total = seconds_since(start);
+      const std::string stem = fs::path(file).stem().string();
+      for (const Method& m : methods) rows.push_back(summarise(stem, m));
+      if (!log_dir.empty()) write_log(fs::path(log_dir) / (stem + ".log"), scene, methods, ompl, runs, total, date);
+      std::cerr << stem << ": " << total << " s\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "heptaplan_vs_ompl: " << e.what() << '\n';
+    return 2;
+  }
+  print_table(std::cout, rows);
+
+  if (!markdown.empty()) {
+    std::ostringstream md;
+    md << "## Against OMPL (measured " << utc_now("%Y-%m-%d %H:%M UTC") << ")\n\n"
+       << "`build/bench/heptaplan_vs_ompl --runs " << runs;
+    for (const std::string& s : sets) md << " --set " << s;
+    md << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution << "` on " << cpu_model() << " ("
+       << std::thread::hardware_concurrency() << " hardware threads), single-threaded, " << ompl_version()
+       << ". Medians over seeds 1.." << runs << "; times over all runs, the other columns over runs with a trajectory.\n\n";
+    markdown_table(md, rows);
+    md << "\nWhere OMPL is faster (median time to a trajectory):\n\n";
+    bool any = false;
+    for (std::size_t i = 0; i + 2 < rows.size(); i += 3)
+      for (std::size_t j = 1; j <= 2; ++j)
+        if (rows[i + j].median_ms < rows[i].median_ms) {
+          any = true;
+          md << "- " << rows[i].scene << ": " << rows[i + j].method << " " << fixed(rows[i + j].median_ms, 2)
+             << " ms against heptaplan's " << fixed(rows[i].median_ms, 2) << " ms ("
+             << fixed(rows[i].median_ms / rows[i + j].median_ms, 1) << "x)\n";
+        }
+    if (!any) md << "- nowhere in this run\n";
+    try {
+      write_atomically(markdown, md.str());
+    } catch (const std::exception& e) {
+      std::cerr << "heptaplan_vs_ompl: " << e.what() << '\n';
+      return 2;
+    }
+  }
+  return 0;
+}
