@@ -2,6 +2,7 @@
 // the same path whatever ran before it in the process.
 #include "ompl_baseline.hpp"
 
+#include "heptaplan/certificate.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>
@@ -78,4 +79,27 @@ TEST(OmplBaseline, StatusNamesAreOmpls) {
   const auto names = planner_status_names();
   ASSERT_GT(names.size(), static_cast<std::size_t>(kOmplExactSolution));
   EXPECT_EQ(names[kOmplExactSolution], "Exact solution");
+}
+
+TEST(OmplBaseline, DiscreteMotionChecksCanLetAPathClipAnObstacle) {
+  // paper_case_3 at OMPL's default resolution (1% of the joint box diagonal, about 0.11 rad):
+  // some seed's simplified path passes OMPL's own check, yet heptaplan's continuous
+  // certificate proves a collision on one of its segments, and the arm does collide there.
+  const Scene s = scene("paper_case_3");
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    const OmplRun r = run(s, seed);
+    if (!r.solved || !r.simplified_valid) continue;
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      const JointPath line = straight_path(r.path[i - 1], r.path[i]);
+      const Certificate c = certify_path(s.robot, s.world, line);
+      if (c.verdict != CertificateVerdict::collision) continue;
+      std::vector<double> q(s.start.size());
+      line.evaluate(c.witness, 0, q);
+      EXPECT_TRUE(arm_collides(s.robot, s.world, q)) << "seed " << seed;
+      EXPECT_FALSE(arm_collides(s.robot, s.world, r.path[i - 1]));
+      EXPECT_FALSE(arm_collides(s.robot, s.world, r.path[i]));
+      return;
+    }
+  }
+  FAIL() << "no seed in 1..10 clipped an obstacle";
 }

@@ -46,6 +46,7 @@ struct Run {
   bool solved = false;      // the planner's own success (heptaplan: a certified trajectory)
   bool trajectory = false;  // a time-parameterised trajectory exists
   bool certified = false;   // heptaplan's continuous collision certificate holds for the path
+  bool clips = false;       // the certificate proves a collision: the path clips an obstacle
   double seconds = 0.0;     // wall time to the trajectory (OMPL: solve + simplify + retime)
   double path_seconds = 0.0, retime_seconds = 0.0;
   double length = kNan;     // Euclidean joint-space length (OMPL's measure)
@@ -76,12 +77,16 @@ Scene load_with(const fs::path& file, const std::vector<std::string>& sets) {
   return parse_scene(out.c_str(), file.string() + " with --set");
 }
 
-bool certified(const Scene& scene, const std::vector<JointPath>& pieces) {
+// Certifies every piece: sets run.certified, and run.clips when some piece provably collides.
+void certify(const Scene& scene, const std::vector<JointPath>& pieces, Run& run) {
   CertificateOptions proof_only;  // a proof of positive clearance; its tightness is not needed
   proof_only.tolerance = kInf;
-  for (const JointPath& p : pieces)
-    if (!certify_path(scene.robot, scene.world, p, proof_only).collision_free()) return false;
-  return true;
+  run.certified = true;
+  for (const JointPath& p : pieces) {
+    const CertificateVerdict v = certify_path(scene.robot, scene.world, p, proof_only).verdict;
+    run.certified &= v == CertificateVerdict::collision_free;
+    run.clips |= v == CertificateVerdict::collision;
+  }
 }
 
 void shares(const Robot& robot, Run& run) {
@@ -110,7 +115,7 @@ Method run_heptaplan(const Scene& base, int runs, const std::string& name) {
     run.status = static_cast<int>(r.status);
     run.solved = run.trajectory = r.success();
     if (r.path) {
-      run.certified = certified(scene, {*r.path});
+      certify(scene, {*r.path}, run);
       run.length = euclidean_length(*r.path);
       run.m.joint_travel = joint_travel(*r.path);
       run.m.eq9 = eq9_length(*r.path);
@@ -156,7 +161,7 @@ std::pair<Method, Method> run_ompl(const Scene& scene, int runs, const OmplOptio
     if (o.solved) {
       std::vector<JointPath> lines;
       for (std::size_t k = 1; k < o.path.size(); ++k) lines.push_back(straight_path(o.path[k - 1], o.path[k]));
-      run.certified = certified(scene, lines);
+      certify(scene, lines, run);
       run.length = o.length;
       run.segments = static_cast<long>(lines.size());
       r_trap = run, r_smooth = run;
@@ -207,14 +212,22 @@ std::vector<double> column(const Method& m, F f, bool only_trajectories = true) 
 struct Row {
   std::string scene, method;
   double success = 0, certified = kNan, median_ms = kNan, p90_ms = kNan, travel = kNan, eq9 = kNan,
-         duration = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan;
+         duration = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan, segments = kNan;
+  int clips = 0, trajectories = 0;  // runs whose path provably collides; runs with a trajectory
+  int over_torque = 0;              // runs whose torque exceeds a limit somewhere
 };
 
 Row summarise(const std::string& scene, const Method& m) {
   Row row{scene, m.name};
   const double n = static_cast<double>(m.runs.size());
   double ok = 0, cert = 0;
-  for (const Run& r : m.runs) ok += r.trajectory, cert += r.trajectory && r.certified;
+  for (const Run& r : m.runs) {
+    ok += r.trajectory, cert += r.trajectory && r.certified;
+    row.clips += r.trajectory && r.clips;
+    row.over_torque += r.trajectory && r.torque_share > 1.0 + 1e-9;
+  }
+  row.trajectories = static_cast<int>(ok);
+  row.segments = quantile(column(m, [](const Run& r) { return static_cast<double>(r.segments); }), 0.5);
   row.success = 100.0 * ok / n;
   if (ok > 0) row.certified = 100.0 * cert / ok;
   row.median_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.seconds; }, false), 0.5);
@@ -238,7 +251,7 @@ std::string fixed(double v, int digits) {
 }
 
 const std::vector<std::string> kHeader = {"scene",      "planner",   "traj. %", "certified %", "median ms", "p90 ms",
-                                          "path ms",    "travel rad", "Eq. 9",  "T s",         "jerk %",    "torque % (max)"};
+                                          "path ms",    "segments", "travel rad", "Eq. 9",  "T s",         "jerk %",    "torque % (max)"};
 
 std::vector<std::string> cells(const Row& r) {
   return {r.scene,
@@ -248,6 +261,7 @@ std::vector<std::string> cells(const Row& r) {
           fixed(r.median_ms, 2),
           fixed(r.p90_ms, 2),
           fixed(r.path_ms, 2),
+          fixed(r.segments, 0),
           fixed(r.travel, 3),
           fixed(r.eq9, 3),
           fixed(r.duration, 3),
@@ -279,6 +293,62 @@ void markdown_table(std::ostream& out, const std::vector<Row>& rows) {
     for (const std::string& c : cells(r)) out << "| " << c << ' ';
     out << "|\n";
   }
+}
+
+// Per scene: OMPL paths that provably clip an obstacle, and those the certificate leaves undecided.
+std::string certificate_notes(const std::vector<Row>& rows) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i + 2 < rows.size(); i += 3) {
+    const Row& r = rows[i + 1];  // the trapezoid row: every OMPL path has a trapezoid
+    const int uncertified = static_cast<int>(std::lround(r.trajectories * (100.0 - r.certified) / 100.0));
+    if (uncertified == 0) continue;
+    out << "- " << r.scene << ": " << uncertified << " of " << r.trajectories << " paths, " << r.clips
+        << " of them provably colliding (the rest undecided)\n";
+  }
+  return out.str().empty() ? "- none\n" : out.str();
+}
+
+constexpr const char* kBegin = "<!-- heptaplan_vs_ompl: generated from here -->";
+constexpr const char* kEnd = "<!-- heptaplan_vs_ompl: generated up to here -->";
+
+// What the table says, in words: where OMPL is faster, where its trajectories break a limit,
+// which of its paths the certificate rejects.
+std::string findings(const std::vector<Row>& rows) {
+  std::ostringstream md;
+  md << "Where OMPL is faster (median time to a trajectory):\n\n";
+  bool any = false;
+  for (std::size_t i = 0; i + 2 < rows.size(); i += 3)
+    for (std::size_t j = 1; j <= 2; ++j)
+      if (rows[i + j].median_ms < rows[i].median_ms) {
+        any = true;
+        md << "- " << rows[i].scene << ": " << rows[i + j].method << " " << fixed(rows[i + j].median_ms, 2)
+           << " ms against heptaplan's " << fixed(rows[i].median_ms, 2) << " ms ("
+           << fixed(rows[i].median_ms / rows[i + j].median_ms, 1) << "x faster)\n";
+      }
+  if (!any) md << "- nowhere in this run\n";
+  md << "\nOMPL trajectories whose torque exceeds a limit (the trapezoid ignores torque):\n\n";
+  any = false;
+  for (const Row& r : rows)
+    if (r.over_torque > 0) {
+      any = true;
+      md << "- " << r.scene << ", " << r.method << ": " << r.over_torque << " of " << r.trajectories << " runs\n";
+    }
+  if (!any) md << "- none\n";
+  md << "\nOMPL paths that heptaplan's continuous certificate does not certify (the same paths in both OMPL rows):\n\n"
+     << certificate_notes(rows);
+  return md.str();
+}
+
+// `file`'s text with the generated part replaced by `section`, or `section` appended.
+std::string spliced(const std::string& file, const std::string& section) {
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t begin = text.find(kBegin), end = text.find(kEnd);
+  if (begin == std::string::npos || end == std::string::npos || end < begin)
+    return text + (text.empty() || text.back() == '\n' ? "" : "\n") + section;
+  std::size_t after = end + std::string(kEnd).size();
+  if (after < text.size() && text[after] == '\n') ++after;
+  return text.substr(0, begin) + section + text.substr(after);
 }
 
 // ---- machine, date, .log ----
@@ -425,29 +495,22 @@ int main(int argc, char** argv) {
     return 2;
   }
   print_table(std::cout, rows);
+  std::cout << '\n' << findings(rows);
 
   if (!markdown.empty()) {
     std::ostringstream md;
-    md << "## Against OMPL (measured " << utc_now("%Y-%m-%d %H:%M UTC") << ")\n\n"
+    md << kBegin << "\n### Measured " << utc_now("%Y-%m-%d %H:%M UTC") << "\n\n"
        << "`build/bench/heptaplan_vs_ompl --runs " << runs;
     for (const std::string& s : sets) md << " --set " << s;
-    md << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution << "` on " << cpu_model() << " ("
-       << std::thread::hardware_concurrency() << " hardware threads), single-threaded, " << ompl_version()
-       << ". Medians over seeds 1.." << runs << "; times over all runs, the other columns over runs with a trajectory.\n\n";
+    md << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution;
+    if (ompl.range > 0.0) md << " --range " << ompl.range;
+    md << " --markdown " << markdown << "` on " << cpu_model() << " (" << std::thread::hardware_concurrency()
+       << " hardware threads), single-threaded, " << ompl_version() << ". Medians over seeds 1.." << runs
+       << "; times over all runs, the other columns over the runs with a trajectory.\n\n";
     markdown_table(md, rows);
-    md << "\nWhere OMPL is faster (median time to a trajectory):\n\n";
-    bool any = false;
-    for (std::size_t i = 0; i + 2 < rows.size(); i += 3)
-      for (std::size_t j = 1; j <= 2; ++j)
-        if (rows[i + j].median_ms < rows[i].median_ms) {
-          any = true;
-          md << "- " << rows[i].scene << ": " << rows[i + j].method << " " << fixed(rows[i + j].median_ms, 2)
-             << " ms against heptaplan's " << fixed(rows[i].median_ms, 2) << " ms ("
-             << fixed(rows[i].median_ms / rows[i + j].median_ms, 1) << "x)\n";
-        }
-    if (!any) md << "- nowhere in this run\n";
+    md << "\n" << findings(rows) << kEnd << "\n";
     try {
-      write_atomically(markdown, md.str());
+      write_atomically(markdown, spliced(markdown, md.str()));
     } catch (const std::exception& e) {
       std::cerr << "heptaplan_vs_ompl: " << e.what() << '\n';
       return 2;
