@@ -19,7 +19,7 @@ target_compile_definitions(heptaplan_ompl_baseline PRIVATE HEPTAPLAN_OMPL_VERSIO
 target_compile_options(heptaplan_ompl_baseline PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(heptaplan_vs_ompl vs_ompl.cpp)
-target_link_libraries(heptaplan_vs_ompl PRIVATE heptaplan_ompl_baseline yaml-cpp)
+target_link_libraries(heptaplan_vs_ompl PRIVATE heptaplan_ompl_baseline yaml-cpp CLI11::CLI11)
 target_compile_definitions(heptaplan_vs_ompl PRIVATE
   HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEPTAPLAN_VERSION="${PROJECT_VERSION}")
 target_compile_options(heptaplan_vs_ompl PRIVATE -Wall -Wextra -Wpedantic)

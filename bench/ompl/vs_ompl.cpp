@@ -50,6 +50,7 @@ struct Run {
   double seconds = 0.0;     // wall time to the trajectory (OMPL: solve + simplify + retime)
   double path_seconds = 0.0, retime_seconds = 0.0;
   double length = kNan;     // Euclidean joint-space length (OMPL's measure)
+  double least = kNan;      // least feasible duration of the path (OMPL's retimings: their duration)
   Measures m;               // duration, joint travel, Eq. 9, peaks
   double jerk_share = kNan, torque_share = kNan;
   int status = 0;           // heptaplan Status or ompl PlannerStatus
@@ -123,6 +124,7 @@ Method run_heptaplan(const Scene& base, int runs, const std::string& name) {
     }
     if (r.success()) {
       run.m.duration = *r.duration;
+      run.least = r.feasible_min;
       run.m.velocity = r.peak->velocity;
       run.m.acceleration = r.peak->acceleration;
       run.m.jerk = r.peak->jerk;
@@ -171,16 +173,19 @@ std::pair<Method, Method> run_ompl(const Scene& scene, int runs, const OmplOptio
       r_trap.retime_seconds = seconds_since(start);
       r_trap.trajectory = true;
       r_trap.m = measure(scene.robot, t);
+      r_trap.least = r_trap.m.duration;
       shares(scene.robot, r_trap);
 
       start = std::chrono::steady_clock::now();
       const SmoothRetime s = smooth_retime(scene.robot, o.path);
       r_smooth.retime_seconds = seconds_since(start);
       r_smooth.trajectory = s.found;
-      r_smooth.m = measure(scene.robot, s.trajectory);
-      r_smooth.m.joint_travel = r_trap.m.joint_travel;
-      if (s.found) shares(scene.robot, r_smooth);
-      else r_smooth.m.duration = kNan;
+      if (s.found) {
+        r_smooth.m = measure(scene.robot, s.trajectory);
+        r_smooth.least = r_smooth.m.duration;
+        shares(scene.robot, r_smooth);
+      }
+      r_smooth.m.joint_travel = r_trap.m.joint_travel;  // the path's, with or without a timing
     }
     r_trap.seconds = r_trap.path_seconds + r_trap.retime_seconds;
     r_smooth.seconds = r_smooth.path_seconds + r_smooth.retime_seconds;
@@ -212,7 +217,7 @@ std::vector<double> column(const Method& m, F f, bool only_trajectories = true) 
 struct Row {
   std::string scene, method;
   double success = 0, certified = kNan, median_ms = kNan, p90_ms = kNan, travel = kNan, eq9 = kNan,
-         duration = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan, segments = kNan;
+         duration = kNan, least = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan, segments = kNan;
   int clips = 0, trajectories = 0;  // runs whose path provably collides; runs with a trajectory
   int over_torque = 0;              // runs whose torque exceeds a limit somewhere
 };
@@ -236,6 +241,7 @@ Row summarise(const std::string& scene, const Method& m) {
   row.travel = quantile(column(m, [](const Run& r) { return r.m.joint_travel; }), 0.5);
   row.eq9 = quantile(column(m, [](const Run& r) { return r.m.eq9; }), 0.5);
   row.duration = quantile(column(m, [](const Run& r) { return r.m.duration; }), 0.5);
+  row.least = quantile(column(m, [](const Run& r) { return r.least; }), 0.5);
   row.jerk = 100.0 * quantile(column(m, [](const Run& r) { return r.jerk_share; }), 0.5);
   row.torque = 100.0 * quantile(column(m, [](const Run& r) { return r.torque_share; }), 0.5);
   row.torque_max = 100.0 * quantile(column(m, [](const Run& r) { return r.torque_share; }), 1.0);
@@ -251,7 +257,7 @@ std::string fixed(double v, int digits) {
 }
 
 const std::vector<std::string> kHeader = {"scene",      "planner",   "traj. %", "certified %", "median ms", "p90 ms",
-                                          "path ms",    "segments", "travel rad", "Eq. 9",  "T s",         "jerk %",    "torque % (max)"};
+                                          "path ms",    "segments", "travel rad", "Eq. 9",  "T s", "T min s",         "jerk %",    "torque % (max)"};
 
 std::vector<std::string> cells(const Row& r) {
   return {r.scene,
@@ -265,6 +271,7 @@ std::vector<std::string> cells(const Row& r) {
           fixed(r.travel, 3),
           fixed(r.eq9, 3),
           fixed(r.duration, 3),
+          fixed(r.least, 3),
           fixed(r.jerk, 0),
           fixed(r.torque, 0) + " (" + fixed(r.torque_max, 0) + ")"};
 }
@@ -378,7 +385,7 @@ LogPlanner log_planner(const Method& m, bool heptaplan) {
   LogPlanner p{m.name, m.settings, {}, {}};
   p.properties = {"time REAL",          "solved BOOLEAN",           "trajectory found BOOLEAN",
                   "certified collision free BOOLEAN", "solution length REAL", "joint travel REAL",
-                  "eq9 length REAL",    "duration REAL",            "peak jerk ratio REAL",
+                  "eq9 length REAL",    "duration REAL",            "least duration REAL",            "peak jerk ratio REAL",
                   "peak torque ratio REAL", "path time REAL",       "retime time REAL",
                   "seed INTEGER",       heptaplan ? "heptaplan status ENUM" : "status ENUM"};
   if (!heptaplan)
@@ -395,6 +402,7 @@ LogPlanner log_planner(const Method& m, bool heptaplan) {
                                   r.solved ? log_real(r.m.joint_travel) : "",
                                   traj ? log_real(r.m.eq9) : "",
                                   traj ? log_real(r.m.duration) : "",
+                                  traj ? log_real(r.least) : "",
                                   traj ? log_real(r.jerk_share) : "",
                                   traj ? log_real(r.torque_share) : "",
                                   log_real(r.path_seconds),
