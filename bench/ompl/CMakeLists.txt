@@ -37,6 +37,11 @@ foreach(name test_retime test_benchmark_log test_ompl_baseline)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
 endforeach()
 
+add_test(NAME vs_ompl_markdown_keeps_hand_text
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/markdown -DVS=$<TARGET_FILE:heptaplan_vs_ompl>
+    -DSCENE=${PROJECT_SOURCE_DIR}/examples/free_space.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/check_markdown.cmake)
+set_tests_properties(vs_ompl_markdown_keeps_hand_text PROPERTIES TIMEOUT 120)
+
 # End to end: the comparison program writes .log files for two seeds of free_space, and OMPL's
 # own ompl_benchmark_statistics (Debian: ompl-demos, not installed by default: it pulls in
 # matplotlib and scipy) loads them into a database with every run. Point
