@@ -64,18 +64,36 @@ struct Method {
   std::vector<Run> runs;
 };
 
-// Scenes with `planner:` keys overridden by "KEY=VALUE" (VALUE is YAML).
-Scene load_with(const fs::path& file, const std::vector<std::string>& sets) {
-  if (sets.empty()) return load_scene(file);
+// The scene's YAML with `planner:` keys overridden by "KEY=VALUE" (VALUE is YAML).
+YAML::Node scene_yaml(const fs::path& file, const std::vector<std::string>& sets) {
   YAML::Node root = YAML::LoadFile(file.string());
   for (const std::string& set : sets) {
     const std::size_t eq = set.find('=');
     if (eq == std::string::npos || eq == 0) throw SceneError("--set " + set + ": expected KEY=VALUE");
     root["planner"][set.substr(0, eq)] = YAML::Load(set.substr(eq + 1));
   }
+  return root;
+}
+
+Scene load_with(const fs::path& file, const std::vector<std::string>& sets) {
+  if (sets.empty()) return load_scene(file);  // line numbers of the file itself in messages
   YAML::Emitter out;
-  out << root;
+  out << scene_yaml(file, sets);
   return parse_scene(out.c_str(), file.string() + " with --set");
+}
+
+// The planner keys the scene sets (after --set), for the log; the others are at their defaults.
+std::vector<std::pair<std::string, std::string>> planner_keys(const fs::path& file, const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  const YAML::Node planner = scene_yaml(file, sets)["planner"];
+  if (!planner.IsMap()) return keys;
+  for (const auto& kv : planner) {
+    if (kv.first.as<std::string>() == "seed") continue;  // each run has its own
+    YAML::Emitter value;
+    value << YAML::Flow << kv.second;
+    keys.push_back({kv.first.as<std::string>(), value.c_str()});
+  }
+  return keys;
 }
 
 // Certifies every piece: sets run.certified, and run.clips when some piece provably collides.
@@ -95,14 +113,9 @@ void shares(const Robot& robot, Run& run) {
   run.torque_share = worst_share(run.m.torque, robot, &Link::max_torque);
 }
 
-Method run_heptaplan(const Scene& base, int runs, const std::string& name) {
-  Method method{name, {}, {}};
-  const PlannerOptions& o = base.planner;
-  method.settings = {{"population", std::to_string(o.population)},
-                     {"path_generations", std::to_string(o.path_generations)},
-                     {"trajectory_generations", std::to_string(o.trajectory_generations)},
-                     {"samples", std::to_string(o.samples)},
-                     {"duration_search", o.duration_search == DurationSearch::exact ? "exact" : "ga"}};
+Method run_heptaplan(const Scene& base, int runs, const std::string& name,
+                     std::vector<std::pair<std::string, std::string>> settings) {
+  Method method{name, std::move(settings), {}};
   for (int i = 1; i <= runs; ++i) {
     Scene scene = base;
     scene.planner.seed = static_cast<std::uint64_t>(i);
@@ -488,7 +501,7 @@ int main(int argc, char** argv) {
     for (const std::string& file : scenes) {
       const Scene scene = load_with(file, sets);
       const auto start = std::chrono::steady_clock::now();
-      std::vector<Method> methods = {run_heptaplan(scene, runs, name)};
+      std::vector<Method> methods = {run_heptaplan(scene, runs, name, planner_keys(file, sets))};
       auto [trapezoid, smooth] = run_ompl(scene, runs, ompl);
       methods.push_back(std::move(trapezoid));
       methods.push_back(std::move(smooth));
