@@ -394,7 +394,7 @@ std::string utc_now(const char* format) {
   return buffer;
 }
 
-LogPlanner log_planner(const Method& m, bool heptaplan) {
+LogPlanner log_planner(const Method& m, bool heptaplan, const Robot& robot) {
   LogPlanner p{m.name, m.settings, {}, {}};
   p.properties = {"time REAL",          "solved BOOLEAN",           "trajectory found BOOLEAN",
                   "certified collision free BOOLEAN", "solution length REAL", "joint travel REAL",
@@ -405,6 +405,11 @@ LogPlanner log_planner(const Method& m, bool heptaplan) {
     for (const char* extra : {"simplification time REAL", "solution segments INTEGER", "graph states INTEGER",
                               "state validity checks INTEGER"})
       p.properties.push_back(extra);
+  const int dof = robot.dof();
+  for (int k = 1; k <= dof; ++k) {
+    p.properties.push_back("peak jerk ratio joint " + std::to_string(k) + " REAL");
+    p.properties.push_back("peak torque ratio joint " + std::to_string(k) + " REAL");
+  }
   for (const Run& r : m.runs) {
     const bool traj = r.trajectory;
     std::vector<std::string> v = {log_real(r.seconds),
@@ -427,6 +432,10 @@ LogPlanner log_planner(const Method& m, bool heptaplan) {
       v.push_back(r.solved ? std::to_string(r.segments) : "");
       v.push_back(std::to_string(r.graph_states));
       v.push_back(std::to_string(r.checks));
+    }
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dof); ++k) {  // per joint, as a share of its limit
+      v.push_back(traj ? log_real(r.m.jerk[k] / robot.links[k].max_jerk) : "");
+      v.push_back(traj ? log_real(r.m.torque[k] / robot.links[k].max_torque) : "");
     }
     p.runs.push_back(v);
   }
@@ -461,7 +470,7 @@ void write_log(const fs::path& file, const Scene& scene, const std::vector<Metho
   for (const Status s : {Status::success, Status::no_collision_free_path, Status::no_feasible_duration})
     hstatus.push_back(to_string(s));
   e.enums = {status, hstatus};
-  for (const Method& m : methods) e.planners.push_back(log_planner(m, &m == &methods.front()));
+  for (const Method& m : methods) e.planners.push_back(log_planner(m, &m == &methods.front(), scene.robot));
   std::ostringstream text;
   write_benchmark_log(text, e);
   write_atomically(file, text.str());
