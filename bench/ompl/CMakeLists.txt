@@ -24,6 +24,12 @@ target_compile_definitions(heptaplan_vs_ompl PRIVATE
   HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEPTAPLAN_VERSION="${PROJECT_VERSION}")
 target_compile_options(heptaplan_vs_ompl PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(heptaplan_vs_ompl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# --threads: heptaplan's path search may run on TBB; cap it like the CLI's --threads does.
+find_package(TBB QUIET)
+if(TBB_FOUND)
+  target_link_libraries(heptaplan_vs_ompl PRIVATE TBB::tbb)
+  target_compile_definitions(heptaplan_vs_ompl PRIVATE HEPTAPLAN_HAVE_TBB)
+endif()
 
 if(NOT HEPTAPLAN_BUILD_TESTS)
   return()

@@ -15,6 +15,10 @@
 
 #include <unistd.h>
 
+#ifdef HEPTAPLAN_HAVE_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +28,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -491,9 +496,17 @@ int main(int argc, char** argv) {
   app.add_option("--resolution", ompl.resolution, "OMPL motion check step, fraction of the joint box diagonal")
       ->check(CLI::PositiveNumber);
   app.add_option("--range", ompl.range, "RRTConnect range, rad (default: OMPL's)");
+  int threads = 1;
+  app.add_option("--threads", threads,
+                 "worker threads for heptaplan's path search (default 1, as OMPL's RRTConnect; 0: all cores)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--markdown", markdown, "write a Markdown section (docs/benchmarks-ompl.md)");
   app.add_option("--log-dir", log_dir, "write one OMPL benchmark .log per scene into this directory");
   CLI11_PARSE(app, argc, argv);
+#ifdef HEPTAPLAN_HAVE_TBB
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+#endif
 
   if (scenes.empty()) {
     for (const auto& f : fs::directory_iterator(fs::path(HEPTAPLAN_SOURCE_DIR) / "examples"))
@@ -532,10 +545,10 @@ int main(int argc, char** argv) {
     md << kBegin << "\n### Measured " << utc_now("%Y-%m-%d %H:%M UTC") << "\n\n"
        << "`build/bench/heptaplan_vs_ompl --runs " << runs;
     for (const std::string& s : sets) md << " --set " << s;
-    md << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution;
+    md << " --threads " << threads << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution;
     if (ompl.range > 0.0) md << " --range " << ompl.range;
     md << " --markdown " << markdown << "` on " << cpu_model() << " (" << std::thread::hardware_concurrency()
-       << " hardware threads), single-threaded, " << ompl_version() << ". Medians over seeds 1.." << runs
+       << " hardware threads), " << (threads == 1 ? std::string("single-threaded") : "heptaplan on " + (threads ? std::to_string(threads) : std::string("all")) + " threads, OMPL single-threaded") << ", " << ompl_version() << ". Medians over seeds 1.." << runs
        << "; times over all runs, the other columns over the runs with a trajectory.\n\n";
     markdown_table(md, rows);
     md << "\n" << findings(rows) << kEnd << "\n";
