@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace heptaplan::bench {
 namespace {
@@ -68,6 +69,7 @@ double Trajectory::duration() const {
 }
 
 void Trajectory::state(double t, std::span<double> q, std::span<double> qd, std::span<double> qdd) const {
+  if (segments.empty()) throw std::logic_error("Trajectory::state: a trajectory without motion has no state");
   std::size_t i = 0;
   while (i + 1 < segments.size() && t >= segments[i].duration) t -= segments[i++].duration;
   const TimedSegment& seg = segments[i];

@@ -33,6 +33,7 @@ struct Trajectory {
   double duration() const;
   // Angles, velocities and accelerations at time t in [0, duration()]. At a phase switch of a
   // trapezoid the acceleration is that of the later phase. Each span has dof elements.
+  // Throws std::logic_error when there are no segments (start = goal).
   void state(double t, std::span<double> q, std::span<double> qd, std::span<double> qdd) const;
 };
 
