@@ -17,6 +17,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # PNG figures, confined to src/png.cpp
 
 add_library(heptaplan
   src/geometry.cpp
@@ -35,6 +37,16 @@ add_library(heptaplan
   src/result_io.cpp
   src/verify.cpp
   src/study.cpp
+  src/figure.cpp
+  src/svg.cpp
+  src/png.cpp
+  src/plot.cpp
+  src/figure_motion.cpp
+  src/figure_joints.cpp
+  src/figure_search.cpp
+  src/figure_study.cpp
+  src/report.cpp
+  src/report_html.cpp
 )
 add_library(heptaplan::heptaplan ALIAS heptaplan)
 target_include_directories(heptaplan PUBLIC
@@ -42,7 +54,7 @@ target_include_directories(heptaplan PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heptaplan
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 target_compile_options(heptaplan PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(heptaplan_cli app/main.cpp)

@@ -1,6 +1,7 @@
 // heptaplan: plan, verify and study point-to-point motions of planar arms.
 // Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input.
 #include "heptaplan/planner.hpp"
+#include "heptaplan/report.hpp"
 #include "heptaplan/result_io.hpp"
 #include "heptaplan/scene.hpp"
 #include "heptaplan/study.hpp"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -93,8 +95,25 @@ int run_plan(const PlanArgs& a) {
   const Result result = plan(scene);
   const fs::path out = a.out.empty() ? default_folder(scene.name) : fs::path(a.out);
   write_outputs(out, scene, result);
-  if (!a.quiet) print_summary(scene, result, out);
+  // The figures are drawn from the result as saved, exactly as `heptaplan report` draws them.
+  const auto drawing = std::chrono::steady_clock::now();
+  write_report(out, scene, parse_result(result_json(result), (out / "result.json").string()));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawing).count();
+  if (!a.quiet) {
+    print_summary(scene, result, out);
+    std::printf("  report    %s and its figures (%.1f ms drawing)\n", (out / "report.html").string().c_str(), ms);
+  }
   return result.success() ? kSuccess : kNotFound;
+}
+
+int run_report(const std::string& scene_file, const std::string& result_file, const std::string& out_arg, bool png) {
+  const Scene scene = load_scene(scene_file);
+  const ResultFile result = read_result(result_file);
+  check_fits(scene, result, result_file);
+  const fs::path out = out_arg.empty() ? fs::path(result_file).parent_path() : fs::path(out_arg);
+  for (const fs::path& f : write_report(out.empty() ? fs::path(".") : out, scene, result, png))
+    std::printf("wrote %s\n", f.string().c_str());
+  return kSuccess;
 }
 
 int run_verify(const std::string& scene_file, const std::string& result_file) {
@@ -116,8 +135,9 @@ int run_study_command(const std::string& scene_file, int runs, std::uint64_t see
   const auto all = run_study(scene, runs, seed, [&](const StudyRun& run) { csv += study_csv_row(run); });
   fs::create_directories(out);
   write_atomically(out / "study.csv", csv);
+  write_atomically(out / "study.svg", to_svg(study_figure(all)));
   std::printf("%s", study_table(all).c_str());
-  std::printf("wrote %s\n", (out / "study.csv").string().c_str());
+  std::printf("wrote %s and study.svg\n", (out / "study.csv").string().c_str());
   return std::any_of(all.begin(), all.end(), [](const StudyRun& r) { return r.result.success(); }) ? kSuccess
                                                                                                     : kNotFound;
 }
@@ -149,6 +169,14 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--seed", study_seed, "seed of the first run");
   study_cmd->add_option("-o,--out", study_out, "output folder (default out/<scene name>)");
 
+  std::string report_scene, report_result, report_out;
+  bool report_png = false;
+  CLI::App* report_cmd = app.add_subcommand("report", "redraw the figures and report.html of a saved result");
+  report_cmd->add_option("SCENE", report_scene, "scene file")->required();
+  report_cmd->add_option("RESULT", report_result, "result.json")->required();
+  report_cmd->add_option("-o,--out", report_out, "output folder (default: the folder of RESULT)");
+  report_cmd->add_flag("--png", report_png, "also write PNGs of the figures (motion, joints, search)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -158,6 +186,7 @@ int main(int argc, char** argv) {
   try {
     if (plan_cmd->parsed()) return run_plan(plan_args);
     if (verify_cmd->parsed()) return run_verify(verify_scene, verify_result);
+    if (report_cmd->parsed()) return run_report(report_scene, report_result, report_out, report_png);
     return run_study_command(study_scene, study_runs, study_seed, study_out);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "heptaplan: %s\n", e.what());

@@ -82,6 +82,64 @@ const json& member(const json& j, const char* name, const std::string& source, c
   return j[name];
 }
 
+// The value at `name` when present and not null, checked by `read`.
+template <class Read>
+auto optional_key(const json& parent, const char* name, const std::string& key, Read read)
+    -> std::optional<decltype(read(parent, key))> {
+  if (!parent.is_object() || !parent.contains(name) || parent[name].is_null()) return std::nullopt;
+  return read(parent[name], key);
+}
+
+// Everything the figures and the report show beyond what a checker needs.
+void parse_extras(const json& j, const std::string& source, ResultFile& r) {
+  const auto text = [&](const json& v, const std::string& key) {
+    if (!v.is_string()) fail(source, key, "expected a string");
+    return v.get<std::string>();
+  };
+  const auto list = [&](const json& v, const std::string& key) { return number_list(v, source, key); };
+  const auto generation = [&](const json& v, const std::string& key) {
+    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 1'000'000'000)
+      fail(source, key, "expected a generation (an integer >= 1)");
+    return v.get<int>();
+  };
+  const json none = json::object();
+  const json& path = j.contains("path") && j["path"].is_object() ? j["path"] : none;
+  const json& trajectory = j.contains("trajectory") && j["trajectory"].is_object() ? j["trajectory"] : none;
+  r.scene = optional_key(j, "scene", "scene", text).value_or("");
+  r.seed = optional_key(j, "seed", "seed", [&](const json& v, const std::string& key) {
+    if (!v.is_number_unsigned()) fail(source, key, "expected an integer >= 0");
+    return v.get<std::uint64_t>();
+  });
+  r.escape_generation = optional_key(path, "escape_generation", "path.escape_generation", generation);
+  r.path_history = optional_key(path, "history", "path.history", list).value_or(std::vector<double>{});
+  r.joint_distance = optional_key(path, "joint_distance", "path.joint_distance", list).value_or(std::vector<double>{});
+  r.duration_history = optional_key(trajectory, "history", "trajectory.history", list).value_or(std::vector<double>{});
+  if (trajectory.contains("escape") && !trajectory["escape"].is_null())
+    r.duration_escape_generation = generation(member(trajectory["escape"], "generation", source,
+                                                     "trajectory.escape.generation"),
+                                              "trajectory.escape.generation");
+  r.duration_search = optional_key(trajectory, "search", "trajectory.search", text).value_or("");
+  r.binding = optional_key(trajectory, "binding", "trajectory.binding", text).value_or("");
+  r.feasible_duration = optional_key(trajectory, "feasible_duration", "trajectory.feasible_duration",
+                                     [&](const json& v, const std::string& key) {
+                                       const std::vector<double> x = list(v, key);
+                                       if (x.size() != 2) fail(source, key, "expected [min, max]");
+                                       return std::pair(x[0], x[1]);
+                                     });
+  r.torque_certified = optional_key(trajectory, "torque_certified", "trajectory.torque_certified",
+                                    [&](const json& v, const std::string& key) {
+                                      if (!v.is_boolean()) fail(source, key, "expected true or false");
+                                      return v.get<bool>();
+                                    });
+  if (j.contains("settings") && !j["settings"].is_null()) {
+    if (!j["settings"].is_object()) fail(source, "settings", "expected an object");
+    for (const auto& [key, value] : j["settings"].items())
+      r.settings.emplace_back(key, value.is_string() ? value.get<std::string>() : value.dump());
+  }
+  if (j.contains("timing") && j["timing"].is_object())
+    r.total_seconds = optional_finite(j["timing"], "total_seconds", source, "timing.total_seconds");
+}
+
 }  // namespace
 
 std::string result_json(const Result& r) {
@@ -158,14 +216,14 @@ std::string trajectory_csv(const Robot& robot, const JointPath& path, double dur
 namespace {
 
 // The content in a temporary file beside `file`, flushed to disk; returns its path.
-std::filesystem::path write_temporary(const std::filesystem::path& file, const std::string& content) {
+std::filesystem::path write_temporary(const std::filesystem::path& file, const std::string& content, bool sync = true) {
   std::string name = file.filename().string();
   name.append(".tmp.").append(std::to_string(::getpid()));
   const std::filesystem::path tmp = file.parent_path() / std::string(".").append(name);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
-                  std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+                  std::fflush(f) == 0 && (!sync || ::fsync(::fileno(f)) == 0);
   if (std::fclose(f) != 0 || !ok) {
     std::filesystem::remove(tmp);
     throw std::runtime_error(tmp.string() + ": write failed");
@@ -175,8 +233,8 @@ std::filesystem::path write_temporary(const std::filesystem::path& file, const s
 
 }  // namespace
 
-void write_atomically(const std::filesystem::path& file, const std::string& content) {
-  std::filesystem::rename(write_temporary(file, content), file);
+void write_atomically(const std::filesystem::path& file, const std::string& content, bool sync) {
+  std::filesystem::rename(write_temporary(file, content, sync), file);
 }
 
 void write_outputs(const std::filesystem::path& folder, const Scene& scene, const Result& result) {
@@ -211,7 +269,11 @@ ResultFile parse_result(const std::string& text, const std::string& source) {
   r.status = status.get<std::string>();
   if (r.status != "success" && r.status != "no_collision_free_path" && r.status != "no_feasible_duration")
     fail(source, "status", "unknown status '" + r.status + "'");
-  if (r.status != "success") return r;
+  parse_extras(j, source, r);
+  const bool success = r.status == "success";
+  if (!success && !(j.contains("path") && j["path"].is_object() && j["path"].contains("coefficients") &&
+                    !j["path"]["coefficients"].is_null()))
+    return r;  // a failed search need not have a path; one that found a path keeps it
 
   const json& path = member(j, "path", source, "path");
   const json& rows = member(path, "coefficients", source, "path.coefficients");
@@ -225,6 +287,7 @@ ResultFile parse_result(const std::string& text, const std::string& source) {
     r.coefficients.push_back(c);
   }
   r.path_fitness = optional_finite(path, "fitness", source, "path.fitness");
+  if (!success) return r;
   const json& trajectory = member(j, "trajectory", source, "trajectory");
   r.duration = finite_number(member(trajectory, "duration", source, "trajectory.duration"), source,
                              "trajectory.duration");

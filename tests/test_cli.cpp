@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -84,9 +85,10 @@ TEST_F(Cli, PlanWritesResultAndTrajectoryAndVerifyAgrees) {
   EXPECT_EQ(rows, 1001);
   EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), duration, 1e-9);
 
-  for (const auto& entry : fs::directory_iterator(dir_ / "out"))
-    EXPECT_TRUE(entry.path().filename() == "result.json" || entry.path().filename() == "trajectory.csv")
-        << "left behind: " << entry.path();
+  std::set<std::string> written;
+  for (const auto& entry : fs::directory_iterator(dir_ / "out")) written.insert(entry.path().filename().string());
+  EXPECT_EQ(written, (std::set<std::string>{"result.json", "trajectory.csv", "motion.svg", "joints.svg", "search.svg",
+                                            "report.html"}));  // and no temporary file left behind
 
   const Outcome verify = run("verify " + example("free_space.yaml") + " " + (dir_ / "out/result.json").string());
   EXPECT_EQ(verify.status, 0) << verify.out;

@@ -1,0 +1,55 @@
+// Timings of the figures and the report of paper case 1 (what `heptaplan plan` adds to a plan).
+#include "heptaplan/report.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+using namespace heptaplan;
+
+namespace {
+
+struct Saved {
+  Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
+  std::string json = result_json(plan(scene));
+  ResultFile result = parse_result(json, "result.json");
+};
+const Saved& saved() {
+  static const Saved s;
+  return s;
+}
+
+void ReadSavedResult(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(parse_result(saved().json, "result.json"));
+}
+BENCHMARK(ReadSavedResult)->Unit(benchmark::kMicrosecond);
+
+void MotionSvg(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(to_svg(motion_figure(saved().scene, saved().result)));
+}
+BENCHMARK(MotionSvg)->Unit(benchmark::kMicrosecond);
+
+void JointsSvg(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(to_svg(joints_figure(saved().scene, saved().result)));
+}
+BENCHMARK(JointsSvg)->Unit(benchmark::kMicrosecond);
+
+void ReportHtml(benchmark::State& state) {  // draws all three figures too
+  for (auto _ : state) benchmark::DoNotOptimize(report_html(saved().scene, saved().result));
+}
+BENCHMARK(ReportHtml)->Unit(benchmark::kMicrosecond);
+
+void JointsPng(benchmark::State& state) {
+  const Figure f = joints_figure(saved().scene, saved().result);
+  for (auto _ : state) benchmark::DoNotOptimize(to_png(f));
+}
+BENCHMARK(JointsPng)->Unit(benchmark::kMillisecond);
+
+void WriteReport(benchmark::State& state) {  // four files, each written atomically (fsync)
+  const auto dir = std::filesystem::temp_directory_path() / "heptaplan_bench_report";
+  for (auto _ : state) benchmark::DoNotOptimize(write_report(dir, saved().scene, saved().result));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(WriteReport)->Unit(benchmark::kMillisecond);
+
+}  // namespace
