@@ -148,7 +148,8 @@ Figure joints_figure(const Scene& s, const ResultFile& r) {
       if (worst)
         g.marks.push_back(text({left + width, panel_top - 7},
                                "peak " + percent(worst->share()) + " of its limit (joint " +
-                                   std::to_string(worst->joint) + ")",
+                                   std::to_string(worst->joint) + ")" +
+                                   (worst->share() > 1.0 ? ": OVER" : worst->share() > 0.9995 ? ", within it" : ""),
                                kSmall, Anchor::end, worst->share() <= 1.0 ? kMuted : kOkabeIto[1], "panel-peak"));
     } else {
       g.marks.push_back(text({left + width, panel_top - 7}, "limits: the joint ranges", kSmall, Anchor::end,

@@ -103,7 +103,7 @@ Figure motion_figure(const Scene& s, const ResultFile& r) {
                                       Fill{kObstacleFill}, "obstacle"});
 
   Group arm{"motion-arm", "arm", "", {}};
-  const Rgb light = rgb(0xb3c7dc), dark = rgb(0x0b3050);
+  const Rgb light = rgb(0x9dbad6), dark = rgb(0x0b3050);
   const int instants = has_path ? kInstants : 2;
   for (int i = 0; i < instants; ++i) {
     const double u = static_cast<double>(i) / (instants - 1);
@@ -143,7 +143,11 @@ Figure motion_figure(const Scene& s, const ResultFile& r) {
   bar.marks.push_back(text({(bx0 + bx1) / 2, by - 8}, metres, kSmall, Anchor::middle, kInk, "scale-label"));
 
   Group head{"motion-legend", "legend", "", {}};
-  TextMark title = text({left, 20}, "Motion: " + s.name + (r.duration ? "" : " (" + r.status + ")"), 14);
+  const std::string outcome = r.duration                            ? ""
+                              : r.status == "no_collision_free_path" ? ": no collision-free path found"
+                              : has_path                             ? ": a path, but no feasible duration"
+                                                                     : ": " + r.status;
+  TextMark title = text({left, 20}, "Motion: " + s.name + outcome, 14);
   title.bold = true;
   head.marks.push_back(title);
   std::vector<LegendEntry> entries;

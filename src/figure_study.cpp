@@ -4,13 +4,21 @@
 #include "plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace heptaplan {
 namespace {
 
 using namespace plot;
 
-constexpr double kWidth = 330, kHeight = 210, kTop = 84, kLeft = 78, kGap = 96;
+constexpr double kWidth = 330, kHeight = 210, kTop = 88, kLeft = 78, kGap = 96, kLeft2 = kLeft + kWidth + kGap;
+
+// Seeds are integers: a tick on every seed when there are few.
+void integer_ticks(Axes& a) {
+  if (a.xticks.step >= 1.0) return;
+  a.xticks = {{}, 1.0};
+  for (double v = std::ceil(a.x.d0); v <= a.x.d1; ++v) a.xticks.values.push_back(v);
+}
 
 }  // namespace
 
@@ -29,52 +37,46 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
     successes += run.result.success();
   }
   Group head{"study-legend", "legend", "", {}};
-  TextMark t = text({kLeft, 22}, "Study: " + std::to_string(successes) + " of " + std::to_string(runs.size()) +
+  TextMark t = text({kLeft, 22}, "Study: " + (runs.empty() ? std::string() : runs.front().result.scene + ", ") + std::to_string(successes) + " of " + std::to_string(runs.size()) +
                                      " runs succeeded", 14);
   t.bold = true;
   head.marks.push_back(t);
-  legend(head, kLeft, 46, {{"success", kOkabeIto[0], {}, 6.0}, {"no path (never escaped)", kOkabeIto[1], {}, 6.0},
-                           {"no feasible duration", kOkabeIto[4], {}, 6.0}});
+  legend(head, kLeft, 48, {{"escaped", kInk, {}, 2, Key::dot}, {"never escaped", kOkabeIto[1], {}, 2, Key::cross}});
+  legend(head, kLeft2, 48, {{"path (Eq. 8)", kOkabeIto[0], {}, 2, Key::dot},
+                           {"trajectory F2 (Eq. 11)", kOkabeIto[2], {}, 2, Key::square}});
   f.groups.push_back(std::move(head));
 
   const double x0 = first - 0.5, x1 = last + 0.5;
-  auto color = [](const Result& r) {
-    return r.success() ? kOkabeIto[0] : r.status == Status::no_collision_free_path ? kOkabeIto[1] : kOkabeIto[4];
-  };
 
   Group escape{"study-escape", "panel", "escape", {}};
   escape.marks.push_back(text({kLeft, kTop - 12}, "Path search: escape generation", 13, Anchor::start, kInk, "panel-title"));
+  std::get<TextMark>(escape.marks.back()).bold = true;
   Axes a = make_axes(kLeft, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, generations, 4).second, 6, 4);
+  integer_ticks(a);
   draw_axes(escape, a);
   label_x(escape, a, "seed");
   label_y(escape, a, "escape generation");
-  for (const StudyRun& run : runs) {
+  for (const StudyRun& run : runs) {  // a cross on the top edge: never escaped within the generations
     const auto g = run.result.escape_generation();
     const Point p = a.at(static_cast<double>(run.seed), g ? *g : a.y.d1);
-    if (g) escape.marks.push_back(DotMark{p, 4.0, stroke(rgb(0xffffff), 1.0), Fill{color(run.result)}, "run"});
-    else  // a cross on the top edge: never escaped within the generations
-      escape.marks.push_back(line({{p.x - 4, p.y - 4}, {p.x + 4, p.y + 4}, {p.x, p.y}, {p.x - 4, p.y + 4}, {p.x + 4, p.y - 4}},
-                                  kOkabeIto[1], 2.0, "run-failed"));
+    escape.marks.push_back(g ? marker(Key::dot, p, kInk, "run") : marker(Key::cross, p, kOkabeIto[1], "run-failed"));
   }
 
   Group fitness{"study-fitness", "panel", "fitness", {}};
-  const double left2 = kLeft + kWidth + kGap;
-  fitness.marks.push_back(text({left2, kTop - 12}, "Final fitness", 13, Anchor::start, kInk, "panel-title"));
-  Axes b = make_axes(left2, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, best > 0 ? best * 1.08 : 1, 4).second, 6, 4);
+  fitness.marks.push_back(text({kLeft2, kTop - 12}, "Final fitness", 13, Anchor::start, kInk, "panel-title"));
+  std::get<TextMark>(fitness.marks.back()).bold = true;
+  Axes b = make_axes(kLeft2, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, best > 0 ? best * 1.08 : 1, 4).second, 6, 4);
+  integer_ticks(b);
   draw_axes(fitness, b);
   label_x(fitness, b, "seed");
   label_y(fitness, b, "fitness");
   for (const StudyRun& run : runs) {
     if (!run.result.path) continue;
     const double x = static_cast<double>(run.seed);
-    fitness.marks.push_back(DotMark{b.at(x, run.result.path_fitness), 4.0, stroke(rgb(0xffffff), 1.0), Fill{kOkabeIto[0]}, "path-fitness"});
-    if (run.result.success()) {  // a square, so the two series differ in shape as well as colour
-      const Point p = b.at(x, run.result.trajectory_fitness);
-      fitness.marks.push_back(PathMark{{{p.x - 4, p.y - 4}, {p.x + 4, p.y - 4}, {p.x + 4, p.y + 4}, {p.x - 4, p.y + 4}},
-                                       true, stroke(rgb(0xffffff), 1.0), Fill{kOkabeIto[2]}, "trajectory-fitness", 0});
-    }
+    fitness.marks.push_back(marker(Key::dot, b.at(x, run.result.path_fitness), kOkabeIto[0], "path-fitness"));
+    if (run.result.success())  // a square, so the two series differ in shape as well as colour
+      fitness.marks.push_back(marker(Key::square, b.at(x, run.result.trajectory_fitness), kOkabeIto[2], "trajectory-fitness"));
   }
-  legend(fitness, left2 + 8, kTop + 16, {{"path (Eq. 8)", kOkabeIto[0], {}, 6.0}, {"trajectory F2 (Eq. 11)", kOkabeIto[2], {}, 6.0}});
   f.groups.push_back(std::move(escape));
   f.groups.push_back(std::move(fitness));
   return f;

@@ -60,8 +60,29 @@ void label_y(Group& g, const Axes& a, const std::string& s) {
   g.marks.push_back(t);
 }
 
+Mark marker(Key key, Point p, const Rgb& color, const std::string& role) {
+  constexpr double r = 4.0;
+  switch (key) {
+    case Key::dot: return DotMark{p, r, stroke(rgb(0xffffff), 1.0), Fill{color}, role};
+    case Key::square:
+      return PathMark{{{p.x - r, p.y - r}, {p.x + r, p.y - r}, {p.x + r, p.y + r}, {p.x - r, p.y + r}},
+                      true, stroke(rgb(0xffffff), 1.0), Fill{color}, role, 0};
+    case Key::cross:
+      return line({{p.x - r, p.y - r}, {p.x + r, p.y + r}, {p.x, p.y}, {p.x - r, p.y + r}, {p.x + r, p.y - r}}, color,
+                  2.0, role);
+    case Key::line: break;
+  }
+  return line({{p.x - 11, p.y}, {p.x + 11, p.y}}, color, 2.0, role);
+}
+
 void legend(Group& g, double x, double y, const std::vector<LegendEntry>& entries) {
   for (const LegendEntry& e : entries) {
+    if (e.key != Key::line) {
+      g.marks.push_back(marker(e.key, {x + 11, y - 4}, e.color, "legend-key"));
+      g.marks.push_back(text({x + 22, y}, e.label, kFont, Anchor::start, kInk, "legend"));
+      x += 22 + text_width(e.label, kFont) + 18;
+      continue;
+    }
     g.marks.push_back(line({{x, y - 4}, {x + 22, y - 4}}, e.color, e.width, "legend-key", e.dash));
     g.marks.push_back(text({x + 28, y}, e.label, kFont, Anchor::start, kInk, "legend"));
     x += 28 + text_width(e.label, kFont) + 18;

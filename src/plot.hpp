@@ -42,12 +42,16 @@ TextMark text(Point at, std::string s, double size = kFont, Anchor anchor = Anch
               const std::string& role = "");
 
 // A row of legend entries (a short line sample and a label) starting at (x, y).
+enum class Key { line, dot, square, cross };
 struct LegendEntry {
   std::string label;
   Rgb color;
   std::vector<double> dash;
   double width = 2.0;
+  Key key = Key::line;
 };
+// The point markers of the scatter plots, centred on p.
+Mark marker(Key key, Point p, const Rgb& color, const std::string& role);
 void legend(Group& g, double x, double y, const std::vector<LegendEntry>& entries);
 
 }  // namespace heptaplan::plot

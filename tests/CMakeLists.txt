@@ -14,6 +14,7 @@ foreach(source ${test_sources})
   add_dependencies(${name} heptaplan_cli)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
 endforeach()
+target_link_libraries(test_figures PRIVATE PkgConfig::CAIRO)  # reads the PNGs back
 
 # Independent check: plan each bundled scene with the CLI, then re-check the output with
 # tools/check_result.py, a checker written from the contract alone (own dynamics, geometry and
