@@ -16,6 +16,7 @@ using namespace plot;
 
 constexpr int kInstants = 10, kTraceSamples = 241;
 constexpr Rgb kObstacleFill = rgb(0xc9c9c9), kObstacleEdge = rgb(0x808080), kTrace = kOkabeIto[1];
+constexpr Rgb kLight = rgb(0x9dbad6), kDark = rgb(0x0b3050);  // the arm at the start and at the goal
 
 Rgb mix(const Rgb& a, const Rgb& b, double u) {
   auto c = [u](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>(std::lround(x + u * (y - x))); };
@@ -50,6 +51,31 @@ void draw_arm(Group& g, const Axes& a, const Scene& s, const std::vector<Vec2>& 
     g.marks.push_back(DotMark{pts[k], width * 0.9, stroke(color, 1.0), Fill{rgb(0xffffff)}, "joint"});
 }
 
+// The title and the legend, wrapped to the plot's width; *bottom is the legend's last row.
+Group header(const Scene& s, const ResultFile& r, bool has_path, double left, double right, double* bottom) {
+  Group head{"motion-legend", "legend", "", {}};
+  const std::string outcome = r.duration                            ? ""
+                              : r.status == "no_collision_free_path" ? ": no collision-free path found"
+                              : has_path                             ? ": a path, but no feasible duration"
+                                                                     : ": " + r.status;
+  TextMark title = text({left, 20}, "Motion: " + s.name + outcome, 14);
+  title.bold = true;
+  head.marks.push_back(title);
+  std::vector<LegendEntry> entries;
+  if (has_path) {
+    char arm_label[64];
+    if (r.duration) std::snprintf(arm_label, sizeof arm_label, "arm every %.2f s, light to dark", *r.duration / (kInstants - 1));
+    else std::snprintf(arm_label, sizeof arm_label, "arm at %d instants", kInstants);
+    entries.push_back({arm_label, kDark, {}, 3.0});
+    entries.push_back({"end-effector path", kTrace, {}, 2.0});
+  } else {
+    entries.push_back({"start and goal poses", kDark, {}, 3.0});
+  }
+  if (!s.world.empty()) entries.push_back({"obstacle", kObstacleFill, {}, 2.0, Key::square});
+  *bottom = legend(head, left, 42, entries, right);
+  return head;
+}
+
 }  // namespace
 
 Figure motion_figure(const Scene& s, const ResultFile& r) {
@@ -69,10 +95,13 @@ Figure motion_figure(const Scene& s, const ResultFile& r) {
 
   const double dx = box.x1 - box.x0, dy = box.y1 - box.y0;
   const double px = std::min(600.0 / dx, 520.0 / dy);  // pixels per metre, the same on both axes
-  const double left = 64, top = 58, w = dx * px, h = dy * px;
+  const double left = 64, w = dx * px, h = dy * px;
+  double legend_bottom = 0;
+  Group head = header(s, r, has_path, left, left + w, &legend_bottom);
+  const double top = legend_bottom + 16;
   Figure f;
   f.width = left + w + 24;
-  f.height = top + h + 54;
+  f.height = top + h + 58;
   f.title = "Motion of " + s.name + " among its obstacles";
   Axes a = make_axes(left, top, w, h, box.x0, box.x1, box.y0, box.y1);
   const double step = nice_ticks(0, std::max(dx, dy), 6).step;  // one step on both axes
@@ -103,12 +132,11 @@ Figure motion_figure(const Scene& s, const ResultFile& r) {
                                       Fill{kObstacleFill}, "obstacle"});
 
   Group arm{"motion-arm", "arm", "", {}};
-  const Rgb light = rgb(0x9dbad6), dark = rgb(0x0b3050);
   const int instants = has_path ? kInstants : 2;
   for (int i = 0; i < instants; ++i) {
     const double u = static_cast<double>(i) / (instants - 1);
     const bool end = i == 0 || i == instants - 1;
-    draw_arm(arm, a, s, pose(s, p, u), mix(light, dark, u), end ? 3.0 : 2.0, end ? "arm-end" : "arm");
+    draw_arm(arm, a, s, pose(s, p, u), mix(kLight, kDark, u), end ? 3.0 : 2.0, end ? "arm-end" : "arm");
   }
   const Point base = a.at(s.robot.base.x(), s.robot.base.y());
   arm.marks.push_back(PathMark{{{base.x - 7, base.y + 8}, {base.x + 7, base.y + 8}, {base.x, base.y}},
@@ -131,37 +159,14 @@ Figure motion_figure(const Scene& s, const ResultFile& r) {
     trace.marks.push_back(t);
   }
 
-  // Scale bar, bottom right inside the plot, on a white plate so grid lines do not cross it.
+  // Scale bar under the plot's right end (inside it, it would hide what it covers).
   Group bar{"motion-scale-bar", "scale-bar", "", {}};
-  const double length = nice_ticks(0, 0.22 * dx, 1).step, bx1 = a.right() - 14, bx0 = bx1 - length * px,
-               by = a.bottom() - 16;
+  const double length = nice_ticks(0, 0.22 * dx, 1).step, bx1 = a.right(), bx0 = bx1 - length * px,
+               by = a.bottom() + 36;
   char metres[32];
   std::snprintf(metres, sizeof metres, "%g m", length);
-  bar.marks.push_back(PathMark{{{bx0 - 8, by - 22}, {bx1 + 8, by - 22}, {bx1 + 8, by + 8}, {bx0 - 8, by + 8}},
-                               true, std::nullopt, Fill{rgb(0xffffff), 0.85}, "scale-plate"});
   bar.marks.push_back(line({{bx0, by - 5}, {bx0, by}, {bx1, by}, {bx1, by - 5}}, kInk, 1.5, "scale"));
-  bar.marks.push_back(text({(bx0 + bx1) / 2, by - 8}, metres, kSmall, Anchor::middle, kInk, "scale-label"));
-
-  Group head{"motion-legend", "legend", "", {}};
-  const std::string outcome = r.duration                            ? ""
-                              : r.status == "no_collision_free_path" ? ": no collision-free path found"
-                              : has_path                             ? ": a path, but no feasible duration"
-                                                                     : ": " + r.status;
-  TextMark title = text({left, 20}, "Motion: " + s.name + outcome, 14);
-  title.bold = true;
-  head.marks.push_back(title);
-  std::vector<LegendEntry> entries;
-  if (has_path) {
-    char arm_label[64];
-    if (r.duration) std::snprintf(arm_label, sizeof arm_label, "arm every %.2f s, light to dark", *r.duration / (kInstants - 1));
-    else std::snprintf(arm_label, sizeof arm_label, "arm at %d instants", kInstants);
-    entries.push_back({arm_label, dark, {}, 3.0});
-    entries.push_back({"end-effector path", kTrace, {}, 2.0});
-  } else {
-    entries.push_back({"start and goal poses", dark, {}, 3.0});
-  }
-  if (!s.world.empty()) entries.push_back({"obstacle", kObstacleFill, {}, 8.0});
-  legend(head, left, 42, entries);
+  bar.marks.push_back(text({bx0 - 6, by + 1}, metres, kSmall, Anchor::end, kInk, "scale-label"));
 
   f.groups = {std::move(axes), std::move(obstacles), std::move(arm), std::move(trace), std::move(bar), std::move(head)};
   return f;

@@ -75,8 +75,10 @@ Mark marker(Key key, Point p, const Rgb& color, const std::string& role) {
   return line({{p.x - 11, p.y}, {p.x + 11, p.y}}, color, 2.0, role);
 }
 
-void legend(Group& g, double x, double y, const std::vector<LegendEntry>& entries) {
+double legend(Group& g, double x, double y, const std::vector<LegendEntry>& entries, double right) {
+  const double x0 = x;
   for (const LegendEntry& e : entries) {
+    if (x > x0 && x + 28 + text_width(e.label, kFont) > right) x = x0, y += 20;
     if (e.key != Key::line) {
       g.marks.push_back(marker(e.key, {x + 11, y - 4}, e.color, "legend-key"));
       g.marks.push_back(text({x + 22, y}, e.label, kFont, Anchor::start, kInk, "legend"));
@@ -87,6 +89,7 @@ void legend(Group& g, double x, double y, const std::vector<LegendEntry>& entrie
     g.marks.push_back(text({x + 28, y}, e.label, kFont, Anchor::start, kInk, "legend"));
     x += 28 + text_width(e.label, kFont) + 18;
   }
+  return y;
 }
 
 }  // namespace heptaplan::plot

@@ -52,6 +52,7 @@ struct LegendEntry {
 };
 // The point markers of the scatter plots, centred on p.
 Mark marker(Key key, Point p, const Rgb& color, const std::string& role);
-void legend(Group& g, double x, double y, const std::vector<LegendEntry>& entries);
+// Entries wrap to a new row 20 px lower before passing `right`; returns the last row's y.
+double legend(Group& g, double x, double y, const std::vector<LegendEntry>& entries, double right = 1e9);
 
 }  // namespace heptaplan::plot

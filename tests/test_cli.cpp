@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -209,3 +210,71 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"NotYaml", "robot: [links: {\n  - ::: ]\n", "scene.yaml:"},
         BadScene{"MissingFile", "<missing>", "cannot read"}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
+
+// `heptaplan report`: the figures of a saved result, drawn by the same code as `plan`'s.
+TEST_F(Cli, ReportRedrawsExactlyWhatPlanDrew) {
+  const std::string scene = example("paper_case_1.yaml");
+  ASSERT_EQ(run("plan " + scene + " -q -o " + (dir_ / "plan").string()).status, 0);
+  const Outcome r = run("report " + scene + " " + (dir_ / "plan/result.json").string() + " -o " + (dir_ / "again").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* name : {"motion.svg", "joints.svg", "search.svg", "report.html"}) {
+    EXPECT_FALSE(read(dir_ / "plan" / name).empty()) << name;
+    EXPECT_EQ(read(dir_ / "plan" / name), read(dir_ / "again" / name)) << name;
+  }
+  const Outcome png = run("report " + scene + " " + (dir_ / "plan/result.json").string() + " --png");
+  ASSERT_EQ(png.status, 0) << png.out;
+  for (const char* name : {"motion.png", "joints.png", "search.png"})  // next to the result by default
+    EXPECT_EQ(read(dir_ / "plan" / name).substr(0, 8), "\x89PNG\r\n\x1a\n") << name;
+}
+
+TEST_F(Cli, StudyWritesItsFigure) {
+  ASSERT_EQ(run("study " + example("paper_case_1.yaml") + " --runs 3 --seed 6 -o " + (dir_ / "study").string()).status, 0);
+  EXPECT_NE(read(dir_ / "study/study.svg").find("class=\"run\""), std::string::npos);
+}
+
+TEST_F(Cli, ReportRefusesMalformedResultsAndWritesNothing) {
+  const std::string scene = example("paper_case_1.yaml");
+  ASSERT_EQ(run("plan " + scene + " -q -o " + (dir_ / "plan").string()).status, 0);
+  const auto good = nlohmann::json::parse(read(dir_ / "plan/result.json"));
+  struct Bad {
+    std::function<void(nlohmann::json&)> spoil;
+    const char* key;  // what the message must name
+  };
+  const std::vector<Bad> cases = {
+      {[](auto& j) { j["status"] = "won"; }, "status"},
+      {[](auto& j) { j.erase("status"); }, "status"},
+      {[](auto& j) { j["path"]["coefficients"][1].erase(0); }, "path.coefficients[1]"},
+      {[](auto& j) { j["path"]["coefficients"].erase(2); }, "path.coefficients"},  // 2 rows for 3 joints
+      {[](auto& j) { j["trajectory"]["duration"] = -2; }, "trajectory.duration"},
+      {[](auto& j) { j["trajectory"]["peak"]["torque"] = {1.0}; }, "trajectory.peak.torque"},
+      {[](auto& j) { j["path"]["history"][4] = nullptr; }, "path.history[4]"},
+      {[](auto& j) { j["path"]["escape_generation"] = 1.5; }, "path.escape_generation"},
+      {[](auto& j) { j["trajectory"]["history"] = "flat"; }, "trajectory.history"},
+  };
+  for (const Bad& bad : cases) {
+    nlohmann::json j = good;
+    bad.spoil(j);
+    fs::remove_all(dir_ / "bad");
+    fs::create_directories(dir_ / "bad");
+    const fs::path file = dir_ / "bad/result.json";
+    std::ofstream(file) << j.dump();
+    const Outcome r = run("report " + scene + " " + file.string());  // would write next to it
+    EXPECT_EQ(r.status, 2) << bad.key << "\n" << r.out;
+    EXPECT_NE(r.out.find(file.string() + ": " + bad.key + ": "), std::string::npos) << r.out;
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator(dir_ / "bad")) left.push_back(entry.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"result.json"}) << bad.key;
+    const Outcome elsewhere = run("report " + scene + " " + file.string() + " -o " + (dir_ / "fresh").string());
+    EXPECT_EQ(elsewhere.status, 2);
+    EXPECT_FALSE(fs::exists(dir_ / "fresh")) << bad.key;
+  }
+  for (const char* text : {"", "{", "[1, 2]"}) {
+    std::ofstream(dir_ / "bad/result.json") << text;
+    const Outcome r = run("report " + scene + " " + (dir_ / "bad/result.json").string() + " -o " + (dir_ / "fresh").string());
+    EXPECT_EQ(r.status, 2) << text;
+    EXPECT_NE(r.out.find("bad/result.json"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "fresh"));
+  }
+  EXPECT_EQ(run("report " + scene + " " + (dir_ / "none.json").string()).status, 2);
+  EXPECT_EQ(run("report " + scene).status, 2);  // usage
+}
