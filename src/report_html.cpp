@@ -186,6 +186,7 @@ constexpr const char* kScript = R"js(
     document.getElementById("errors").textContent = errors.join("\n");
   }
   window.addEventListener("error", function (e) { note(e.message + " (line " + e.lineno + ")"); });
+  document.addEventListener("securitypolicyviolation", function (e) { note("blocked: " + e.blockedURI); });
   try {
     var data = JSON.parse(document.getElementById("motion-data").textContent);
     var canvas = document.getElementById("stage"), ctx = canvas.getContext("2d");
@@ -308,6 +309,25 @@ constexpr const char* kScript = R"js(
     body.setAttribute("data-ready", "true");
     var still = window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)").matches;
     setPlaying(animated && !still);
+    if (location.hash === "#selftest") selftest();
+    // The keyboard, driven as a person would (report.html#selftest; the browser test reads the result).
+    function selftest() {
+      var problems = [];
+      function key(k, shift) { body.dispatchEvent(new KeyboardEvent("keydown", { key: k, shiftKey: !!shift, bubbles: true })); }
+      function expect(ok, what) { if (!ok) problems.push(what); }
+      if (animated) {
+        setPlaying(true); key(" "); expect(!playing, "Space pauses");
+        key("Home"); expect(u === 0, "Home goes to the start");
+        key("ArrowRight"); expect(Math.abs(u - 0.01) < 1e-9, "ArrowRight steps 1%");
+        key("ArrowRight", true); expect(Math.abs(u - 0.11) < 1e-9, "Shift+ArrowRight steps 10%");
+        key("ArrowLeft"); expect(Math.abs(u - 0.10) < 1e-9, "ArrowLeft steps back");
+        expect(slider.value === "100", "the slider follows");
+        key("End"); expect(u === 1, "End goes to the end");
+        key(" "); expect(playing, "Space plays");
+      }
+      [play, slider, speed].forEach(function (el) { el.focus(); expect(document.activeElement === el || el.disabled, el.id + " takes the focus"); });
+      body.setAttribute("data-selftest", problems.length ? problems.join("; ") : "pass");
+    }
   } catch (e) { note(e && e.stack ? e.stack : e); }
 })();
 )js";

@@ -78,3 +78,53 @@ endif()
     set_tests_properties(independent_${name} PROPERTIES TIMEOUT 600 LABELS independent)
   endforeach()
 endif()
+
+# Figures and report.html of real runs, checked from the files alone by tools/check_figures.py
+# (needs python3 only), and report.html played in headless Chromium when it is installed.
+if(HEPTAPLAN_PYTHON)
+  set(heptaplan_figures_driver ${CMAKE_CURRENT_BINARY_DIR}/figures_check.cmake)
+  file(WRITE ${heptaplan_figures_driver} [=[
+file(REMOVE_RECURSE ${OUT})
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${CLI} ${args} -o ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc GREATER 1)
+  message(FATAL_ERROR "heptaplan ${ARGS} exited ${rc}")
+endif()
+execute_process(COMMAND ${PYTHON} ${CHECKER} ${OUT} ${CHECK_ARGS} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${CHECKER} exited ${rc} on ${OUT}")
+endif()
+]=])
+  set(scenes ${PROJECT_SOURCE_DIR}/examples)
+  foreach(spec "paper_case_1|plan ${scenes}/paper_case_1.yaml"
+               "no_path|plan ${scenes}/paper_case_1.yaml --seed 1"
+               "five_links|plan ${scenes}/five_links.yaml"
+               "vertical_plane|plan ${scenes}/vertical_plane.yaml"
+               "study|study ${scenes}/paper_case_1.yaml --runs 3 --seed 6")
+    string(REPLACE "|" ";" parts "${spec}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    set(check_args "")
+    set(checker ${PROJECT_SOURCE_DIR}/tools/check_figures.py)
+    if(name STREQUAL "study")
+      set(check_args "--study")
+    endif()
+    add_test(NAME figures_${name}
+      COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:heptaplan_cli> -DPYTHON=${HEPTAPLAN_PYTHON} -DARGS=${args}
+        -DCHECKER=${checker} -DCHECK_ARGS=${check_args} -DOUT=${CMAKE_BINARY_DIR}/figures/${name}
+        -P ${heptaplan_figures_driver})
+    set_tests_properties(figures_${name} PROPERTIES TIMEOUT 120 LABELS figures)
+  endforeach()
+
+  find_program(HEPTAPLAN_CHROMIUM NAMES chromium chromium-browser)
+  if(HEPTAPLAN_CHROMIUM)
+    foreach(name paper_case_1 no_path)
+      add_test(NAME browser_report_${name}
+        COMMAND ${HEPTAPLAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_report_browser.py ${HEPTAPLAN_CHROMIUM}
+          ${CMAKE_BINARY_DIR}/figures/${name}/report.html --screenshot ${CMAKE_BINARY_DIR}/figures/${name}/report.png)
+      set_tests_properties(browser_report_${name} PROPERTIES TIMEOUT 120 LABELS browser DEPENDS figures_${name})
+    endforeach()
+  else()
+    message(STATUS "chromium not found: the browser test of report.html is not added (tools/install-deps.sh installs it)")
+  endif()
+endif()
