@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench figures clean
 
 all: build
 
@@ -23,6 +23,12 @@ test: build
 
 demo: build
 	$(BUILD)/heptaplan plan examples/paper_case_1.yaml -o out/paper_case_1
+
+# The README's pictures, drawn by heptaplan itself from the bundled paper case 1.
+figures: build
+	$(BUILD)/heptaplan plan examples/paper_case_1.yaml -o out/figures -q
+	$(BUILD)/heptaplan report examples/paper_case_1.yaml out/figures/result.json --png
+	mkdir -p docs/images && cp out/figures/motion.png out/figures/joints.png docs/images/
 
 bench: build
 	$(BUILD)/bench/heptaplan_bench
