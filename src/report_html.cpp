@@ -171,7 +171,8 @@ th[scope=row] { font-weight: normal; color: var(--muted); white-space: nowrap; }
 .over .bar span { background: var(--bad); }
 .abs { display: block; color: var(--muted); font-size: 12px; }
 figure { margin: 0; }
-figure svg { max-width: 100%; height: auto; display: block; }
+figure svg { width: 100%; height: auto; display: block; }
+#search-figure svg { max-width: 1000px; margin: 0 auto; }
 .note { color: var(--muted); }
 details summary { cursor: pointer; margin: 6px 0; }
 )css";
@@ -364,13 +365,14 @@ std::string report_page(const Scene& s, const ResultFile& r, const std::string& 
          "(<kbd>Shift</kbd>: 10%) \u00b7 <kbd>Home</kbd> <kbd>End</kbd> start, end \u00b7 <kbd>Tab</kbd> moves between controls</p>\n"
          "</section>\n<section class=\"card\" aria-labelledby=\"h-numbers\">\n<h2 id=\"h-numbers\">The numbers</h2>\n" +
          limits_table(s, r, shares) + summary_table(s, r) + settings_table(r) + "</section>\n</div>\n";
+  out += "<div class=\"grid\">\n";
   if (!joints_svg.empty())
     out += "<section class=\"card\" aria-labelledby=\"h-joints\"><h2 id=\"h-joints\">Joints against time</h2>\n"
            "<figure id=\"joints-figure\">" + joints_svg + "</figure></section>\n";
-  out += "<div class=\"grid\">\n<section class=\"card\" aria-labelledby=\"h-still\"><h2 id=\"h-still\">The motion at ten instants</h2>\n"
-         "<figure id=\"motion-figure\">" + motion_svg + "</figure></section>\n"
+  out += "<section class=\"card\" aria-labelledby=\"h-still\"><h2 id=\"h-still\">The motion at ten instants</h2>\n"
+         "<figure id=\"motion-figure\">" + motion_svg + "</figure></section>\n</div>\n"
          "<section class=\"card\" aria-labelledby=\"h-search\"><h2 id=\"h-search\">The searches</h2>\n"
-         "<figure id=\"search-figure\">" + search_svg + "</figure></section>\n</div>\n"
+         "<figure id=\"search-figure\">" + search_svg + "</figure></section>\n"
          "<pre id=\"errors\" hidden></pre>\n</main>\n"
          "<script id=\"motion-data\" type=\"application/json\">" + data + "</script>\n<script>" + kScript +
          "</script>\n</body>\n</html>\n";
