@@ -65,13 +65,32 @@ std::string row(const std::string& name, const std::string& value) {
   return "<tr><th scope=\"row\">" + html(name) + "</th><td>" + value + "</td></tr>\n";
 }
 
-// The limits table: every peak against its limit, with a bar, worst first within each quantity.
+// Whether every joint stays in its range for the whole motion (exact extrema), and the ranges.
+bool within_ranges(const Scene& s, const ResultFile& r, std::string* cells) {
+  bool all = true;
+  const JointPath path{r.coefficients};
+  for (int k = 0; k < path.dof(); ++k) {
+    const auto [lo, hi] = path.range(k);
+    const Link& link = s.robot.links[static_cast<std::size_t>(k)];
+    const bool ok = lo >= link.joint_min && hi <= link.joint_max;
+    all = all && ok;
+    if (cells)
+      *cells += std::string("<td class=\"") + (ok ? "ok" : "over") + "\"><span class=\"pct\">" + format("%.3f", lo) +
+                " \u2013 " + format("%.3f", hi) + "</span><span class=\"abs\">" + (ok ? "within " : "OUTSIDE ") +
+                format("[%.4g, ", link.joint_min) + format("%.4g]", link.joint_max) + "</span></td>";
+  }
+  return all;
+}
+
+// The limits table: a row per quantity, a column per joint; each peak against its limit.
 std::string limits_table(const Scene& s, const ResultFile& r, const std::vector<LimitShare>& shares) {
   if (shares.empty()) return "<p class=\"note\">No trajectory: nothing to compare with the limits.</p>\n";
   std::string out = "<table class=\"limits\"><caption>Peaks over the whole motion, as a share of each limit</caption>\n"
                     "<thead><tr><th scope=\"col\">quantity</th>";
   for (int k = 1; k <= s.robot.dof(); ++k) out += "<th scope=\"col\">joint " + std::to_string(k) + "</th>";
-  out += "</tr></thead><tbody>\n";
+  out += "</tr></thead><tbody>\n<tr><th scope=\"row\">angle <span class=\"unit\">(rad)</span></th>";
+  within_ranges(s, r, &out);
+  out += "</tr>\n";
   const char* units[] = {"rad/s", "rad/s\u00b2", "rad/s\u00b3", "N\u00b7m"};
   int q = 0;
   for (const char* quantity : {"velocity", "acceleration", "jerk", "torque"}) {
@@ -86,11 +105,10 @@ std::string limits_table(const Scene& s, const ResultFile& r, const std::vector<
     }
     out += "</tr>\n";
   }
-  (void)r;
   return out + "</tbody></table>\n";
 }
 
-std::string verdict(const ResultFile& r, const std::vector<LimitShare>& shares) {
+std::string verdict(const Scene& s, const ResultFile& r, const std::vector<LimitShare>& shares) {
   if (r.status != "success")
     return "<p class=\"verdict bad\" id=\"verdict\">No trajectory: " +
            html(r.status == "no_collision_free_path" ? "the path search found no collision-free path"
@@ -99,10 +117,10 @@ std::string verdict(const ResultFile& r, const std::vector<LimitShare>& shares) 
   const LimitShare* worst = nullptr;
   for (const LimitShare& l : shares)
     if (!worst || l.share() > worst->share()) worst = &l;
-  const bool holds = worst && worst->share() <= 1.0;
+  const bool holds = worst && worst->share() <= 1.0 && within_ranges(s, r, nullptr);
   return std::string("<p class=\"verdict ") + (holds ? "good" : "bad") + "\" id=\"verdict\">" +
-         (holds ? "Every limit holds: " : "A limit is exceeded: ") + std::to_string(shares.size()) +
-         " peaks, the largest " + worst->quantity + " of joint " + std::to_string(worst->joint) + " at " +
+         (holds ? "Every limit holds: every joint within its range, " : "A limit is exceeded: ") +
+         std::to_string(shares.size()) + " peaks, the largest " + worst->quantity + " of joint " + std::to_string(worst->joint) + " at " +
          format("%.1f%%", 100.0 * worst->share()) + " of its limit." +
          (r.clearance ? " Certified clearance " + format("%.3g", 1e3 * *r.clearance) + " mm." : std::string()) + "</p>\n";
 }
@@ -353,7 +371,7 @@ std::string report_page(const Scene& s, const ResultFile& r, const std::string& 
          html(r.status) + "\">\n<header>\n<h1>" + name + "</h1>\n<p class=\"sub\">" + std::to_string(s.robot.dof()) +
          " links, " + std::to_string(s.world.polygons.size() + s.world.circles.size()) + " obstacles" +
          (r.duration ? format(", a %.3f s motion", *r.duration) : std::string()) + ". Planned by heptaplan.</p>\n" +
-         verdict(r, shares) + "</header>\n<main>\n<div class=\"grid\">\n<section class=\"card\" aria-labelledby=\"h-motion\">\n"
+         verdict(s, r, shares) + "</header>\n<main>\n<div class=\"grid\">\n<section class=\"card\" aria-labelledby=\"h-motion\">\n"
          "<h2 id=\"h-motion\">The motion</h2>\n"
          "<canvas id=\"stage\" width=\"720\" height=\"480\" role=\"img\" aria-label=\"The arm moving from A to B among the obstacles\"></canvas>\n"
          "<div class=\"controls\">\n<button id=\"play\" type=\"button\" aria-pressed=\"false\" aria-controls=\"stage\">Play</button>\n"
