@@ -87,90 +87,96 @@ std::vector<LimitShare> limit_shares(const Scene& s, const ResultFile& r) {
   return shares(s, path, *r.duration, sample(s.robot, path, *r.duration));
 }
 
+namespace {
+
+constexpr double kLeft = 92, kWidth = 620, kHeader = 18, kHeight = 112, kGap = 12;
+
+// The limits drawn in panel q: (value, 0-based joint), both signs, or the joint range.
+std::vector<std::pair<double, int>> panel_limits(const Robot& robot, const Quantity& quantity) {
+  std::vector<std::pair<double, int>> limits;
+  for (int k = 0; k < robot.dof(); ++k) {
+    const Link& link = robot.links[static_cast<std::size_t>(k)];
+    if (quantity.limit) limits.push_back({link.*quantity.limit, k}), limits.push_back({-(link.*quantity.limit), k});
+    else limits.push_back({link.joint_min, k}), limits.push_back({link.joint_max, k});
+  }
+  return limits;
+}
+
+// Over the panel, right-aligned: the worst peak as a share of its limit.
+TextMark peak_note(const std::vector<LimitShare>& peaks, const Quantity& quantity, double y) {
+  const LimitShare* worst = nullptr;
+  for (const LimitShare& l : peaks)
+    if (l.quantity == quantity.name && (!worst || l.share() > worst->share())) worst = &l;
+  if (!worst) return text({kLeft + kWidth, y}, "limits: the joint ranges", kSmall, Anchor::end, kMuted, "panel-peak");
+  const double share = worst->share();
+  return text({kLeft + kWidth, y},
+              "peak " + percent(share) + " of its limit (joint " + std::to_string(worst->joint) + ")" +
+                  (share > 1.0 ? ": OVER" : share > 0.9995 ? ", within it" : ""),
+              kSmall, Anchor::end, share <= 1.0 ? kMuted : kOkabeIto[1], "panel-peak");
+}
+
+Group panel(const Robot& robot, int q, const Curves& c, const std::vector<LimitShare>& peaks, double t, double top) {
+  const Quantity& quantity = kQuantities[q];
+  const int n = robot.dof();
+  // The range holds every curve and every limit, so a glance shows how close each comes.
+  const auto limits = panel_limits(robot, quantity);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& joint : c[static_cast<std::size_t>(q)])
+    for (double v : joint) lo = std::min(lo, v), hi = std::max(hi, v);
+  for (const auto& [v, k] : limits) lo = std::min(lo, v), hi = std::max(hi, v);
+  const double span = hi - lo > 0 ? hi - lo : 1.0;
+  const Axes a = make_axes(kLeft, top, kWidth, kHeight, 0.0, t, lo - 0.06 * span, hi + 0.06 * span, 8, 4);
+
+  Group g{"joints-" + std::string(quantity.name), "panel", quantity.name, {}};
+  draw_axes(g, a, q == 4);  // one shared time axis, labelled under the last panel
+  label_y(g, a, quantity.label);
+  if (q == 4) label_x(g, a, "time (s)");
+  g.marks.push_back(peak_note(peaks, quantity, top - 7));
+  // Limits first, so the curves are drawn over them. Each joint's dashes are shifted by one
+  // dash, so limits that coincide (often the same for every joint) show every colour in turn.
+  for (const auto& [v, k] : limits) {
+    PathMark m = line({a.at(0.0, v), a.at(t, v)}, joint_color(k), 1.4, "limit",
+                      n == 1 ? std::vector<double>{6, 4} : std::vector<double>{6, 6.0 * (n - 1)}, k + 1);
+    m.stroke->dash_offset = -6.0 * k;
+    g.marks.push_back(std::move(m));
+  }
+  for (int k = 0; k < n; ++k) {
+    std::vector<Point> pts;
+    const auto& v = c[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)];
+    for (int i = 0; i < kSamples; ++i) pts.push_back(a.at(t * i / (kSamples - 1), v[static_cast<std::size_t>(i)]));
+    g.marks.push_back(line(std::move(pts), joint_color(k), 1.8, "curve", {}, k + 1));
+  }
+  return g;
+}
+
+}  // namespace
+
 Figure joints_figure(const Scene& s, const ResultFile& r) {
   if (!r.duration || static_cast<int>(r.coefficients.size()) != s.robot.dof())
     throw std::invalid_argument("joints_figure: the result has no trajectory");
   const JointPath path{r.coefficients};
   const double t = *r.duration;
   const Curves c = sample(s.robot, path, t);
-  const std::vector<LimitShare> peaks = shares(s, path, t, c);
-  const int n = s.robot.dof();
 
-  constexpr double left = 92, width = 620, header = 18, height = 112, gap = 12, top = 52;
   Figure f;
-  f.width = left + width + 28;
-  f.height = top + 5 * (header + height) + 4 * gap + 52;
   f.title = "Joint angle, velocity, acceleration, jerk and torque of " + s.name;
-
   Group head{"joints-legend", "legend", "", {}};
   char title[160];
   std::snprintf(title, sizeof title, "Joints: %s, T = %.3f s", s.name.c_str(), t);
-  TextMark tm = text({left, 20}, title, 14);
+  TextMark tm = text({kLeft, 20}, title, 14);
   tm.bold = true;
   head.marks.push_back(tm);
   std::vector<LegendEntry> entries;
-  for (int k = 0; k < n; ++k) entries.push_back({"joint " + std::to_string(k + 1), joint_color(k), {}, 2.0});
+  for (int k = 0; k < s.robot.dof(); ++k) entries.push_back({"joint " + std::to_string(k + 1), joint_color(k), {}, 2.0});
   entries.push_back({"limit (\u00b1)", kMuted, {6, 4}, 1.5});
-  legend(head, left, 42, entries);
+  const double top = legend(head, kLeft, 42, entries, kLeft + kWidth) + 10;
   f.groups.push_back(std::move(head));
 
-  for (int q = 0; q < 5; ++q) {
-    const Quantity& quantity = kQuantities[q];
-    const double panel_top = top + q * (header + height + gap) + header;
-    // The range holds every curve and every limit, so a glance shows how close each comes.
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& joint : c[static_cast<std::size_t>(q)])
-      for (double v : joint) lo = std::min(lo, v), hi = std::max(hi, v);
-    std::vector<std::pair<double, int>> limits;  // value, joint
-    for (int k = 0; k < n; ++k) {
-      const Link& link = s.robot.links[static_cast<std::size_t>(k)];
-      if (quantity.limit) {
-        limits.push_back({link.*quantity.limit, k}), limits.push_back({-(link.*quantity.limit), k});
-      } else {
-        limits.push_back({link.joint_min, k}), limits.push_back({link.joint_max, k});
-      }
-    }
-    for (const auto& [v, k] : limits) lo = std::min(lo, v), hi = std::max(hi, v);
-    const double span = hi - lo > 0 ? hi - lo : 1.0;
-    lo -= 0.06 * span, hi += 0.06 * span;
-    Axes a = make_axes(left, panel_top, width, height, 0.0, t, lo, hi, 8, 4);
-    a.xticks = nice_ticks(0.0, t, 8);
-
-    Group g{"joints-" + std::string(quantity.name), "panel", quantity.name, {}};
-    draw_axes(g, a, q == 4);
-    label_y(g, a, quantity.label);
-    if (q == 4) label_x(g, a, "time (s)");
-    // Over the panel, right-aligned: the worst peak as a share of its limit.
-    if (q > 0) {
-      const LimitShare* worst = nullptr;
-      for (const LimitShare& l : peaks)
-        if (l.quantity == quantity.name && (!worst || l.share() > worst->share())) worst = &l;
-      if (worst)
-        g.marks.push_back(text({left + width, panel_top - 7},
-                               "peak " + percent(worst->share()) + " of its limit (joint " +
-                                   std::to_string(worst->joint) + ")" +
-                                   (worst->share() > 1.0 ? ": OVER" : worst->share() > 0.9995 ? ", within it" : ""),
-                               kSmall, Anchor::end, worst->share() <= 1.0 ? kMuted : kOkabeIto[1], "panel-peak"));
-    } else {
-      g.marks.push_back(text({left + width, panel_top - 7}, "limits: the joint ranges", kSmall, Anchor::end,
-                             kMuted, "panel-peak"));
-    }
-    // Limits first, so the curves are drawn over them. Each joint's dashes are shifted by one
-    // dash, so limits that coincide (often the same for every joint) show every colour in turn.
-    for (const auto& [v, k] : limits) {
-      PathMark m = line({a.at(0.0, v), a.at(t, v)}, joint_color(k), 1.4, "limit",
-                        n == 1 ? std::vector<double>{6, 4} : std::vector<double>{6, 6.0 * (n - 1)}, k + 1);
-      m.stroke->dash_offset = -6.0 * k;
-      g.marks.push_back(std::move(m));
-    }
-    for (int k = 0; k < n; ++k) {
-      std::vector<Point> pts;
-      const auto& v = c[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)];
-      for (int i = 0; i < kSamples; ++i) pts.push_back(a.at(t * i / (kSamples - 1), v[static_cast<std::size_t>(i)]));
-      g.marks.push_back(line(std::move(pts), joint_color(k), 1.8, "curve", {}, k + 1));
-    }
-    f.groups.push_back(std::move(g));
-  }
+  const std::vector<LimitShare> peaks = shares(s, path, t, c);
+  for (int q = 0; q < 5; ++q)
+    f.groups.push_back(panel(s.robot, q, c, peaks, t, top + q * (kHeader + kHeight + kGap) + kHeader));
+  f.width = kLeft + kWidth + 28;
+  f.height = top + 5 * (kHeader + kHeight) + 4 * kGap + 52;
   return f;
 }
 
