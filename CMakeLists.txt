@@ -18,7 +18,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # PNG figures, confined to src/png.cpp
+# PNG figures, confined to src/png.cpp (fontconfig only to hand cairo's fonts back at exit)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 
 add_library(heptaplan
   src/geometry.cpp

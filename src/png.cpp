@@ -2,8 +2,10 @@
 #include "heptaplan/figure.hpp"
 
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -65,9 +67,20 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
   return CAIRO_STATUS_SUCCESS;
 }
 
+// cairo keeps its fonts (and fontconfig's patterns) for the life of the process; hand them
+// back at exit so leak checkers see a clean process.
+void release_fonts_at_exit() {
+  static const bool registered = std::atexit([] {
+    cairo_debug_reset_static_data();
+    FcFini();
+  }) == 0;
+  (void)registered;
+}
+
 }  // namespace
 
 std::string to_png(const Figure& f, double scale) {
+  release_fonts_at_exit();
   const int w = static_cast<int>(std::lround(f.width * scale)), h = static_cast<int>(std::lround(f.height * scale));
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), cairo_surface_destroy);

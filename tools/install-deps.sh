@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
           python3 python3-yaml   # python: the independent checker, tools/check_result.py
-          pkg-config libcairo2-dev fonts-dejavu-core  # PNG figures (cairo) in the figures' font
+          pkg-config libcairo2-dev libfontconfig-dev fonts-dejavu-core  # PNG figures (cairo)
           chromium)              # tests only: report.html played in a headless browser
 missing=()
 for p in "${packages[@]}"; do
