@@ -481,3 +481,17 @@ TEST(WriteReport, RefusesAResultOfAnotherArmAndWritesNothing) {
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   fs::remove_all(dir);
 }
+
+TEST(ReportHtml, ATamperedResultIsShownOverItsLimits) {
+  // The page recomputes every peak from the coefficients and T; it does not take the file's word.
+  ResultFile fast = case1().file;
+  *fast.duration *= 0.8;  // jerk scales as 1/T^3: 96.3% becomes 188%
+  const std::string page = report_html(case1().scene, fast);
+  EXPECT_NE(page.find("A limit is exceeded"), std::string::npos);
+  EXPECT_EQ(page.find("Every limit holds"), std::string::npos);
+  EXPECT_NE(page.find("class=\"over\""), std::string::npos);
+  const auto notes = marks<TextMark>(group(joints_figure(case1().scene, fast), "joints-jerk"), "panel-peak");
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes.front()->text.find(": OVER"), std::string::npos) << notes.front()->text;
+  EXPECT_EQ(notes.front()->color.r, kOkabeIto[1].r);
+}
