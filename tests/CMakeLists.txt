@@ -113,7 +113,7 @@ endif()
       COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:heptaplan_cli> -DPYTHON=${HEPTAPLAN_PYTHON} -DARGS=${args}
         -DCHECKER=${checker} -DCHECK_ARGS=${check_args} -DOUT=${CMAKE_BINARY_DIR}/figures/${name}
         -P ${heptaplan_figures_driver})
-    set_tests_properties(figures_${name} PROPERTIES TIMEOUT 120 LABELS figures)
+    set_tests_properties(figures_${name} PROPERTIES TIMEOUT 120 LABELS figures FIXTURES_SETUP figures_${name})
   endforeach()
 
   find_program(HEPTAPLAN_CHROMIUM NAMES chromium chromium-browser)
@@ -122,7 +122,7 @@ endif()
       add_test(NAME browser_report_${name}
         COMMAND ${HEPTAPLAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_report_browser.py ${HEPTAPLAN_CHROMIUM}
           ${CMAKE_BINARY_DIR}/figures/${name}/report.html --screenshot ${CMAKE_BINARY_DIR}/figures/${name}/report.png)
-      set_tests_properties(browser_report_${name} PROPERTIES TIMEOUT 120 LABELS browser DEPENDS figures_${name})
+      set_tests_properties(browser_report_${name} PROPERTIES TIMEOUT 120 LABELS browser FIXTURES_REQUIRED figures_${name})
     endforeach()
   else()
     message(STATUS "chromium not found: the browser test of report.html is not added (tools/install-deps.sh installs it)")
