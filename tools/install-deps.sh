@@ -3,8 +3,10 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
-          libompl-dev  # bench/ompl: the OMPL baseline (RRTConnect) heptaplan is compared with
-          python3 python3-yaml)  # python: the independent checker, tools/check_result.py
+          libompl-dev            # bench/ompl: the OMPL baseline (RRTConnect) heptaplan is compared with
+          python3 python3-yaml   # python: the independent checker, tools/check_result.py
+          pkg-config libcairo2-dev libfontconfig-dev fonts-dejavu-core  # PNG figures (cairo)
+          chromium)              # tests only: report.html played in a headless browser
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
