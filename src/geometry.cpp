@@ -104,6 +104,81 @@ double distance(const Segment& s, const Polygon& p) {
   return best;
 }
 
+double signed_distance(const Segment& s, const Circle& c) { return distance(c.center, s) - c.radius; }
+
+double signed_distance_convex(const Segment& s, const Polygon& convex) {
+  const double apart = distance(s, convex);
+  if (apart > 0) return apart;
+  // Overlapping: inside a convex polygon the signed distance is the largest signed distance to
+  // an edge's line, so along the segment it is a maximum of lines in t, and its minimum over
+  // [0, 1] lies at an end or where two lines cross. Outside, that maximum is positive, so the
+  // minimum found is inside.
+  const auto& v = convex.vertices;
+  const double turn = signed_area(convex) > 0 ? 1.0 : -1.0;
+  std::vector<std::pair<double, double>> lines;  // signed line distance = first + t * second
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
+    const Vec2 e = v[(i + 1) % n] - v[i];
+    const double length = e.norm();
+    if (length == 0) continue;
+    const Vec2 outward = turn * Vec2(e.y(), -e.x()) / length;
+    lines.emplace_back(outward.dot(s.a - v[i]), outward.dot(s.b - s.a));
+  }
+  auto at = [&](double t) {
+    double m = -std::numeric_limits<double>::infinity();
+    for (const auto& [c, slope] : lines) m = std::max(m, c + t * slope);
+    return m;
+  };
+  double best = std::min(at(0.0), at(1.0));
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    for (std::size_t j = i + 1; j < lines.size(); ++j) {
+      const double ds = lines[i].second - lines[j].second;
+      if (ds == 0) continue;
+      const double t = (lines[j].first - lines[i].first) / ds;
+      if (t > 0 && t < 1) best = std::min(best, at(t));
+    }
+  return std::min(best, 0.0);
+}
+
+double signed_distance(const Segment& s, std::span<const Polygon> pieces) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polygon& piece : pieces) best = std::min(best, signed_distance_convex(s, piece));
+  return best;
+}
+
+std::vector<Polygon> triangulate(const Polygon& polygon) {
+  // Counter-clockwise, without repeated or collinear vertices (they do not change the shape).
+  std::vector<Vec2> v;
+  for (const Vec2& p : polygon.vertices)
+    if (v.empty() || p != v.back()) v.push_back(p);
+  while (v.size() > 1 && v.back() == v.front()) v.pop_back();
+  if (signed_area(Polygon{v}) < 0) std::reverse(v.begin(), v.end());
+  for (std::size_t i = 0; v.size() > 3 && i < v.size();) {
+    const std::size_t n = v.size();
+    if (orient(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) == 0) v.erase(v.begin() + static_cast<long>(i)), i = 0;
+    else ++i;
+  }
+  std::vector<Polygon> out;
+  while (v.size() > 3) {
+    const std::size_t n = v.size();
+    std::size_t ear = n;
+    for (std::size_t i = 0; i < n && ear == n; ++i) {
+      const Vec2 &a = v[(i + n - 1) % n], &b = v[i], &c = v[(i + 1) % n];
+      if (orient(a, b, c) <= 0) continue;  // a reflex corner is no ear
+      bool empty = true;  // no other vertex inside or on the candidate triangle
+      for (std::size_t j = 0; j < n && empty; ++j) {
+        if (j == i || j == (i + 1) % n || j == (i + n - 1) % n) continue;
+        empty = !(orient(a, b, v[j]) >= 0 && orient(b, c, v[j]) >= 0 && orient(c, a, v[j]) >= 0);
+      }
+      if (empty) ear = i;
+    }
+    if (ear == n) ear = 0;  // only for a polygon that is not simple (refused by polygon_defect)
+    out.push_back(Polygon{{v[(ear + n - 1) % n], v[ear], v[(ear + 1) % n]}});
+    v.erase(v.begin() + static_cast<long>(ear));
+  }
+  out.push_back(Polygon{v});
+  return out;
+}
+
 bool contains(const Polygon& polygon, const Vec2& p) {
   // Winding number with orientation tests only (no division), boundary checked exactly first.
   const auto& v = polygon.vertices;

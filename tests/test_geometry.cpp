@@ -206,3 +206,121 @@ TEST(PolygonDefect, RejectsDegenerateAndSelfIntersecting) {
                 .find("self-intersecting"),
             std::string::npos);
 }
+
+// --- signed distances, against dense sampling of the point signed distance along the segment
+
+namespace {
+
+// The point's distance to the polygon's boundary by projection onto each edge (written here,
+// not taken from the library), negative inside by the division-based ray test.
+double reference_point_signed(const Polygon& poly, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  const auto& v = poly.vertices;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 a = v[i], d = v[(i + 1) % v.size()] - a;
+    const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * d - p).norm());
+  }
+  return ray_inside(poly, p) ? -best : best;
+}
+
+constexpr int kAlong = 4000;  // points along the segment; the sampled minimum is within L / kAlong
+
+template <class PointSigned>
+double sampled_signed(const Segment& s, PointSigned f) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kAlong; ++i) best = std::min(best, f(lerp(s, double(i) / kAlong)));
+  return best;
+}
+
+Segment random_segment(std::mt19937_64& rng, double lo, double hi) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  return {{u(rng), u(rng)}, {u(rng), u(rng)}};
+}
+
+}  // namespace
+
+TEST(SignedDistance, DiscMatchesSampling) {
+  std::mt19937_64 rng(3);
+  const Circle c{{0.2, -0.1}, 0.7};
+  int inside = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Segment s = random_segment(rng, -1.5, 1.5);
+    const double sampled = sampled_signed(s, [&](const Vec2& p) { return (p - c.center).norm() - c.radius; });
+    const double exact = signed_distance(s, c);
+    EXPECT_LE(exact, sampled + 1e-12);
+    EXPECT_GE(exact, sampled - (s.b - s.a).norm() / kAlong);
+    EXPECT_NEAR(std::max(exact, 0.0), distance(s, c), 1e-12);
+    inside += exact < 0;
+  }
+  EXPECT_GT(inside, 50);
+}
+
+TEST(SignedDistance, ConvexPolygonMatchesSampling) {
+  std::mt19937_64 rng(5);
+  Polygon pentagon;  // clockwise, with a repeated and a collinear vertex
+  for (int i = 4; i >= 0; --i) pentagon.vertices.emplace_back(std::cos(i * 1.2566), 0.8 * std::sin(i * 1.2566));
+  pentagon.vertices.insert(pentagon.vertices.begin() + 1, pentagon.vertices[1]);
+  pentagon.vertices.insert(pentagon.vertices.begin() + 3, 0.5 * (pentagon.vertices[2] + pentagon.vertices[3]));
+  const Polygon triangle{{{-0.3, -0.2}, {0.9, 0.1}, {0.1, 0.6}}};
+  for (const Polygon* poly : std::initializer_list<const Polygon*>{&pentagon, &triangle}) {
+    int inside = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const Segment s = random_segment(rng, -1.5, 1.5);
+      const double sampled = sampled_signed(s, [&](const Vec2& p) { return reference_point_signed(*poly, p); });
+      const double exact = signed_distance_convex(s, *poly);
+      EXPECT_LE(exact, sampled + 1e-12) << trial;
+      EXPECT_GE(exact, sampled - (s.b - s.a).norm() / kAlong) << trial;
+      inside += exact < 0;
+    }
+    EXPECT_GT(inside, 50);
+  }
+  // A segment through the middle of the unit square reaches depth 1/2.
+  const Polygon square{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+  EXPECT_NEAR(signed_distance_convex({{-1, 0.5}, {2, 0.5}}, square), -0.5, 1e-15);
+  EXPECT_NEAR(signed_distance_convex({{0.25, 0.5}, {0.25, 0.6}}, square), -0.25, 1e-15);
+  EXPECT_EQ(signed_distance_convex({{1, 0}, {2, 0}}, square), 0.0);  // touching
+  EXPECT_NEAR(signed_distance_convex({{1.5, 0}, {2, 0}}, square), 0.5, 1e-15);
+}
+
+TEST(Triangulate, TilesTheNonConvexPolygons) {
+  for (const Polygon& poly : {l_shape(), star()}) {
+    const auto triangles = triangulate(poly);
+    EXPECT_EQ(triangles.size(), poly.vertices.size() - 2);
+    double area = 0.0;
+    for (const Polygon& t : triangles) {
+      ASSERT_EQ(t.vertices.size(), 3u);
+      EXPECT_GT(signed_area(t), 0.0);
+      area += signed_area(t);
+      EXPECT_TRUE(ray_inside(poly, (t.vertices[0] + t.vertices[1] + t.vertices[2]) / 3.0));
+    }
+    EXPECT_NEAR(area, std::abs(signed_area(poly)), 1e-12);
+  }
+  // Collinear and repeated vertices are dropped: the square with extras is two triangles.
+  EXPECT_EQ(triangulate(Polygon{{{0, 0}, {0.5, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}}}).size(), 2u);
+}
+
+TEST(SignedDistance, NonConvexByPiecesBoundsTheTrueDepth) {
+  std::mt19937_64 rng(9);
+  for (const Polygon& poly : {l_shape(), star()}) {
+    const auto pieces = triangulate(poly);
+    int overlapping = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const Segment s = random_segment(rng, -1.2, 2.2);
+      const double sampled = sampled_signed(s, [&](const Vec2& p) { return reference_point_signed(poly, p); });
+      const double by_pieces = signed_distance(s, pieces);
+      if (distance(s, poly) > 0) {
+        EXPECT_NEAR(by_pieces, distance(s, poly), 1e-12);  // apart: exact
+      } else {
+        ++overlapping;
+        EXPECT_LE(by_pieces, 0.0);
+        EXPECT_GE(by_pieces, sampled - (s.b - s.a).norm() / kAlong);  // never deeper than the truth
+      }
+    }
+    EXPECT_GT(overlapping, 50);
+  }
+  // A segment wholly inside, 0.1 from the boundary: negative, and no deeper than -0.1.
+  const double inside = signed_distance(Segment{{0.1, 0.1}, {0.2, 0.1}}, triangulate(l_shape()));
+  EXPECT_LT(inside, 0.0);
+  EXPECT_GE(inside, -0.1 - 1e-15);
+}

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,23 @@ double distance(const Segment& s, const Segment& t);
 double distance(const Segment& s, const Circle& c);
 // Distance from a segment to a solid polygon (0 when it touches, crosses or lies inside it).
 double distance(const Segment& s, const Polygon& p);
+
+// Signed distances, for measuring how badly a link collides: the minimum over the segment's
+// points of the point's signed distance (its distance to the boundary, negative inside). So
+// it is the distance when apart, 0 when touching, and minus the depth of the segment's
+// deepest point when they overlap.
+// A disc: exact.
+double signed_distance(const Segment& s, const Circle& c);
+// A convex polygon (either winding; repeated or collinear vertices allowed): exact.
+double signed_distance_convex(const Segment& s, const Polygon& convex);
+// A simple polygon given as convex pieces that tile it (e.g. its triangulation): the minimum
+// over the pieces. Exact when apart or touching; when overlapping, minus the deepest
+// penetration into any one piece, which is at most the true depth (equal for one piece).
+double signed_distance(const Segment& s, std::span<const Polygon> pieces);
+
+// Triangles (counter-clockwise) that tile a simple polygon, by ear clipping after dropping
+// repeated and collinear vertices: n - 2 triangles for n remaining vertices.
+std::vector<Polygon> triangulate(const Polygon& polygon);
 
 // True when p lies in the interior or on the boundary of the polygon.
 bool contains(const Polygon& polygon, const Vec2& p);
