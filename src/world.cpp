@@ -167,4 +167,37 @@ bool arm_collides(const Robot& robot, const World& world, std::span<const double
   return false;
 }
 
+std::vector<std::vector<Polygon>> convex_pieces(const World& world) {
+  std::vector<std::vector<Polygon>> out;
+  for (const Polygon& p : world.polygons) out.push_back(triangulate(p));
+  return out;
+}
+
+ArmDeficit arm_deficit(const Robot& robot, const World& world, std::span<const std::vector<Polygon>> pieces,
+                       std::span<const double> theta, double margin) {
+  const auto links = Links(robot, theta);
+  const auto probes = links.probes();
+  ArmDeficit out;
+  auto add = [&](double signed_clearance) { out.deficit += std::max(0.0, margin - signed_clearance); };
+  for (const Circle& c : world.circles)
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      const double r = robot.links[k].radius;
+      out.collides = out.collides || distance(probes[k].s, c) <= r;
+      add(signed_distance(probes[k].s, c) - r);
+    }
+  for (std::size_t i = 0; i < world.polygons.size(); ++i) {
+    const Polygon& p = world.polygons[i];
+    const Bounds pbox = bounds_of(p);
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      // The boxes first: a link farther than radius + margin adds nothing.
+      const double r = robot.links[k].radius;
+      const bool touches = polygon_within(probes[k], p, pbox, r);
+      out.collides = out.collides || touches;
+      if (touches || (margin > 0 && polygon_within(probes[k], p, pbox, r + margin)))
+        add(signed_distance(probes[k].s, pieces[i]) - r);
+    }
+  }
+  return out;
+}
+
 }  // namespace heptaplan

@@ -141,3 +141,42 @@ TEST(World, MoreThan64Links) {
   EXPECT_FALSE(arm_collides(robot, world, theta));
   EXPECT_GT(arm_clearance(robot, world, theta), 0.0);
 }
+
+TEST(World, DeficitMatchesUnprunedSignedDistances) {
+  // Reference: every link against every obstacle through the geometry's signed distances,
+  // with the forward kinematics written out and no box pruning.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), angle(0.0, 2 * pi), size(0.05, 0.6);
+  int positive = 0, zero = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    World world;
+    for (int i = 0; i < 3; ++i) world.polygons.push_back(square({u(rng), u(rng)}, size(rng)));
+    world.polygons.push_back({{{0, 0}, {0.4, 0}, {0.4, 0.2}, {0.2, 0.2}, {0.2, 0.4}, {0, 0.4}}});  // an L
+    for (int i = 0; i < 2; ++i) world.circles.push_back({{u(rng), u(rng)}, size(rng) / 2});
+    const auto pieces = convex_pieces(world);
+    const Robot robot = arm({0.6, 0.5, 0.4}, scene % 2 ? 0.03 : 0.0);
+    const double margin = scene % 3 ? 0.0 : 0.05;
+    for (int pose = 0; pose < 40; ++pose) {
+      const std::vector<double> theta{angle(rng), angle(rng), angle(rng)};
+      double ref = 0.0;
+      Vec2 p = robot.base;
+      double phi = 0;
+      for (int k = 0; k < 3; ++k) {
+        phi += theta[k];
+        const Segment link{p, p + robot.links[k].length * Vec2(std::cos(phi), std::sin(phi))};
+        for (std::size_t i = 0; i < world.polygons.size(); ++i)
+          ref += std::max(0.0, margin - (signed_distance(link, pieces[i]) - robot.links[k].radius));
+        for (const Circle& c : world.circles)
+          ref += std::max(0.0, margin - (signed_distance(link, c) - robot.links[k].radius));
+        p = link.b;
+      }
+      const ArmDeficit d = arm_deficit(robot, world, pieces, theta, margin);
+      EXPECT_NEAR(d.deficit, ref, 1e-12);
+      EXPECT_EQ(d.collides, arm_collides(robot, world, theta));
+      if (d.collides && margin > 0) EXPECT_GE(d.deficit, margin - 1e-12);  // a contact lacks the whole margin
+      (d.deficit > 0 ? positive : zero)++;
+    }
+  }
+  EXPECT_GT(positive, 100);  // both outcomes occur
+  EXPECT_GT(zero, 100);
+}

@@ -30,4 +30,19 @@ double arm_clearance(const Robot& robot, const World& world, std::span<const dou
 // True when some link touches or enters an obstacle. Stops at the first hit.
 bool arm_collides(const Robot& robot, const World& world, std::span<const double> theta);
 
+// Each polygon's triangles (geometry.hpp), in world.polygons' order: computed once per world
+// for the signed distances below.
+std::vector<std::vector<Polygon>> convex_pieces(const World& world);
+
+struct ArmDeficit {
+  double deficit = 0.0;   // sum over links and obstacles of max(0, margin - signed clearance)
+  bool collides = false;  // some link touches or enters an obstacle (as arm_collides)
+};
+
+// How far the arm at theta is from keeping `margin` (m, >= 0) from every obstacle. A link's
+// signed clearance to an obstacle is its signed distance (geometry.hpp) minus its radius:
+// negative by the depth of its deepest point inside. `pieces` = convex_pieces(world).
+ArmDeficit arm_deficit(const Robot& robot, const World& world, std::span<const std::vector<Polygon>> pieces,
+                       std::span<const double> theta, double margin);
+
 }  // namespace heptaplan
