@@ -17,6 +17,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Pagmo REQUIRED)   # the path search's optimizers (src/evolutionary_search.cpp only)
+find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 
 add_library(heptaplan
   src/geometry.cpp
@@ -30,6 +32,8 @@ add_library(heptaplan
   src/genetic_algorithm.cpp
   src/scene.cpp
   src/path_search.cpp
+  src/feasibility.cpp
+  src/evolutionary_search.cpp
   src/time_scaling.cpp
   src/planner.cpp
   src/result_io.cpp
@@ -42,12 +46,12 @@ target_include_directories(heptaplan PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heptaplan
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json Pagmo::pagmo TBB::tbb)
 target_compile_options(heptaplan PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(heptaplan_cli app/main.cpp)
 set_target_properties(heptaplan_cli PROPERTIES OUTPUT_NAME heptaplan)
-target_link_libraries(heptaplan_cli PRIVATE heptaplan CLI11::CLI11)
+target_link_libraries(heptaplan_cli PRIVATE heptaplan CLI11::CLI11 TBB::tbb)
 target_compile_options(heptaplan_cli PRIVATE -Wall -Wextra -Wpedantic)
 
 # `cmake --install build` puts the library, headers, CLI and a package config in place, so

@@ -7,6 +7,7 @@
 #include "heptaplan/verify.hpp"
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cctype>
@@ -59,7 +60,11 @@ void print_summary(const Scene& s, const Result& r, const fs::path& out) {
   std::printf("heptaplan: %s (%d links, %zu obstacles), seed %llu: %s\n", s.name.c_str(), s.robot.dof(),
               s.world.polygons.size() + s.world.circles.size(), static_cast<unsigned long long>(r.seed),
               to_string(r.status));
-  if (r.escape_generation())
+  if (s.planner.optimizer != Optimizer::paper_ga)
+    std::printf("  path      %s: %s; %ld evaluations, %d restarts, %d samples added\n", to_string(s.planner.optimizer),
+                r.path ? "certified path found" : "no certified path", r.path_evaluations, r.path_restarts,
+                r.path_samples_added);
+  else if (r.escape_generation())
     std::printf("  path      escaped zero fitness at generation %d of %d\n", *r.escape_generation(),
                 s.planner.path_generations);
   else
@@ -134,6 +139,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("-o,--out", plan_args.out, "output folder (default out/<scene name>)");
   plan_cmd->add_option("--seed", plan_args.seed, "random seed (overrides planner.seed)");
   plan_cmd->add_flag("-q,--quiet", plan_args.quiet, "print nothing");
+  int threads = 0;  // 0: all cores. The result does not depend on it.
+  plan_cmd->add_option("--threads", threads, "worker threads of the path search (default: all cores)")
+      ->check(CLI::Range(1, 1024));
 
   std::string verify_scene, verify_result;
   CLI::App* verify_cmd = app.add_subcommand("verify", "re-check a result against its scene");
@@ -148,6 +156,8 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--runs", study_runs, "number of runs")->check(CLI::Range(1, 1000000));
   study_cmd->add_option("--seed", study_seed, "seed of the first run");
   study_cmd->add_option("-o,--out", study_out, "output folder (default out/<scene name>)");
+  study_cmd->add_option("--threads", threads, "worker threads of the path search (default: all cores)")
+      ->check(CLI::Range(1, 1024));
 
   try {
     app.parse(argc, argv);
@@ -155,6 +165,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kSuccess : kBadInput;
   }
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   try {
     if (plan_cmd->parsed()) return run_plan(plan_args);
     if (verify_cmd->parsed()) return run_verify(verify_scene, verify_result);

@@ -1,6 +1,7 @@
 #include "heptaplan/geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -113,24 +114,29 @@ double signed_distance_convex(const Segment& s, const Polygon& convex) {
   // an edge's line, so along the segment it is a maximum of lines in t, and its minimum over
   // [0, 1] lies at an end or where two lines cross. Outside, that maximum is positive, so the
   // minimum found is inside.
+  // Lines as (value at t = 0, slope), on the stack: this sits in the search's inner loop.
   const auto& v = convex.vertices;
   const double turn = signed_area(convex) > 0 ? 1.0 : -1.0;
-  std::vector<std::pair<double, double>> lines;  // signed line distance = first + t * second
+  constexpr std::size_t kStack = 16;
+  std::array<std::pair<double, double>, kStack> small;
+  std::vector<std::pair<double, double>> large(v.size() > kStack ? v.size() : 0);
+  std::pair<double, double>* lines = v.size() > kStack ? large.data() : small.data();
+  std::size_t count = 0;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     const Vec2 e = v[(i + 1) % n] - v[i];
     const double length = e.norm();
     if (length == 0) continue;
     const Vec2 outward = turn * Vec2(e.y(), -e.x()) / length;
-    lines.emplace_back(outward.dot(s.a - v[i]), outward.dot(s.b - s.a));
+    lines[count++] = {outward.dot(s.a - v[i]), outward.dot(s.b - s.a)};
   }
   auto at = [&](double t) {
     double m = -std::numeric_limits<double>::infinity();
-    for (const auto& [c, slope] : lines) m = std::max(m, c + t * slope);
+    for (std::size_t i = 0; i < count; ++i) m = std::max(m, lines[i].first + t * lines[i].second);
     return m;
   };
   double best = std::min(at(0.0), at(1.0));
-  for (std::size_t i = 0; i < lines.size(); ++i)
-    for (std::size_t j = i + 1; j < lines.size(); ++j) {
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = i + 1; j < count; ++j) {
       const double ds = lines[i].second - lines[j].second;
       if (ds == 0) continue;
       const double t = (lines[j].first - lines[i].first) / ds;

@@ -1,5 +1,6 @@
 #include "heptaplan/path_search.hpp"
 
+#include "heptaplan/polynomial.hpp"
 #include "heptaplan/world.hpp"
 
 #include <cmath>
@@ -62,6 +63,18 @@ double PathFitness::operator()(std::span<const double> genes) const {
   return 1.0 / total;
 }
 
+namespace {
+
+// Inside the search a proof of positive clearance is enough; the tight clearance is computed
+// once, for the path returned.
+CertificateOptions proof_only() {
+  CertificateOptions o;
+  o.tolerance = std::numeric_limits<double>::infinity();
+  return o;
+}
+
+}  // namespace
+
 bool within_joint_limits(const Robot& robot, const JointPath& path) {
   for (int k = 0; k < path.dof(); ++k) {
     const auto [lo, hi] = path.range(k);
@@ -71,23 +84,41 @@ bool within_joint_limits(const Robot& robot, const JointPath& path) {
   return true;
 }
 
-PathSearchResult search_path(const Scene& scene) {
+CandidateCheck certify_candidate(const Scene& scene, const JointPath& path) {
+  // Joint ranges: the worst excess sits at an end or at a real root of the joint's velocity.
+  CandidateCheck out;
+  double worst = 0.0;
+  for (int k = 0; k < path.dof(); ++k) {
+    const Link& link = scene.robot.links[static_cast<std::size_t>(k)];
+    const Coefficients& c = path.joints[static_cast<std::size_t>(k)];
+    for (double r : real_roots(derivative(c), 0.0, 1.0)) {
+      const double q = path.value(k, r), excess = std::max(link.joint_min - q, q - link.joint_max);
+      if (excess > worst) worst = excess, out.witness = r;
+    }
+  }
+  if (worst > 0) return out;
+  const Certificate cert = certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, path, proof_only());
+  out.certified = cert.collision_free();
+  out.witness = cert.witness;
+  return out;
+}
+
+namespace {
+
+PathSearchResult paper_ga(const Scene& scene) {
   const PlannerOptions& o = scene.planner;
   const PathFitness fitness(scene);
   const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
                      o.coefficient_min, o.coefficient_max,  o.seed};
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
-  // Inside the search a proof of positive clearance is enough; the tight clearance is
-  // computed once, for the path returned.
-  CertificateOptions proof_only;
-  proof_only.tolerance = std::numeric_limits<double>::infinity();
+  const Robot robot = inflated(scene.robot, o.min_clearance);
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = fitness.path(genes);
-    return within_joint_limits(scene.robot, p) &&
-           certify_path(scene.robot, scene.world, p, proof_only).collision_free();
+    return within_joint_limits(scene.robot, p) && certify_path(robot, scene.world, p, proof_only()).collision_free();
   };
 
   PathSearchResult out;
+  out.optimizer = Optimizer::paper_ga;
   out.ga = run_genetic_algorithm(2 * scene.robot.dof(), ga, evaluate, certify);
   out.path = fitness.path(out.ga.best.genes);
   out.found = out.ga.best.fitness > 0.0;
@@ -96,8 +127,14 @@ PathSearchResult search_path(const Scene& scene) {
   const int intervals = simpson_intervals(o.samples);
   for (const Coefficients& c : out.path.joints)
     out.joint_distance.push_back(travel_distance(c, intervals));
-  out.certificate = certify_path(scene.robot, scene.world, out.path);
+  out.certificate = certify_path(robot, scene.world, out.path);
   return out;
+}
+
+}  // namespace
+
+PathSearchResult search_path(const Scene& scene) {
+  return scene.planner.optimizer == Optimizer::paper_ga ? paper_ga(scene) : evolutionary_search(scene);
 }
 
 }  // namespace heptaplan

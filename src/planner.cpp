@@ -58,6 +58,9 @@ Result plan(const Scene& scene) {
   if (step1.found) result.path_evolved = step1.ga.best;
   result.path_evaluations = step1.ga.evaluations;
   result.path_rejected = step1.ga.rejected;
+  result.path_restarts = step1.restarts;
+  result.path_samples_added = step1.samples_added;
+  if (step1.optimizer != Optimizer::paper_ga) result.path_violation = step1.violation;
   if (!step1.found) {
     result.status = Status::no_collision_free_path;
     result.total_seconds = seconds_since(start);
@@ -66,7 +69,8 @@ Result plan(const Scene& scene) {
   result.path = step1.path;
   result.path_fitness = step1.fitness;
   result.joint_distance = step1.joint_distance;
-  if (!scene.world.empty()) result.clearance = step1.certificate.clearance_lower;
+  // Certified with the links grown by min_clearance, so the arm's own clearance is that much more.
+  if (!scene.world.empty()) result.clearance = step1.certificate.clearance_lower + scene.planner.min_clearance;
   result.certificate_intervals = step1.certificate.intervals;
 
   const auto step2_start = std::chrono::steady_clock::now();

@@ -42,7 +42,12 @@ json settings_json(const PlannerOptions& o) {
           {"duration_range", {o.duration_min, o.duration_max}},
           {"torque_weight", o.torque_weight},
           {"samples", o.samples},
-          {"duration_search", o.duration_search == DurationSearch::exact ? "exact" : "ga"}};
+          {"duration_search", o.duration_search == DurationSearch::exact ? "exact" : "ga"},
+          {"optimizer", to_string(o.optimizer)},
+          {"evaluations", o.evaluations},
+          {"optimizer_population", o.optimizer_population},
+          {"lanes", o.lanes},
+          {"min_clearance", o.min_clearance}};
 }
 
 // Shortest text that reads back as the same double.
@@ -99,6 +104,10 @@ std::string result_json(const Result& r) {
   path["evolved"] = individual_json(r.path_evolved);
   path["evaluations"] = r.path_evaluations;
   path["rejected_by_certificate"] = r.path_rejected;
+  path["optimizer"] = to_string(r.settings.optimizer);
+  path["restarts"] = r.path_restarts;
+  path["samples_added"] = r.path_samples_added;
+  path["violation"] = optional_number(r.path_violation);
 
   trajectory = {{"duration", optional_number(r.duration)},
                 {"fitness", r.trajectory_fitness},
@@ -121,7 +130,8 @@ std::string result_json(const Result& r) {
               {"path", path},
               {"trajectory", trajectory},
               {"clearance", optional_number(r.clearance)},
-              {"certificate", {{"intervals", r.certificate_intervals}, {"tolerance", 1e-6}}},
+              {"certificate", {{"intervals", r.certificate_intervals}, {"tolerance", 1e-6},
+                               {"min_clearance", r.settings.min_clearance}}},
               {"settings", settings_json(r.settings)},
               {"timing", {{"path_seconds", r.path_seconds},
                           {"duration_seconds", r.duration_seconds},

@@ -346,7 +346,7 @@ std::vector<double> read_configuration(const Reader& r, const Robot& robot, cons
 PlannerOptions read_planner(const Reader& r) {
   r.keys({"seed", "population", "path_generations", "trajectory_generations", "mutation_rate",
           "selection_rate", "coefficient_range", "duration_range", "torque_weight", "samples",
-          "duration_search"});
+          "duration_search", "optimizer", "evaluations", "optimizer_population", "lanes", "min_clearance"});
   PlannerOptions o;
   if (auto v = r.find("seed")) o.seed = v->seed();
   if (auto v = r.find("population")) o.population = v->integer(2);
@@ -370,6 +370,15 @@ PlannerOptions read_planner(const Reader& r) {
   if (auto v = r.find("samples")) o.samples = v->integer(3);
   if (auto v = r.find("duration_search"))
     o.duration_search = v->choice({"ga", "exact"}) == "ga" ? DurationSearch::ga : DurationSearch::exact;
+  if (auto v = r.find("optimizer")) {
+    const std::string name = v->choice({"cmaes", "sade", "de", "pso", "paper-ga"});
+    for (Optimizer k : {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
+      if (name == to_string(k)) o.optimizer = k;
+  }
+  if (auto v = r.find("evaluations")) o.evaluations = v->integer(1);
+  if (auto v = r.find("optimizer_population")) o.optimizer_population = v->integer(7);  // the fewest pagmo's sade accepts
+  if (auto v = r.find("lanes")) o.lanes = v->integer(1);
+  if (auto v = r.find("min_clearance")) o.min_clearance = v->non_negative();
   return o;
 }
 
@@ -403,6 +412,17 @@ YAML::Node load_document(std::string_view text, const std::string& source) {
 }
 
 }  // namespace
+
+const char* to_string(Optimizer optimizer) {
+  switch (optimizer) {
+    case Optimizer::paper_ga: return "paper-ga";
+    case Optimizer::cmaes: return "cmaes";
+    case Optimizer::sade: return "sade";
+    case Optimizer::de: return "de";
+    case Optimizer::pso: return "pso";
+  }
+  return "unknown";
+}
 
 Scene parse_scene(std::string_view text, const std::string& source) {
   const Reader top(load_document(text, source), "", YAML::Mark{}, source);

@@ -87,6 +87,15 @@ void check_collisions(Checks& c, const Scene& s, const JointPath& p, const Resul
   c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +
                  std::to_string(cert.intervals) + " intervals");
+  const double margin = s.planner.min_clearance;
+  if (margin > 0) {
+    // The links grown by the margin must be collision-free: a proof that the clearance exceeds it.
+    const Certificate grown = certify_path(inflated(s.robot, margin), s.world, p);
+    c.at_least("continuous certificate with links grown by min_clearance", grown.collision_free() ? 1.0 : 0.0, 1.0,
+               "certified clearance above " + std::to_string(margin) + " m: lower bound " +
+                   std::to_string(grown.clearance_lower + margin) + " m");
+    if (r.clearance) c.at_least("claimed clearance is at least min_clearance", *r.clearance, margin);
+  }
   if (r.clearance) {
     // The claim must be a lower bound of the true minimum, and within the tolerance of it.
     c.at_most("claimed clearance is not above the measured", *r.clearance, sampled + kClaimTolerance);

@@ -94,8 +94,9 @@ TEST_F(Cli, PlanWritesResultAndTrajectoryAndVerifyAgrees) {
 }
 
 TEST_F(Cli, SeedOptionOverridesTheSceneAndFailureExitsOne) {
-  // Seed 1 of paper case 1 never escapes zero fitness in 100 generations.
-  const Outcome plan = run("plan " + example("paper_case_1.yaml") + " --seed 1 -q -o " + (dir_ / "out").string());
+  // Seed 1 of paper case 1 never escapes zero fitness in 100 generations of the paper's GA.
+  write("paper_ga.yaml", read(example("paper_case_1.yaml")) + "  optimizer: paper-ga\n");
+  const Outcome plan = run("plan " + (dir_ / "paper_ga.yaml").string() + " --seed 1 -q -o " + (dir_ / "out").string());
   EXPECT_EQ(plan.status, 1) << plan.out;
   EXPECT_TRUE(plan.out.empty()) << "--quiet printed: " << plan.out;
   const auto result = nlohmann::json::parse(read(dir_ / "out/result.json"));
@@ -106,6 +107,19 @@ TEST_F(Cli, SeedOptionOverridesTheSceneAndFailureExitsOne) {
   EXPECT_FALSE(fs::exists(dir_ / "out/trajectory.csv"));
   const Outcome verify = run("verify " + example("paper_case_1.yaml") + " " + (dir_ / "out/result.json").string());
   EXPECT_EQ(verify.status, 1);
+}
+
+TEST_F(Cli, ThreadsDoNotChangeTheResult) {
+  std::string first;
+  for (const char* threads : {"1", "2", "4"}) {
+    const fs::path out = dir_ / (std::string("t") + threads);
+    write("lanes.yaml", read(example("paper_case_1.yaml")) + "  lanes: 3\n  evaluations: 1500\n");
+    ASSERT_EQ(run("plan " + (dir_ / "lanes.yaml").string() + " --threads " + threads + " -q -o " + out.string()).status, 0);
+    auto j = nlohmann::json::parse(read(out / "result.json"));
+    j.erase("timing");
+    if (first.empty()) first = j.dump();
+    EXPECT_EQ(j.dump(), first) << threads << " threads";
+  }
 }
 
 TEST_F(Cli, VerifyCatchesATamperedResult) {
@@ -156,9 +170,10 @@ TEST_F(Cli, UsageErrorsExitTwo) {
 }
 
 TEST_F(Cli, StudyWritesATableAndACsv) {
-  const Outcome r = run("study " + example("paper_case_1.yaml") + " --runs 4 --seed 7 -o " + (dir_ / "study").string());
+  const fs::path scene = write("paper_ga.yaml", read(example("paper_case_1.yaml")) + "  optimizer: paper-ga\n");
+  const Outcome r = run("study " + scene.string() + " --runs 4 --seed 7 -o " + (dir_ / "study").string());
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("success 3/4"), std::string::npos) << r.out;  // seed 8 fails
+  EXPECT_NE(r.out.find("success 3/4"), std::string::npos) << r.out;  // seed 8 fails in the paper's mode
   std::istringstream csv(read(dir_ / "study/study.csv"));
   std::string line;
   int rows = -1;

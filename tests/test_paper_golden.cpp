@@ -22,14 +22,19 @@ const std::string kGolden = std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/golden/p
 struct Case {
   const char* scene;
   std::uint64_t seed;
+  DurationSearch duration = DurationSearch::ga;
 };
-// Successes and failures of the death penalty, 3 and 5 links, with and without gravity.
-const Case kCases[] = {{"paper_case_1", 1}, {"paper_case_1", 7}, {"paper_case_2", 2}, {"paper_case_3", 3},
-                       {"free_space", 1},   {"vertical_plane", 2}, {"five_links", 1}};
+// Successes and failures of the death penalty, 3 and 5 links, with and without gravity
+// (vertical_plane's file asks for the exact duration).
+const Case kCases[] = {{"paper_case_1", 1}, {"paper_case_1", 7}, {"paper_case_2", 2},
+                       {"paper_case_3", 3}, {"free_space", 1},   {"vertical_plane", 2, DurationSearch::exact},
+                       {"five_links", 1}};
 
 Scene paper_mode(const Case& c) {
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + c.scene + ".yaml");
   s.planner.seed = c.seed;
+  s.planner.optimizer = Optimizer::paper_ga;
+  s.planner.duration_search = c.duration;
   return s;
 }
 
@@ -37,7 +42,8 @@ Scene paper_mode(const Case& c) {
 // GA's 1000-entry history is left out for size; its escape and evolved individuals pin it).
 json pinned(const Result& r) {
   json j = json::parse(result_json(r));
-  json out = {{"status", j["status"]}, {"clearance", j["clearance"]}, {"certificate", j["certificate"]}};
+  json out = {{"status", j["status"]}, {"clearance", j["clearance"]}};
+  for (const char* key : {"intervals", "tolerance"}) out["certificate"][key] = j["certificate"][key];
   for (const char* key : {"coefficients", "fitness", "joint_distance", "escape_generation", "history", "escape",
                           "evolved", "evaluations", "rejected_by_certificate"})
     out["path"][key] = j["path"][key];

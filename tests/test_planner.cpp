@@ -74,7 +74,9 @@ TEST(PaperCases, ThePapersGaFailsOnSomeSeedsOfCaseOne) {
   // The paper's headline: the death penalty does not always escape in 100 generations.
   int failures = 0, successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const Result r = plan(bundled("paper_case_1", seed, DurationSearch::exact));
+    Scene s = bundled("paper_case_1", seed, DurationSearch::exact);
+    s.planner.optimizer = Optimizer::paper_ga;
+    const Result r = plan(s);
     (r.success() ? successes : failures)++;
     if (!r.success()) {
       EXPECT_EQ(r.status, Status::no_collision_free_path);

@@ -46,7 +46,11 @@ TEST(ResultIo, HasEveryKeyOfTheContract) {
   for (const char* key : {"velocity", "acceleration", "jerk", "torque"})
     EXPECT_EQ(j["trajectory"]["peak"][key].size(), 3u) << key;
   EXPECT_EQ(j["path"]["coefficients"][0].size(), 8u);
-  EXPECT_EQ(j["path"]["history"].size(), 100u);
+  EXPECT_FALSE(j["path"]["history"].empty());  // one entry per generation of the search
+  for (const char* key : {"optimizer", "evaluations", "restarts", "samples_added", "violation"})
+    EXPECT_TRUE(j["path"].contains(key)) << key;
+  EXPECT_EQ(j["settings"]["optimizer"], "sade");
+  EXPECT_EQ(j["settings"]["min_clearance"], 0.0);
 }
 
 TEST(ResultIo, TrajectoryRowsFollowThePathAndTheDynamics) {

@@ -203,7 +203,13 @@ TEST(Scene, DefaultsApplied) {
   EXPECT_EQ(p.duration_max, 100.0);
   EXPECT_EQ(p.torque_weight, 0.9);
   EXPECT_EQ(p.samples, 101);
-  EXPECT_EQ(p.duration_search, DurationSearch::ga);
+  // heptaplan's own keys: the exact duration and a feasibility-rule optimizer by default.
+  EXPECT_EQ(p.duration_search, DurationSearch::exact);
+  EXPECT_EQ(p.optimizer, Optimizer::sade);
+  EXPECT_EQ(p.evaluations, 0);
+  EXPECT_EQ(p.optimizer_population, 0);
+  EXPECT_EQ(p.lanes, 1);
+  EXPECT_EQ(p.min_clearance, 0.0);
   EXPECT_EQ(p.population, d.population);
 }
 

@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
+          libpagmo-dev libtbb-dev  # the path search's optimizers; parallel lanes
           python3 python3-yaml)  # python: the independent checker, tools/check_result.py
 missing=()
 for p in "${packages[@]}"; do

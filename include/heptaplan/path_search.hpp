@@ -40,14 +40,30 @@ struct PathSearchResult {
   JointPath path;                    // the best path (certified when found)
   double fitness = 0.0;              // Eq. 8
   std::vector<double> joint_distance;  // f_k of Eq. 9
-  GaResult ga;
-  Certificate certificate;           // of `path` (when found)
+  GaResult ga;                       // the paper's GA, or the same record of a pagmo optimizer
+  Certificate certificate;           // of `path` with the links grown by min_clearance (when found)
+  Optimizer optimizer = Optimizer::paper_ga;
+  int restarts = 0;                  // pagmo optimizers: fresh populations after a stall
+  int samples_added = 0;             // pagmo optimizers: points of r added where a certificate found contact
+  double violation = 0.0;            // feasibility.hpp's measure of the best (0 when found)
 };
 
-// The paper's GA with the death penalty. Every candidate that becomes the best is certified
-// continuously (certificate.hpp) and the joint ranges are checked exactly; one that fails is
-// marked infeasible and the search carries on.
+// planner.optimizer selects the search:
+// paper_ga: the paper's GA with the death penalty. Every candidate that becomes the best is
+// certified continuously (certificate.hpp) and the joint ranges are checked exactly; one that
+// fails is marked infeasible and the search carries on.
+// cmaes, sade, de, pso: pagmo2's optimizers on feasibility.hpp's ranking, in planner.lanes
+// independent restart chains (evolutionary_search.cpp).
 PathSearchResult search_path(const Scene& scene);
+PathSearchResult evolutionary_search(const Scene& scene);
+
+// Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
+// of the robot grown by min_clearance. On failure, `witness` is an r where it fails.
+struct CandidateCheck {
+  bool certified = false;
+  double witness = 0.0;
+};
+CandidateCheck certify_candidate(const Scene& scene, const JointPath& path);
 
 // True when every joint of `path` stays within its limits for all r (exact extrema).
 bool within_joint_limits(const Robot& robot, const JointPath& path);

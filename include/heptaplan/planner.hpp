@@ -36,6 +36,9 @@ struct Result {
   std::optional<GaIndividual> path_evolved;  // the final best, and the generation it appeared
   long path_evaluations = 0;
   long path_rejected = 0;
+  int path_restarts = 0;         // pagmo optimizers: fresh populations after a stall
+  int path_samples_added = 0;    // pagmo optimizers: points of r added where contact was found
+  std::optional<double> path_violation;  // pagmo optimizers: feasibility.hpp's violation of the best (0 on success)
 
   // Step 2.
   std::optional<double> duration;
@@ -50,7 +53,7 @@ struct Result {
   int torque_points_added = 0;
 
   // Certificate.
-  std::optional<double> clearance;     // certified lower bound, within 1e-6 m; none without obstacles
+  std::optional<double> clearance;     // certified lower bound, within 1e-6 m, >= min_clearance; none without obstacles
   long certificate_intervals = 0;
 
   double path_seconds = 0.0, duration_seconds = 0.0, total_seconds = 0.0;

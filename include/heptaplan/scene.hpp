@@ -15,8 +15,12 @@
 namespace heptaplan {
 
 enum class DurationSearch { ga, exact };
+// The path search: the paper's death-penalty GA, or a pagmo2 optimizer ranking by feasibility
+// rules (path_search.hpp).
+enum class Optimizer { paper_ga, cmaes, sade, de, pso };
+const char* to_string(Optimizer optimizer);
 
-// Every default is the paper's value.
+// Every default of the paper's keys is the paper's value; the last block is heptaplan's own.
 struct PlannerOptions {
   std::uint64_t seed = 1;
   int population = 20;
@@ -30,7 +34,13 @@ struct PlannerOptions {
   double duration_max = 100.0;
   double torque_weight = 0.9;       // the weighting factor a of Eq. 11
   int samples = 101;                // points of r checked along the path while searching
-  DurationSearch duration_search = DurationSearch::ga;
+  // heptaplan's additions. optimizer: paper_ga with duration_search: ga is the paper's method.
+  DurationSearch duration_search = DurationSearch::exact;
+  Optimizer optimizer = Optimizer::sade;
+  long evaluations = 0;            // path evaluations of a pagmo optimizer; 0 = its measured default
+  int optimizer_population = 0;    // individuals of a pagmo optimizer; 0 = its default
+  int lanes = 1;                   // independent restart chains sharing the evaluations, run in parallel
+  double min_clearance = 0.0;      // m: the certified clearance a success must keep
 };
 
 struct Scene {
