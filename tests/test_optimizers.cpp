@@ -1,0 +1,105 @@
+// The feasibility-rule optimizers end to end on the bundled scenes: every success verifies,
+// the default is at least as short as the paper's mode, threads change nothing, and
+// min_clearance is kept and checked.
+#include "heptaplan/planner.hpp"
+#include "heptaplan/result_io.hpp"
+#include "heptaplan/verify.hpp"
+
+#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <string>
+#include <tuple>
+
+using namespace heptaplan;
+
+namespace {
+
+const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "free_space", "vertical_plane", "five_links"};
+
+Scene bundled(const std::string& name, std::uint64_t seed, Optimizer optimizer) {
+  Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
+  s.planner.seed = seed;
+  s.planner.optimizer = optimizer;
+  return s;
+}
+
+std::string without_timing(const Result& r) {
+  nlohmann::json j = nlohmann::json::parse(result_json(r));
+  j.erase("timing");
+  return j.dump();
+}
+
+double median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  return x.empty() ? 0.0 : x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
+}
+
+class EveryOptimizer : public ::testing::TestWithParam<std::tuple<Optimizer, const char*>> {};
+
+}  // namespace
+
+TEST_P(EveryOptimizer, EverySuccessOfSeedsOneToTwentyVerifies) {
+  const auto [optimizer, scene] = GetParam();
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Scene s = bundled(scene, seed, optimizer);
+    const Result r = plan(s);
+    if (!r.success()) continue;
+    ++successes;
+    EXPECT_EQ(r.path_violation, 0.0);
+    const Verification v = verify(s, parse_result(result_json(r), "result.json"));
+    for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << scene << " seed " << seed << ": " << c.name << " " << c.detail;
+  }
+  EXPECT_GT(successes, 0) << scene;
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, EveryOptimizer,
+                         ::testing::Combine(::testing::Values(Optimizer::sade, Optimizer::de, Optimizer::cmaes, Optimizer::pso),
+                                            ::testing::ValuesIn(kScenes)));
+
+TEST(DefaultOptimizer, SolvesEveryPaperCaseAndIsAtLeastAsShortAsThePapersMode) {
+  for (const char* scene : {"paper_case_1", "paper_case_2", "paper_case_3"}) {
+    std::vector<double> paper, ours;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const Result p = plan(bundled(scene, seed, Optimizer::paper_ga));
+      if (p.success()) paper.push_back(p.path_fitness);
+      Scene s = bundled(scene, seed, Optimizer::paper_ga);
+      s.planner.optimizer = PlannerOptions{}.optimizer;
+      const Result r = plan(s);
+      EXPECT_TRUE(r.success()) << scene << " seed " << seed;
+      if (r.success()) ours.push_back(r.path_fitness);
+    }
+    ASSERT_FALSE(paper.empty()) << scene;
+    EXPECT_GE(median(ours), median(paper)) << scene << ": median fitness over the successes";
+  }
+}
+
+TEST(DefaultOptimizer, TheSameResultOnAnyNumberOfThreads) {
+  Scene s = bundled("five_links", 3, Optimizer::sade);
+  s.planner.lanes = 4;
+  s.planner.evaluations = 2000;
+  std::string first;
+  for (std::size_t threads : {1u, 2u, 4u}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const std::string r = without_timing(plan(s));
+    if (first.empty()) first = r;
+    EXPECT_EQ(r, first) << threads << " threads";
+  }
+}
+
+TEST(MinClearance, IsKeptCertifiedAndVerified) {
+  Scene s = bundled("paper_case_3", 1, Optimizer::sade);
+  s.planner.min_clearance = 0.01;
+  const Result r = plan(s);
+  ASSERT_TRUE(r.success());
+  ASSERT_TRUE(r.clearance);
+  EXPECT_GE(*r.clearance, 0.01);
+  EXPECT_TRUE(verify(s, parse_result(result_json(r), "result.json")).passed());
+  // The same result checked against a larger margin than it keeps fails verification.
+  Scene stricter = s;
+  stricter.planner.min_clearance = *r.clearance + 0.01;
+  EXPECT_FALSE(verify(stricter, parse_result(result_json(r), "result.json")).passed());
+}
