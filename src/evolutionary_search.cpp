@@ -29,6 +29,7 @@ constexpr long kDefaultEvaluations = 4000;
 constexpr int kStallGenerations = 15;   // generations without a better champion before a restart
 constexpr double kCollapsed = 1e-9;     // population spread (unit box) that also means a stall
 constexpr int kCertifyEvery = 10;       // generations between certifications of a pending champion
+constexpr int kFruitlessRestarts = 3;   // restarts in a row that improve on no incumbent: converged
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser: well-spread seeds from small inputs
   x += 0x9E3779B97F4A7C15ull;
@@ -96,7 +97,7 @@ class Lane {
 
   LaneResult run() {
     restart(std::nullopt);
-    for (int generation = 1; spent() < budget_; ++generation) {
+    for (int generation = 1; spent() < budget_ && fruitless_ < kFruitlessRestarts; ++generation) {
       // The single place where a deadline would stop the search.
       population_ = algorithm_.evolve(population_);
       const double f = population_.champion_f()[0];
@@ -117,6 +118,8 @@ class Lane {
       out_.history.push_back(out_.best ? 1.0 / out_.best->distance : 0.0);
       if (stall) {
         ++out_.restarts;
+        fruitless_ = out_.best && out_.best->distance == distance_at_restart_ ? fruitless_ + 1 : 0;
+        distance_at_restart_ = out_.best ? out_.best->distance : 0.0;
         restart(std::nullopt);
       }
     }
@@ -191,6 +194,8 @@ class Lane {
   long used_ = 0;
   double last_champion_ = 0.0;
   int stalled_ = 0;
+  int fruitless_ = 0;                 // restarts in a row after which the incumbent stayed the same
+  double distance_at_restart_ = 0.0;
   std::optional<Incumbent> pending_;  // the shortest feasible at the checked points, not yet certified
   LaneResult out_;
 };

@@ -76,4 +76,13 @@ endif()
         -P ${heptaplan_check_driver})
     set_tests_properties(independent_${name} PROPERTIES TIMEOUT 600 LABELS independent)
   endforeach()
+  # planner.min_clearance: the checker must find the margin kept.
+  add_test(NAME independent_min_clearance
+    COMMAND ${CMAKE_COMMAND}
+      -DCLI=$<TARGET_FILE:heptaplan_cli> -DPYTHON=${HEPTAPLAN_PYTHON}
+      -DCHECKER=${PROJECT_SOURCE_DIR}/tools/check_result.py
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/paper_case_3_margin.yaml
+      -DOUT=${CMAKE_BINARY_DIR}/independent/min_clearance -DTAMPER=OFF
+      -P ${heptaplan_check_driver})
+  set_tests_properties(independent_min_clearance PROPERTIES TIMEOUT 600 LABELS independent)
 endif()

@@ -135,6 +135,7 @@ def read_scene(path):
     return {"name": name, "links": links, "base": base, "gravity": gravity,
             "obstacles": obstacles, "start": ends["start"], "goal": ends["goal"],
             "torque_weight": float(planner.get("torque_weight", 0.9)),
+            "min_clearance": float(planner.get("min_clearance", 0.0)),
             "samples": int(planner.get("samples", 101)),
             "duration_range": planner.get("duration_range", [0.0, 100.0]),
             "coefficient_range": planner.get("coefficient_range", [-100.0, 100.0])}
@@ -384,6 +385,10 @@ def check_success(scene, res, outdir):
         best = -best
         report(best > 0, "collision free", f"smallest sampled clearance {best:.9g} m at r~{rb:.6f} (20001 samples + refinement)")
         claimed = res.get("clearance")
+        margin = scene["min_clearance"]
+        if margin > 0:
+            report(best >= margin and claimed is not None and float(claimed) >= margin, "min_clearance kept",
+                   f"sampled minimum {best:.9g} m and claimed {claimed!r} must be >= planner.min_clearance {margin:g} m")
         ok = claimed is not None and best - 1e-3 <= float(claimed) <= best + 1e-6
         report(ok, "claimed clearance", f"claimed {claimed!r} vs sampled minimum {best:.9g}, "
                f"claimed - measured = {float(claimed or 0) - best:.2e} m (must be <= +1e-6 and >= -1e-3: "
