@@ -1,6 +1,7 @@
-// Timings of a whole paper-mode plan of paper case 1 and of its parts.
+// Timings of a whole plan of paper case 1 (the paper's mode and the default) and of its parts.
 // Run: make bench  (or build/bench/heptaplan_bench --benchmark_repetitions=10)
 #include "heptaplan/certificate.hpp"
+#include "heptaplan/feasibility.hpp"
 #include "heptaplan/planner.hpp"
 #include "heptaplan/result_io.hpp"
 #include "heptaplan/torque_certificate.hpp"
@@ -12,9 +13,10 @@ using namespace heptaplan;
 
 namespace {
 
-Scene paper_case(DurationSearch search = DurationSearch::ga) {
+Scene paper_case(DurationSearch search = DurationSearch::ga, Optimizer optimizer = Optimizer::paper_ga) {
   Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
   s.planner.duration_search = search;
+  s.planner.optimizer = optimizer;
   return s;  // seed 7, as bundled: the path search escapes
 }
 
@@ -40,6 +42,32 @@ void PathSearch(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(search_path(s));
 }
 BENCHMARK(PathSearch)->Unit(benchmark::kMillisecond);
+
+void WholePlanDefault(benchmark::State& state) {  // sade + exact duration, one lane
+  const Scene s = paper_case(DurationSearch::exact, PlannerOptions{}.optimizer);
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s));
+}
+BENCHMARK(WholePlanDefault)->Unit(benchmark::kMillisecond);
+
+void PathSearchOptimizer(benchmark::State& state) {  // the feasibility-rule search, by optimizer
+  const auto optimizer = static_cast<Optimizer>(state.range(0));
+  state.SetLabel(to_string(optimizer));
+  const Scene s = paper_case(DurationSearch::exact, optimizer);
+  for (auto _ : state) benchmark::DoNotOptimize(search_path(s));
+}
+BENCHMARK(PathSearchOptimizer)
+    ->Arg(static_cast<int>(Optimizer::sade))->Arg(static_cast<int>(Optimizer::de))
+    ->Arg(static_cast<int>(Optimizer::cmaes))->Arg(static_cast<int>(Optimizer::pso))
+    ->Unit(benchmark::kMillisecond);
+
+void PathEvaluationOneChromosome(benchmark::State& state) {  // violation and fitness of a feasible one
+  const Scene s = paper_case();
+  const PathEvaluator evaluate(s);
+  std::vector<double> genes;
+  for (const Coefficients& c : solved().path->joints) genes.insert(genes.end(), {c[6], c[7]});
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate(genes));
+}
+BENCHMARK(PathEvaluationOneChromosome)->Unit(benchmark::kMicrosecond);
 
 void PathFitnessOneChromosome(benchmark::State& state) {
   const Scene s = paper_case();

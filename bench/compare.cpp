@@ -32,6 +32,7 @@ struct Run {
   std::uint64_t seed = 0;
   bool success = false;
   double seconds = 0.0;        // wall time of the whole plan
+  double cpu_seconds = 0.0;    // CPU time of the whole plan (less sensitive to a busy machine)
   double path_fitness = 0.0;   // Eq. 8 (successes)
   double duration = 0.0;       // T, s (successes)
   long evaluations = 0;        // path evaluations
@@ -61,8 +62,10 @@ Run run_once(const Scene& base, const std::string& scene, const Mode& mode, std:
   s.planner.seed = seed;
   mode.set(s.planner);
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu = std::clock();
   const Result r = plan(s);
   Run out{scene, mode.name, seed};
+  out.cpu_seconds = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.success = r.success();
   out.evaluations = r.path_evaluations;
@@ -94,21 +97,22 @@ std::string table(const std::vector<Run>& runs) {
     groups[key].push_back(&r);
   }
   std::ostringstream out;
-  out << "| scene | mode | success | median time | p90 time | median fitness | median T | median evaluations |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  out << "| scene | mode | success | median time | p90 time | median CPU | median fitness | median T | median evaluations |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   char line[512];
   for (const auto& key : order) {
-    std::vector<double> time, fitness, duration, evaluations;
+    std::vector<double> time, cpu, fitness, duration, evaluations;
     int ok = 0;
     for (const Run* r : groups[key]) {
       time.push_back(1e3 * r->seconds);
+      cpu.push_back(1e3 * r->cpu_seconds);
       evaluations.push_back(static_cast<double>(r->evaluations));
       if (r->success) ++ok, fitness.push_back(r->path_fitness), duration.push_back(r->duration);
     }
     const auto n = groups[key].size();
-    std::snprintf(line, sizeof line, "| %s | %s | %d/%zu (%.0f%%) | %.1f ms | %.1f ms | %s | %s | %.0f |\n",
+    std::snprintf(line, sizeof line, "| %s | %s | %d/%zu (%.0f%%) | %.1f ms | %.1f ms | %.1f ms | %s | %s | %.0f |\n",
                   key.first.c_str(), key.second.c_str(), ok, n, 100.0 * ok / static_cast<double>(n), median(time),
-                  quantile(time, 0.9), ok ? std::to_string(median(fitness)).substr(0, 6).c_str() : "-",
+                  quantile(time, 0.9), median(cpu), ok ? std::to_string(median(fitness)).substr(0, 6).c_str() : "-",
                   ok ? (std::to_string(median(duration)).substr(0, 5) + " s").c_str() : "-", median(evaluations));
     out << line;
   }
@@ -167,7 +171,7 @@ int main(int argc, char** argv) {
         << ", one thread, in one run:\n\n```\n" << command << "\n```\n\n"
         << "Machine: " << machine() << "; " << date << ".\n\n"
         << "Time is the wall time of the whole plan (path search, duration, both certificates) over\n"
-        << "all runs; fitness (Eq. 8, higher is shorter) and T over the successes. Modes other than\n"
+        << "all runs, CPU its processor time (a fairer figure on a busy machine); fitness (Eq. 8, higher is shorter) and T over the successes. Modes other than\n"
         << "\"paper\" use the exact duration solver (the default). \"evaluations\" are path evaluations.\n\n"
         << t;
   }
