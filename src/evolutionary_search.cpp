@@ -25,11 +25,12 @@ namespace heptaplan {
 namespace {
 
 // Measured on the bundled scenes (docs/benchmarks.md): see docs/method.md.
-constexpr long kDefaultEvaluations = 4000;
+constexpr long kDefaultEvaluations = 3000;
 constexpr int kStallGenerations = 15;   // generations without a better champion before a restart
 constexpr double kCollapsed = 1e-9;     // population spread (unit box) that also means a stall
 constexpr int kCertifyEvery = 10;       // generations between certifications of a pending champion
 constexpr int kFruitlessRestarts = 3;   // restarts in a row that improve on no incumbent: converged
+constexpr long kNoPathExtension = 4;    // a lane without a certified path may spend this many budgets
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser: well-spread seeds from small inputs
   x += 0x9E3779B97F4A7C15ull;
@@ -55,6 +56,8 @@ pagmo::algorithm make_algorithm(Optimizer kind, unsigned seed) {
 }
 
 // The chromosome as a point of the unit box, so that step sizes are relative to the range.
+double gene(double x, double lo, double hi) { return lo + (hi - lo) * x; }
+
 struct Problem {
   const PathEvaluator* evaluator = nullptr;
   double lo = 0.0, hi = 1.0;
@@ -63,7 +66,7 @@ struct Problem {
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     thread_local std::vector<double> genes;
     genes.resize(dim);
-    for (std::size_t i = 0; i < dim; ++i) genes[i] = lo + (hi - lo) * x[i];
+    for (std::size_t i = 0; i < dim; ++i) genes[i] = gene(x[i], lo, hi);
     return {evaluator->objective((*evaluator)(genes))};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
@@ -83,7 +86,8 @@ struct LaneResult {
   std::vector<double> history;  // the lane's best certified fitness after each generation
   long evaluations = 0, rejected = 0;
   int restarts = 0, samples_added = 0;
-  double least_violation = std::numeric_limits<double>::infinity();
+  // The best-ranked champion's objective, and its violation (for a lane without a path).
+  double least_objective = std::numeric_limits<double>::infinity(), violation = 0.0;
 };
 
 class Lane {
@@ -97,19 +101,19 @@ class Lane {
 
   LaneResult run() {
     restart(std::nullopt);
-    for (int generation = 1; spent() < budget_ && fruitless_ < kFruitlessRestarts; ++generation) {
+    for (int generation = 1; spent() < limit() && fruitless_ < kFruitlessRestarts; ++generation) {
       // The single place where a deadline would stop the search.
       population_ = algorithm_.evolve(population_);
       const double f = population_.champion_f()[0];
       if (f < last_champion_ * (1 - 1e-12)) last_champion_ = f, stalled_ = 0;
       else ++stalled_;
-      if (f >= evaluator_.out_of_range_offset())
-        out_.least_violation = std::min(out_.least_violation, f - evaluator_.out_of_range_offset());
-      else if (f >= evaluator_.coarse_offset())
-        out_.least_violation = std::min(out_.least_violation, f - evaluator_.coarse_offset());
-      else if (f >= evaluator_.infeasible_offset())
-        out_.least_violation = std::min(out_.least_violation, f - evaluator_.infeasible_offset());
-      else if (!out_.best || f < out_.best->distance)
+      if (f < out_.least_objective) {
+        out_.least_objective = f;
+        out_.violation = 0.0;  // the offsets ascend: the last one below f is its tier's
+        for (double offset : {evaluator_.infeasible_offset(), evaluator_.coarse_offset(), evaluator_.out_of_range_offset()})
+          if (f >= offset) out_.violation = f - offset;
+      }
+      if (f < evaluator_.infeasible_offset() && (!out_.best || f < out_.best->distance))
         pending_ = Incumbent{genes(population_.champion_x()), f, generation};
       const bool stall = stalled_ >= kStallGenerations || spread() < kCollapsed;
       // Certifying costs about ten evaluations: the champion waits until the lane stalls,
@@ -124,16 +128,18 @@ class Lane {
       }
     }
     out_.evaluations = spent();
-    if (out_.best) out_.least_violation = 0.0;
     return std::move(out_);
   }
 
  private:
   std::vector<double> genes(const pagmo::vector_double& x) const {
     std::vector<double> g(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) g[i] = udp_.lo + (udp_.hi - udp_.lo) * x[i];
+    for (std::size_t i = 0; i < x.size(); ++i) g[i] = gene(x[i], udp_.lo, udp_.hi);
     return g;
   }
+
+  // The budget once a certified path is known; until then the lane goes on a while longer.
+  long limit() const { return out_.best ? budget_ : kNoPathExtension * budget_; }
 
   long spent() const { return used_ + static_cast<long>(population_.get_problem().get_fevals()); }
 
@@ -213,15 +219,15 @@ PathSearchResult evolutionary_search(const Scene& scene) {
   // Lanes in index order, so ties go to the lower index whatever finished first.
   PathSearchResult out;
   out.optimizer = o.optimizer;
-  out.violation = std::numeric_limits<double>::infinity();
   const LaneResult* winner = nullptr;
+  double least = std::numeric_limits<double>::infinity();
   std::size_t generations = 0;
   for (const LaneResult& r : results) {
     out.ga.evaluations += r.evaluations;
     out.ga.rejected += r.rejected;
     out.restarts += r.restarts;
     out.samples_added += r.samples_added;
-    out.violation = std::min(out.violation, r.least_violation);
+    if (r.least_objective < least) least = r.least_objective, out.violation = r.violation;
     generations = std::max(generations, r.history.size());
     if (r.best && (!winner || r.best->distance < winner->best->distance)) winner = &r;
   }

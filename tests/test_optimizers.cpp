@@ -10,6 +10,8 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cmath>
 #include <string>
 #include <tuple>
 
@@ -61,9 +63,11 @@ INSTANTIATE_TEST_SUITE_P(Bundled, EveryOptimizer,
                                             ::testing::ValuesIn(kScenes)));
 
 TEST(DefaultOptimizer, SolvesEveryPaperCaseAndIsAtLeastAsShortAsThePapersMode) {
+  // 40 seeds: the paper mode's median is over its successes only (its lucky runs), and over
+  // 20 seeds of case 1 the two medians lie within 1% of each other.
   for (const char* scene : {"paper_case_1", "paper_case_2", "paper_case_3"}) {
     std::vector<double> paper, ours;
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
       const Result p = plan(bundled(scene, seed, Optimizer::paper_ga));
       if (p.success()) paper.push_back(p.path_fitness);
       Scene s = bundled(scene, seed, Optimizer::paper_ga);
@@ -74,6 +78,8 @@ TEST(DefaultOptimizer, SolvesEveryPaperCaseAndIsAtLeastAsShortAsThePapersMode) {
     }
     ASSERT_FALSE(paper.empty()) << scene;
     EXPECT_GE(median(ours), median(paper)) << scene << ": median fitness over the successes";
+    std::printf("%s: median fitness %.5f (default, %zu/40) vs %.5f (paper mode, %zu/40)\n", scene, median(ours),
+                ours.size(), median(paper), paper.size());
   }
 }
 
@@ -102,4 +108,26 @@ TEST(MinClearance, IsKeptCertifiedAndVerified) {
   Scene stricter = s;
   stricter.planner.min_clearance = *r.clearance + 0.01;
   EXPECT_FALSE(verify(stricter, parse_result(result_json(r), "result.json")).passed());
+}
+
+TEST(DefaultOptimizer, AnUnsolvableSceneFailsWithItsLeastViolation) {
+  // One link turning from 0 to 2 rad within [0, 2 pi] must sweep past the disc at 1 rad.
+  Scene s;
+  s.name = "blocked";
+  Link l;
+  l.length = 1.0;
+  l.mass = 1.0;
+  l.max_velocity = l.max_acceleration = l.max_jerk = l.max_torque = 10.0;
+  s.robot.links.push_back(l);
+  s.world.circles.push_back({Vec2(0.5 * std::cos(1.0), 0.5 * std::sin(1.0)), 0.05});
+  s.start = {0.0};
+  s.goal = {2.0};
+  s.planner.evaluations = 1000;
+  const Result r = plan(s);
+  EXPECT_EQ(r.status, Status::no_collision_free_path);
+  ASSERT_TRUE(r.path_violation);
+  EXPECT_GT(*r.path_violation, 0.0);
+  // Without a certified path the lane spends four budgets, plus at most one population.
+  EXPECT_GE(r.path_evaluations, 4000);
+  EXPECT_LT(r.path_evaluations, 4100);
 }
