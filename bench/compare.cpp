@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
         << "Machine: " << machine() << "; " << date << ".\n\n"
         << "Time is the wall time of the whole plan (path search, duration, both certificates) over\n"
         << "all runs, CPU its processor time (a fairer figure on a busy machine); fitness (Eq. 8, higher is shorter) and T over the successes. Modes other than\n"
-        << "\"paper\" use the exact duration solver (the default). \"evaluations\" are path evaluations.\n\n"
+        << "\"paper\" use the exact duration solver (the default). \"evaluations\" are path evaluations.\n"
+        << "On a shared machine wall times are inflated by other processes; quote timings from a quiet one.\n\n"
         << t;
   }
   return 0;

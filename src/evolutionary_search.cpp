@@ -98,6 +98,8 @@ class Lane {
         kind_(scene.planner.optimizer),
         size_(scene.planner.optimizer_population > 0 ? scene.planner.optimizer_population : default_population(kind_)),
         udp_{&evaluator_, scene.planner.coefficient_min, scene.planner.coefficient_max, 2 * scene.start.size()} {}
+  Lane(const Lane&) = delete;  // udp_ points at evaluator_
+  Lane& operator=(const Lane&) = delete;
 
   LaneResult run() {
     restart(std::nullopt);

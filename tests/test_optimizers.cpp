@@ -60,7 +60,10 @@ TEST_P(EveryOptimizer, EverySuccessOfSeedsOneToTwentyVerifies) {
 
 INSTANTIATE_TEST_SUITE_P(Bundled, EveryOptimizer,
                          ::testing::Combine(::testing::Values(Optimizer::sade, Optimizer::de, Optimizer::cmaes, Optimizer::pso),
-                                            ::testing::ValuesIn(kScenes)));
+                                            ::testing::ValuesIn(kScenes)),
+                         [](const auto& info) {
+                           return std::string(to_string(std::get<0>(info.param))) + "_" + std::get<1>(info.param);
+                         });
 
 TEST(DefaultOptimizer, SolvesEveryPaperCaseAndIsAtLeastAsShortAsThePapersMode) {
   // 40 seeds: the paper mode's median is over its successes only (its lucky runs), and over
