@@ -7,7 +7,7 @@ foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)  # private headers
-  target_link_libraries(${name} PRIVATE heptaplan GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp)
+  target_link_libraries(${name} PRIVATE heptaplan GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
   target_compile_definitions(${name} PRIVATE
     HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>")

@@ -1,5 +1,6 @@
-// End to end on the bundled scenes: every success passes verify, the exact duration is never
-// worse than the paper's GA, and the same seed gives the same result.
+// End to end on the bundled scenes in the paper's path search (the default search has its own,
+// tests/test_optimizers.cpp): every success passes verify, the exact duration is never worse
+// than the paper's GA, and the same seed gives the same result.
 #include "heptaplan/planner.hpp"
 #include "heptaplan/result_io.hpp"
 #include "heptaplan/verify.hpp"
@@ -19,6 +20,7 @@ Scene bundled(const std::string& name, std::uint64_t seed, DurationSearch search
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
   s.planner.seed = seed;
   s.planner.duration_search = search;
+  s.planner.optimizer = Optimizer::paper_ga;
   return s;
 }
 
@@ -74,9 +76,7 @@ TEST(PaperCases, ThePapersGaFailsOnSomeSeedsOfCaseOne) {
   // The paper's headline: the death penalty does not always escape in 100 generations.
   int failures = 0, successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    Scene s = bundled("paper_case_1", seed, DurationSearch::exact);
-    s.planner.optimizer = Optimizer::paper_ga;
-    const Result r = plan(s);
+    const Result r = plan(bundled("paper_case_1", seed, DurationSearch::exact));
     (r.success() ? successes : failures)++;
     if (!r.success()) {
       EXPECT_EQ(r.status, Status::no_collision_free_path);
