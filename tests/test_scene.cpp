@@ -663,5 +663,27 @@ TEST(SceneRefused, EmptyName) {
   EXPECT_TRUE(refused("name: [a]\n" + std::string(kMinimal), 1, "name", "expected text, got a list"));
 }
 
+TEST(SceneRefused, BadOptimizerSettings) {
+  EXPECT_TRUE(planner_refused("optimizer: ga", "optimizer", "must be one of cmaes | sade | de | pso | paper-ga, got 'ga'"));
+  EXPECT_TRUE(planner_refused("evaluations: 0", "evaluations", "must be an integer >= 1, got 0"));
+  EXPECT_TRUE(planner_refused("optimizer_population: 6", "optimizer_population", "must be an integer >= 7, got 6"));
+  EXPECT_TRUE(planner_refused("lanes: 0", "lanes", "must be an integer >= 1, got 0"));
+  EXPECT_TRUE(planner_refused("min_clearance: -0.01", "min_clearance", "must be >= 0, got -0.01"));
+}
+
+TEST(Scene, OptimizerSettingsRead) {
+  const Scene s = parse_scene(std::string(kMinimal) +
+                                  "planner: {optimizer: paper-ga, evaluations: 500, optimizer_population: 12, "
+                                  "lanes: 3, min_clearance: 0.02}\n",
+                              "x.yaml");
+  EXPECT_EQ(s.planner.optimizer, Optimizer::paper_ga);
+  EXPECT_EQ(s.planner.evaluations, 500);
+  EXPECT_EQ(s.planner.optimizer_population, 12);
+  EXPECT_EQ(s.planner.lanes, 3);
+  EXPECT_EQ(s.planner.min_clearance, 0.02);
+  for (Optimizer k : {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
+    EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml").planner.optimizer, k);
+}
+
 }  // namespace
 }  // namespace heptaplan
