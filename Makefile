@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench compare clean
 
 all: build
 
@@ -26,6 +26,9 @@ demo: build
 
 bench: build
 	$(BUILD)/bench/heptaplan_bench
+
+compare: build  # every mode on every bundled scene, 100 seeds, one thread (a few minutes)
+	$(BUILD)/bench/heptaplan_compare --seeds 100 --markdown docs/benchmarks.md
 
 clean:
 	rm -rf $(BUILD) out
