@@ -181,9 +181,10 @@ ArmDeficit arm_deficit(const Robot& robot, const World& world, std::span<const s
   auto add = [&](double signed_clearance) { out.deficit += std::max(0.0, margin - signed_clearance); };
   for (const Circle& c : world.circles)
     for (std::size_t k = 0; k < probes.size(); ++k) {
-      const double r = robot.links[k].radius;
-      out.collides = out.collides || distance(probes[k].s, c) <= r;
-      add(signed_distance(probes[k].s, c) - r);
+      // One distance serves both: distance(link, disc) = max(0, signed) and radius >= 0.
+      const double signed_clearance = signed_distance(probes[k].s, c) - robot.links[k].radius;
+      out.collides = out.collides || signed_clearance <= 0;
+      add(signed_clearance);
     }
   for (std::size_t i = 0; i < world.polygons.size(); ++i) {
     const Polygon& p = world.polygons[i];
