@@ -7,7 +7,7 @@ foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)  # private headers
-  target_link_libraries(${name} PRIVATE heptaplan GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp)
+  target_link_libraries(${name} PRIVATE heptaplan GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
   target_compile_definitions(${name} PRIVATE
     HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>")
@@ -77,6 +77,15 @@ endif()
         -P ${heptaplan_check_driver})
     set_tests_properties(independent_${name} PROPERTIES TIMEOUT 600 LABELS independent)
   endforeach()
+  # planner.min_clearance: the checker must find the margin kept.
+  add_test(NAME independent_min_clearance
+    COMMAND ${CMAKE_COMMAND}
+      -DCLI=$<TARGET_FILE:heptaplan_cli> -DPYTHON=${HEPTAPLAN_PYTHON}
+      -DCHECKER=${PROJECT_SOURCE_DIR}/tools/check_result.py
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/paper_case_3_margin.yaml
+      -DOUT=${CMAKE_BINARY_DIR}/independent/min_clearance -DTAMPER=OFF
+      -P ${heptaplan_check_driver})
+  set_tests_properties(independent_min_clearance PROPERTIES TIMEOUT 600 LABELS independent)
 endif()
 
 # Figures and report.html of real runs, checked from the files alone by tools/check_figures.py

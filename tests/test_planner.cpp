@@ -1,5 +1,6 @@
-// End to end on the bundled scenes: every success passes verify, the exact duration is never
-// worse than the paper's GA, and the same seed gives the same result.
+// End to end on the bundled scenes in the paper's path search (the default search has its own,
+// tests/test_optimizers.cpp): every success passes verify, the exact duration is never worse
+// than the paper's GA, and the same seed gives the same result.
 #include "heptaplan/planner.hpp"
 #include "heptaplan/result_io.hpp"
 #include "heptaplan/verify.hpp"
@@ -19,6 +20,7 @@ Scene bundled(const std::string& name, std::uint64_t seed, DurationSearch search
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
   s.planner.seed = seed;
   s.planner.duration_search = search;
+  s.planner.optimizer = Optimizer::paper_ga;
   return s;
 }
 

@@ -203,7 +203,13 @@ TEST(Scene, DefaultsApplied) {
   EXPECT_EQ(p.duration_max, 100.0);
   EXPECT_EQ(p.torque_weight, 0.9);
   EXPECT_EQ(p.samples, 101);
-  EXPECT_EQ(p.duration_search, DurationSearch::ga);
+  // heptaplan's own keys: the exact duration and a feasibility-rule optimizer by default.
+  EXPECT_EQ(p.duration_search, DurationSearch::exact);
+  EXPECT_EQ(p.optimizer, Optimizer::sade);
+  EXPECT_EQ(p.evaluations, 0);
+  EXPECT_EQ(p.optimizer_population, 0);
+  EXPECT_EQ(p.lanes, 1);
+  EXPECT_EQ(p.min_clearance, 0.0);
   EXPECT_EQ(p.population, d.population);
 }
 
@@ -655,6 +661,28 @@ TEST(SceneRefused, PlannerNotAMap) {
 TEST(SceneRefused, EmptyName) {
   EXPECT_TRUE(refused("name: \"\"\n" + std::string(kMinimal), 1, "name", "must not be empty"));
   EXPECT_TRUE(refused("name: [a]\n" + std::string(kMinimal), 1, "name", "expected text, got a list"));
+}
+
+TEST(SceneRefused, BadOptimizerSettings) {
+  EXPECT_TRUE(planner_refused("optimizer: ga", "optimizer", "must be one of cmaes | sade | de | pso | paper-ga, got 'ga'"));
+  EXPECT_TRUE(planner_refused("evaluations: 0", "evaluations", "must be an integer >= 1, got 0"));
+  EXPECT_TRUE(planner_refused("optimizer_population: 6", "optimizer_population", "must be an integer >= 7, got 6"));
+  EXPECT_TRUE(planner_refused("lanes: 0", "lanes", "must be an integer >= 1, got 0"));
+  EXPECT_TRUE(planner_refused("min_clearance: -0.01", "min_clearance", "must be >= 0, got -0.01"));
+}
+
+TEST(Scene, OptimizerSettingsRead) {
+  const Scene s = parse_scene(std::string(kMinimal) +
+                                  "planner: {optimizer: paper-ga, evaluations: 500, optimizer_population: 12, "
+                                  "lanes: 3, min_clearance: 0.02}\n",
+                              "x.yaml");
+  EXPECT_EQ(s.planner.optimizer, Optimizer::paper_ga);
+  EXPECT_EQ(s.planner.evaluations, 500);
+  EXPECT_EQ(s.planner.optimizer_population, 12);
+  EXPECT_EQ(s.planner.lanes, 3);
+  EXPECT_EQ(s.planner.min_clearance, 0.02);
+  for (Optimizer k : {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
+    EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml").planner.optimizer, k);
 }
 
 }  // namespace

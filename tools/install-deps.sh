@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
+          libpagmo-dev libtbb-dev  # the path search's optimizers; parallel lanes
           libompl-dev            # bench/ompl: the OMPL baseline (RRTConnect) heptaplan is compared with
           python3 python3-yaml   # python: the independent checker, tools/check_result.py
           pkg-config libcairo2-dev libfontconfig-dev fonts-dejavu-core  # PNG figures (cairo)
