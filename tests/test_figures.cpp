@@ -31,6 +31,9 @@ struct Saved {
 Saved saved(const std::string& name, std::optional<std::uint64_t> seed = std::nullopt) {
   Saved s{load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml"), {}, {}};
   if (seed) s.scene.planner.seed = *seed;
+  // The paper's mode: both searches are GAs with histories (Fig. 4), and seed 1 fails.
+  s.scene.planner.optimizer = Optimizer::paper_ga;
+  s.scene.planner.duration_search = DurationSearch::ga;
   s.result = plan(s.scene);
   s.file = parse_result(result_json(s.result), "result.json");
   return s;
@@ -376,6 +379,18 @@ TEST(SearchFigure, HistoriesAsStepsWithTheEscapeMarked) {
   ASSERT_NE(rise, pts.end());
   EXPECT_NEAR(rise->x, escape.front()->points.front().x, 1e-9);
   EXPECT_EQ(marks<PathMark>(group(f, "duration-search"), "history").size(), 1u);
+}
+
+TEST(SearchFigure, TheDefaultModeShowsItsPathHistoryAndTheExactSolversNote) {
+  Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");  // sade + exact T
+  const Result result = plan(scene);
+  ASSERT_TRUE(result.success());
+  const Figure f = search_figure(parse_result(result_json(result), "result.json"));
+  expect_finite_inside(f);
+  EXPECT_EQ(marks<PathMark>(group(f, "path-search"), "history").size(), 1u);
+  const Group& duration = group(f, "duration-search");
+  EXPECT_TRUE(marks<PathMark>(duration, "history").empty());
+  EXPECT_EQ(marks<TextMark>(duration, "note").front()->text, "the exact solver: no generations");
 }
 
 TEST(StudyFigure, OneMarkerPerRun) {
