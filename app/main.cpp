@@ -59,6 +59,9 @@ void print_summary(const Scene& s, const Result& r, const fs::path& out) {
   std::printf("heptaplan: %s (%d links, %zu obstacles), seed %llu: %s\n", s.name.c_str(), s.robot.dof(),
               s.world.polygons.size() + s.world.circles.size(), static_cast<unsigned long long>(r.seed),
               to_string(r.status));
+  if (r.time_limit_reached)
+    std::printf("  time      planner.time_limit of %g s reached: the search was cut short%s\n", s.planner.time_limit,
+                r.success() ? " (the result is certified all the same)" : "");
   if (r.escape_generation())
     std::printf("  path      escaped zero fitness at generation %d of %d\n", *r.escape_generation(),
                 s.planner.path_generations);

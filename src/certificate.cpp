@@ -128,7 +128,8 @@ Certificate certify_path(const Robot& robot, const World& world, const JointPath
       cert.verdict = CertificateVerdict::collision_free;
       return cert;
     }
-    if (weakest.b - weakest.a <= options.min_width || cert.intervals >= options.max_intervals) {
+    if (weakest.b - weakest.a <= options.min_width || cert.intervals >= options.max_intervals ||
+        (options.deadline && cert.intervals % 256 == 0 && options.deadline->expired())) {
       cert.verdict = CertificateVerdict::undecided;
       return cert;
     }

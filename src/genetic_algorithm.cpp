@@ -41,6 +41,7 @@ class Ga {
       for (double& g : m.genes) g = random_.uniform(options_.gene_min, options_.gene_max);
     }
     for (int generation = 1; generation <= options_.generations; ++generation) {
+      if (generation > 1 && options_.deadline && options_.deadline->expired()) break;
       if (generation > 1) breed();
       evaluate();
       rank();

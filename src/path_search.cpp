@@ -71,16 +71,17 @@ bool within_joint_limits(const Robot& robot, const JointPath& path) {
   return true;
 }
 
-PathSearchResult search_path(const Scene& scene) {
+PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
   const PlannerOptions& o = scene.planner;
   const PathFitness fitness(scene);
   const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
-                     o.coefficient_min, o.coefficient_max,  o.seed};
+                     o.coefficient_min, o.coefficient_max,  o.seed,           &deadline};
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
   // Inside the search a proof of positive clearance is enough; the tight clearance is
   // computed once, for the path returned.
   CertificateOptions proof_only;
   proof_only.tolerance = std::numeric_limits<double>::infinity();
+  proof_only.deadline = &deadline;
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = fitness.path(genes);
     return within_joint_limits(scene.robot, p) &&

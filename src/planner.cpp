@@ -1,5 +1,6 @@
 #include "heptaplan/planner.hpp"
 
+#include "heptaplan/deadline.hpp"
 #include "heptaplan/torque_certificate.hpp"
 
 #include <chrono>
@@ -46,12 +47,13 @@ Peaks motion_peaks(const Robot& robot, const DurationProfile& p, double t) {
 
 Result plan(const Scene& scene) {
   const auto start = std::chrono::steady_clock::now();
+  const Deadline deadline(scene.planner.time_limit);
   Result result;
   result.scene = scene.name;
   result.seed = scene.planner.seed;
   result.settings = scene.planner;
 
-  const PathSearchResult step1 = search_path(scene);
+  const PathSearchResult step1 = search_path(scene, deadline);
   result.path_seconds = seconds_since(start);
   result.path_history = step1.ga.history;
   result.path_escape = step1.ga.escape;
@@ -60,6 +62,7 @@ Result plan(const Scene& scene) {
   result.path_rejected = step1.ga.rejected;
   if (!step1.found) {
     result.status = Status::no_collision_free_path;
+    result.time_limit_reached = deadline.reached();
     result.total_seconds = seconds_since(start);
     return result;
   }
@@ -72,8 +75,8 @@ Result plan(const Scene& scene) {
   const auto step2_start = std::chrono::steady_clock::now();
   const DurationProfile profile = duration_profile(scene.robot, step1.path, scene.planner.samples);
   const DurationResult step2 = scene.planner.duration_search == DurationSearch::exact
-                                   ? exact_duration(scene.robot, profile, scene.planner)
-                                   : ga_duration(scene.robot, profile, scene.planner);
+                                   ? exact_duration(scene.robot, profile, scene.planner, deadline)
+                                   : ga_duration(scene.robot, profile, scene.planner, deadline);
   result.duration_seconds = seconds_since(step2_start);
   if (step2.ga) {
     result.duration_history = step2.ga->history;
@@ -85,6 +88,7 @@ Result plan(const Scene& scene) {
   result.binding = step2.binding;
   result.torque_certified = step2.torque_certified;
   result.torque_points_added = step2.torque_points_added;
+  result.time_limit_reached = deadline.reached();
   if (!step2.found) {
     result.status = Status::no_feasible_duration;
     result.total_seconds = seconds_since(start);

@@ -42,7 +42,8 @@ json settings_json(const PlannerOptions& o) {
           {"duration_range", {o.duration_min, o.duration_max}},
           {"torque_weight", o.torque_weight},
           {"samples", o.samples},
-          {"duration_search", o.duration_search == DurationSearch::exact ? "exact" : "ga"}};
+          {"duration_search", o.duration_search == DurationSearch::exact ? "exact" : "ga"},
+          {"time_limit", o.time_limit}};
 }
 
 // Shortest text that reads back as the same double.
@@ -123,6 +124,7 @@ std::string result_json(const Result& r) {
               {"clearance", optional_number(r.clearance)},
               {"certificate", {{"intervals", r.certificate_intervals}, {"tolerance", 1e-6}}},
               {"settings", settings_json(r.settings)},
+              {"time_limit_reached", r.time_limit_reached},
               {"timing", {{"path_seconds", r.path_seconds},
                           {"duration_seconds", r.duration_seconds},
                           {"total_seconds", r.total_seconds}}}};
@@ -201,7 +203,7 @@ ResultFile parse_result(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     throw ResultError(source + ": not valid JSON (" + e.what() + ")");
   }
   if (!j.is_object()) fail(source, "(top level)", "expected an object");

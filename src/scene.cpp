@@ -6,6 +6,7 @@
 #include "heptaplan/kinematics.hpp"
 #include "heptaplan/world.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -26,6 +27,11 @@ namespace heptaplan {
 namespace {
 
 using Keys = std::initializer_list<std::string_view>;
+
+// Caps that keep a hostile scene from exhausting memory or time before the deadline applies.
+constexpr int kMaxPopulation = 100'000;
+constexpr int kMaxSamples = 1'000'001;
+constexpr std::size_t kMaxVertices = 10'000;
 
 // Shortest text that reads back as the same double.
 std::string show(double v) {
@@ -169,12 +175,12 @@ class Reader {
     return checked(number(), [](double v) { return v >= 0 && v <= 1; }, "must be in [0, 1]");
   }
 
-  // A whole number >= lo (written in any notation, so 1e2 is 100 but 2.5 is refused).
-  int integer(int lo) const {
+  // A whole number in [lo, hi] (written in any notation, so 1e2 is 100 but 2.5 is refused).
+  int integer(int lo, int hi = std::numeric_limits<int>::max()) const {
     const double v = number();
     if (v != std::floor(v)) fail("expected an integer, got " + node_.Scalar());
     if (v < lo) fail("must be an integer >= " + std::to_string(lo) + ", got " + node_.Scalar());
-    if (v > std::numeric_limits<int>::max()) fail("too large: " + node_.Scalar());
+    if (v > hi) fail("too large: " + node_.Scalar() + " (at most " + std::to_string(hi) + ")");
     return static_cast<int>(v);
   }
 
@@ -268,7 +274,10 @@ Robot read_robot(const Reader& r) {
 
 Polygon read_polygon(const Reader& r) {
   Polygon polygon;
-  for (const Reader& vertex : r.items("a list of points [x, y]")) polygon.vertices.push_back(vertex.point());
+  const auto vertices = r.items("a list of points [x, y]");
+  if (vertices.size() > kMaxVertices)  // the simplicity check is quadratic in the vertices
+    r.fail("more than " + std::to_string(kMaxVertices) + " vertices");
+  for (const Reader& vertex : vertices) polygon.vertices.push_back(vertex.point());
   if (auto defect = polygon_defect(polygon)) r.fail("not a simple polygon: " + *defect);
   return polygon;
 }
@@ -346,10 +355,10 @@ std::vector<double> read_configuration(const Reader& r, const Robot& robot, cons
 PlannerOptions read_planner(const Reader& r) {
   r.keys({"seed", "population", "path_generations", "trajectory_generations", "mutation_rate",
           "selection_rate", "coefficient_range", "duration_range", "torque_weight", "samples",
-          "duration_search"});
+          "duration_search", "time_limit"});
   PlannerOptions o;
   if (auto v = r.find("seed")) o.seed = v->seed();
-  if (auto v = r.find("population")) o.population = v->integer(2);
+  if (auto v = r.find("population")) o.population = v->integer(2, kMaxPopulation);
   if (auto v = r.find("path_generations")) o.path_generations = v->integer(1);
   if (auto v = r.find("trajectory_generations")) o.trajectory_generations = v->integer(1);
   if (auto v = r.find("mutation_rate")) o.mutation_rate = v->fraction();
@@ -367,9 +376,10 @@ PlannerOptions read_planner(const Reader& r) {
     if (o.duration_min < 0) v->fail("the lower end must be >= 0, got " + show(o.duration_min));
   }
   if (auto v = r.find("torque_weight")) o.torque_weight = v->fraction();
-  if (auto v = r.find("samples")) o.samples = v->integer(3);
+  if (auto v = r.find("samples")) o.samples = v->integer(3, kMaxSamples);
   if (auto v = r.find("duration_search"))
     o.duration_search = v->choice({"ga", "exact"}) == "ga" ? DurationSearch::ga : DurationSearch::exact;
+  if (auto v = r.find("time_limit")) o.time_limit = v->positive();
   return o;
 }
 
@@ -383,23 +393,135 @@ std::string read_name(const std::optional<Reader>& r, const std::string& source)
   return name;
 }
 
+// yaml-cpp parses recursively: very deep nesting exhausts the stack (or, past its own limit, is
+// refused as "bad file"), and a huge file takes long. No scene needs more than a few levels
+// or megabytes, so both are refused, naming the line, before yaml-cpp sees the text.
+constexpr std::size_t kMaxSceneBytes = 4u << 20;
+constexpr std::size_t kMaxNesting = 64;
+
+// Nesting of flow collections ([ {) and block levels (indentation, "- " and "? " entries),
+// outside quoted scalars and comments. Approximate, erring towards counting more.
+void check_nesting(std::string_view text, const std::string& source) {
+  auto refuse = [&](int line, const std::string& problem) {
+    YAML::Mark mark;
+    mark.line = line - 1;
+    Reader({}, "", mark, source).fail(problem);
+  };
+  if (text.size() > kMaxSceneBytes)
+    refuse(1, "the file is larger than " + std::to_string(kMaxSceneBytes >> 20) + " MiB");
+  std::vector<std::size_t> block;  // indentation columns of the open block levels
+  std::size_t flow = 0;
+  char quote = 0;
+  int line = 1;
+  const std::size_t n = text.size();
+  auto space_at = [&](std::size_t i) { return i >= n || text[i] == ' ' || text[i] == '\n' || text[i] == '\r'; };
+  for (std::size_t i = 0; i < n;) {
+    if (flow == 0 && quote == 0) {  // a new line in block context
+      const std::size_t start = i;
+      while (i < n && text[i] == ' ') ++i;
+      if (i < n && text[i] != '\n' && text[i] != '\r' && text[i] != '#') {
+        const std::size_t column = i - start;
+        while (!block.empty() && block.back() >= column) block.pop_back();
+        block.push_back(column);
+        while (i < n && (text[i] == '-' || text[i] == '?') && space_at(i + 1)) {  // compact "- - x"
+          ++i;
+          while (i < n && text[i] == ' ') ++i;
+          block.push_back(i - start);
+        }
+      }
+    }
+    for (; i < n && text[i] != '\n'; ++i) {
+      const char c = text[i];
+      if (quote) {
+        if (c == '\\' && quote == '"') ++i;
+        else if (c == quote) quote = 0;
+        continue;
+      }
+      const bool token_start = i == 0 || std::string_view(" \t\r\n[{,:").find(text[i - 1]) != std::string_view::npos;
+      if (c == '#' && token_start) {
+        while (i < n && text[i] != '\n') ++i;
+        break;
+      }
+      if ((c == '\'' || c == '"') && token_start) quote = c;
+      else if (c == '[' || c == '{') ++flow;
+      else if ((c == ']' || c == '}') && flow > 0) --flow;
+      if (flow + block.size() > kMaxNesting)
+        refuse(line, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    }
+    if (flow + block.size() > kMaxNesting)
+      refuse(line, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    ++i, ++line;
+  }
+}
+
+// Where each document of the text starts, with the documents parsed but not built. yaml-cpp's
+// own LoadAll never returns on some invalid text (a ',' at the top level outside [ ] or { }):
+// its parser yields empty documents at the same place forever, which is caught here.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;  // each document's first node (its "---" when it has none)
+  bool stalled = false;            // a document began where the previous one did
+
+  void OnDocumentStart(const YAML::Mark& m) override {
+    stalled = !starts.empty() && begin_.pos == m.pos;
+    begin_ = m;
+    starts.push_back(m);
+    first_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (first_ && m.line >= 0) starts.back() = m;
+    first_ = false;
+  }
+  YAML::Mark begin_;
+  bool first_ = false;
+};
+
+[[noreturn]] void not_yaml(const YAML::Mark& mark, std::string why, const std::string& source) {
+  // The message may quote raw bytes of a binary file.
+  std::replace_if(why.begin(), why.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }, '?');
+  Reader({}, "", mark, source).fail("not valid YAML: " + why);
+}
+
 // The file's single document.
 YAML::Node load_document(std::string_view text, const std::string& source) {
-  std::vector<YAML::Node> documents;
+  check_nesting(text, source);
+  const std::string copy(text);
+  DocumentStarts documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    std::istringstream in(copy);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(documents) && !documents.stalled) {}
+    if (documents.stalled) {
+      const YAML::Mark at = documents.starts.back();  // the stalled document's (null) node
+      const auto pos = static_cast<std::size_t>(at.pos);
+      not_yaml(at, pos < copy.size() ? std::string("unexpected '") + copy[pos] + "'" : "unexpected end", source);
+    }
+    if (documents.starts.size() == 1) root = YAML::Load(copy);
   } catch (const YAML::Exception& e) {
-    std::string why = e.msg;  // may quote raw bytes of a binary file
-    std::replace_if(why.begin(), why.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }, '?');
-    Reader({}, "", e.mark, source).fail("not valid YAML: " + why);
+    not_yaml(e.mark, e.msg, source);
   }
   const YAML::Mark first_line{};  // line 0 -> "1"
-  if (documents.empty() || documents[0].IsNull())
+  if (documents.starts.size() > 1)
+    Reader({}, "", documents.starts[1], source)
+        .fail("expected one YAML document, found " + std::to_string(documents.starts.size()));
+  if (!root || root.IsNull())
     Reader({}, "", first_line, source).fail("the file is empty (expected a map with robot, start and goal)");
-  if (documents.size() > 1)
-    Reader({}, "", documents[1].Mark(), source)
-        .fail("expected one YAML document, found " + std::to_string(documents.size()));
-  return documents[0];
+  return root;
 }
 
 }  // namespace

@@ -192,22 +192,28 @@ double torque_ratio(const Robot& robot, const DurationProfile& p, double duratio
 // Cutting planes: the interval from the check grid (plus the points added so far) is certified
 // for all r at both ends; as |A u + G| is convex in u, that certifies every T in between. A
 // violation at an end adds its local torque peak as a constraint, and the interval is redone.
-DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
-  auto uncertified = [] {
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+                                  const Deadline& deadline) {
+  auto uncertified = [&] {
     DurationResult none;
-    none.binding = "torque could not be certified between grid points";
+    none.binding = deadline.reached() ? "time limit reached before torque was certified"
+                                      : "torque could not be certified between grid points";
     return none;
   };
+  TorqueCertificateOptions certificate;
+  certificate.deadline = &deadline;
   const KinematicBound kin = kinematic_bound(robot, p);
   const UInterval grid = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
   std::vector<double> extra_r, extra_inertial, extra_gravity;
-  for (int round = 0; round < kMaxCuttingRounds; ++round) {
+  // The first round runs even after the deadline: a path that certifies quickly still gets a
+  // duration, while the certificate itself gives up (undecided) soon after the deadline.
+  for (int round = 0; round < kMaxCuttingRounds && (round == 0 || !deadline.expired()); ++round) {
     DurationResult out = duration_interval(
         kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
     if (!out.found) return out;
     bool certified = true;
     for (const double t : {out.feasible_min, out.feasible_max}) {
-      const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin);
+      const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin, certificate);
       if (c.holds) continue;
       certified = false;
       if (c.undecided) return uncertified();  // never seen: a limit met exactly to within rounding
@@ -222,8 +228,9 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   return uncertified();
 }
 
-DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
-  DurationResult out = feasible_durations(robot, p, o);
+DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+                              const Deadline& deadline) {
+  DurationResult out = feasible_durations(robot, p, o, deadline);
   if (!out.found) return out;
   const double t_lo = out.feasible_min, t_hi = out.feasible_max;
 
@@ -242,6 +249,7 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
   std::priority_queue<Piece> queue;
   queue.push({bound(t_lo, t_hi), t_lo, t_hi});
   for (int iteration = 0; !queue.empty() && iteration < 200000; ++iteration) {
+    if (iteration % 256 == 255 && deadline.expired()) break;  // best_t is feasible: keep it
     const Piece piece = queue.top();
     if (piece.lower >= best - 1e-12 * best) break;
     queue.pop();
@@ -256,7 +264,8 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
   return out;
 }
 
-DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o) {
+DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+                           const Deadline& deadline) {
   // Eq. 10 at the samples: T meets the kinematic limits and the torque limits at the samples
   // exactly when T >= the kinematic bound and 1/T^2 lies in the samples' torque interval.
   const double kinematic = kinematic_bound(robot, p).duration;
@@ -268,14 +277,14 @@ DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const P
   };
   // The exact feasible interval is the yardstick reported beside the GA's answer, and the
   // check on the full torque grid: that check holds exactly where T lies in the interval.
-  DurationResult out = feasible_durations(robot, p, o);
+  DurationResult out = feasible_durations(robot, p, o, deadline);
   const Certify certify = [&](std::span<const double> genes) {
     return out.found && genes[0] >= out.feasible_min && genes[0] <= out.feasible_max;
   };
   // A stream of its own, so the duration search does not replay the path search's draws.
   const GaOptions ga{o.population,   o.trajectory_generations, o.mutation_rate,
                      o.selection_rate, o.duration_min,         o.duration_max,
-                     o.seed ^ 0x9E3779B97F4A7C15ull};
+                     o.seed ^ 0x9E3779B97F4A7C15ull, &deadline};
   out.ga = run_genetic_algorithm(1, ga, fitness, certify);
   out.found = out.ga->best.fitness > 0.0;
   out.duration = out.found ? out.ga->best.genes[0] : 0.0;

@@ -280,6 +280,7 @@ TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, doub
     if (!(top.b - top.a > options.min_width && mid > top.a && mid < top.b) ||
         out.intervals + 2 > options.max_intervals)
       break;
+    if (options.deadline && out.intervals % 256 == 0 && options.deadline->expired()) break;
     const Piece parent = top;
     std::pop_heap(heap.begin(), heap.end());
     heap.pop_back();

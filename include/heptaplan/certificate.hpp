@@ -2,6 +2,7 @@
 // touches an obstacle for any r in [0, 1], not just at samples, and a certified clearance.
 #pragma once
 
+#include "heptaplan/deadline.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/world.hpp"
 
@@ -12,6 +13,7 @@ struct CertificateOptions {
   double tolerance = 1e-6;       // m: how tight the certified clearance must be
   double min_width = 1e-9;       // narrowest sub-interval before giving up (undecided)
   long max_intervals = 2'000'000;
+  const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
 };
 
 enum class CertificateVerdict {

@@ -2,6 +2,8 @@
 // Genetic Algorithms, the one the paper's parameters come from. Maximises a fitness >= 0.
 #pragma once
 
+#include "heptaplan/deadline.hpp"
+
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -18,6 +20,7 @@ struct GaOptions {
   double gene_min = -100.0;
   double gene_max = 100.0;
   std::uint64_t seed = 1;
+  const Deadline* deadline = nullptr;  // checked before each generation after the first
 };
 
 struct GaIndividual {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "heptaplan/certificate.hpp"
+#include "heptaplan/deadline.hpp"
 #include "heptaplan/genetic_algorithm.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/scene.hpp"
@@ -46,8 +47,9 @@ struct PathSearchResult {
 
 // The paper's GA with the death penalty. Every candidate that becomes the best is certified
 // continuously (certificate.hpp) and the joint ranges are checked exactly; one that fails is
-// marked infeasible and the search carries on.
-PathSearchResult search_path(const Scene& scene);
+// marked infeasible and the search carries on. Once `deadline` expires the GA stops after the
+// current generation (a certificate cut short counts as failed).
+PathSearchResult search_path(const Scene& scene, const Deadline& deadline = {});
 
 // True when every joint of `path` stays within its limits for all r (exact extrema).
 bool within_joint_limits(const Robot& robot, const JointPath& path);

@@ -54,6 +54,7 @@ struct Result {
   long certificate_intervals = 0;
 
   double path_seconds = 0.0, duration_seconds = 0.0, total_seconds = 0.0;
+  bool time_limit_reached = false;  // planner.time_limit cut a search short (a success is still certified)
 
   bool success() const { return status == Status::success; }
   // The first generation (1-based) whose best fitness is non-zero.
@@ -62,6 +63,7 @@ struct Result {
   }
 };
 
+// Stops within about one GA generation of planner.time_limit (deadline.hpp).
 Result plan(const Scene& scene);
 
 // Peaks of a time-scaled path: exact for velocity, acceleration and jerk; torque at the largest

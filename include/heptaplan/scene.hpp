@@ -31,6 +31,7 @@ struct PlannerOptions {
   double torque_weight = 0.9;       // the weighting factor a of Eq. 11
   int samples = 101;                // points of r checked along the path while searching
   DurationSearch duration_search = DurationSearch::ga;
+  double time_limit = 10.0;         // s of wall time per plan (not in the paper; deadline.hpp)
 };
 
 struct Scene {

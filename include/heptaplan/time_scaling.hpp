@@ -3,6 +3,7 @@
 // 1/T^3 and torque as A(r)/T^2 + G(r), A the inertial part at T = 1 and G gravity's part.
 #pragma once
 
+#include "heptaplan/deadline.hpp"
 #include "heptaplan/genetic_algorithm.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/scene.hpp"
@@ -53,18 +54,19 @@ struct DurationResult {
 // The exact feasible interval of T (feasible_min, feasible_max, binding; found false when
 // empty): every kinematic limit exactly, duration_range, and torque on the check grid plus
 // the local peaks between grid points that the torque certificate finds, until every T in
-// the interval is certified for all r (torque_certified).
+// the interval is certified for all r (torque_certified). Every solver here gives up, or keeps
+// the best certified answer so far, once `deadline` expires.
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile,
-                                  const PlannerOptions& options);
+                                  const PlannerOptions& options, const Deadline& deadline = {});
 
 // Global optimum of Eq. 11 over the exactly computed feasible interval of T: branch and bound
 // on T with a rigorous lower bound of the torque term on each sub-interval.
 DurationResult exact_duration(const Robot& robot, const DurationProfile& profile,
-                              const PlannerOptions& options);
+                              const PlannerOptions& options, const Deadline& deadline = {});
 
 // The paper's GA over T in duration_range with Eq. 10's death penalty (kinematic limits
 // exact, torque at the samples); the best is re-checked on the full torque grid.
 DurationResult ga_duration(const Robot& robot, const DurationProfile& profile,
-                           const PlannerOptions& options);
+                           const PlannerOptions& options, const Deadline& deadline = {});
 
 }  // namespace heptaplan

@@ -3,6 +3,7 @@
 // Mean-value form in interval arithmetic, with adaptive best-first bisection of [0, 1].
 #pragma once
 
+#include "heptaplan/deadline.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/robot.hpp"
 
@@ -17,6 +18,7 @@ struct TorqueCertificateOptions {
   double tolerance = std::numeric_limits<double>::infinity();
   double min_width = 1e-12;       // narrowest sub-interval of r before giving up (undecided)
   long max_intervals = 1'000'000;  // sub-intervals evaluated before giving up (undecided)
+  const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
 };
 
 struct TorqueCertificate {

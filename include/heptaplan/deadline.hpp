@@ -1,0 +1,35 @@
+// A wall-clock budget for one plan (planner.time_limit). The searches check it between GA
+// generations and in the solvers' outer loops, never inside one fitness evaluation, so it
+// costs one clock read per check and changes nothing in a plan that ends before it.
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+namespace heptaplan {
+
+class Deadline {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  Deadline() = default;  // never expires
+  // Expires `seconds` from now; beyond ~30 years (which would overflow the clock) never.
+  explicit Deadline(double seconds) {
+    if (seconds < 1e9)
+      end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  }
+
+  // True once the time is up; from then on reached() is true as well.
+  bool expired() const {
+    if (!reached_ && end_ && Clock::now() >= *end_) reached_ = true;
+    return reached_;
+  }
+  // Whether some check found the time up (the plan was cut short).
+  bool reached() const { return reached_; }
+
+ private:
+  std::optional<Clock::time_point> end_;
+  mutable bool reached_ = false;
+};
+
+}  // namespace heptaplan

@@ -1,0 +1,43 @@
+// What the fuzz targets do with one input, shared with the corpus replay test
+// (tests/test_fuzz_corpus.cpp) so that every crash found is replayed by a normal ctest.
+// The only exceptions allowed out of the loaders are their documented error types.
+#pragma once
+
+#include "heptaplan/result_io.hpp"
+#include "heptaplan/scene.hpp"
+#include "heptaplan/verify.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace heptaplan::fuzz {
+
+// The scene loader: a valid scene or a SceneError, nothing else.
+inline bool scene_input(std::string_view text) {
+  try {
+    parse_scene(text, "fuzz.yaml");
+    return true;
+  } catch (const SceneError&) {
+    return false;
+  }
+}
+
+// The result reader, then verify() of a readable result against `scene`: a ResultError or a
+// verification (passed or not), nothing else.
+inline bool result_input(std::string_view text, const Scene& scene) {
+  ResultFile result;
+  try {
+    result = parse_result(std::string(text), "fuzz.json");
+  } catch (const ResultError&) {
+    return false;
+  }
+  return verify(scene, result).passed();
+}
+
+// The fixed scene the results are verified against: paper case 1 (3 links, 5 obstacles).
+inline const Scene& result_scene() {
+  static const Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
+  return scene;
+}
+
+}  // namespace heptaplan::fuzz

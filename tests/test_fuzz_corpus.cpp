@@ -1,0 +1,60 @@
+// Replays the fuzzers' seed corpora and every input they ever found a problem with
+// (tests/fuzz/corpus, tests/fuzz/regressions) through the same code the fuzz targets run, in
+// the normal build: each must load or be refused with the documented error, never crash.
+#include "fuzz/targets.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace heptaplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> inputs(const std::string& kind) {
+  std::vector<fs::path> out;
+  for (const char* set : {"corpus", "regressions"}) {
+    const fs::path dir = fs::path(HEPTAPLAN_SOURCE_DIR) / "tests/fuzz" / set / kind;
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.is_regular_file()) out.push_back(entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(FuzzCorpus, EverySceneInputLoadsOrIsRefusedWithASceneError) {
+  const auto files = inputs("scene");
+  ASSERT_GE(files.size(), 10u);
+  int loaded = 0;
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    EXPECT_NO_THROW(loaded += fuzz::scene_input(read(file)));
+  }
+  EXPECT_GE(loaded, 6) << "the bundled scenes in the corpus must load";
+}
+
+TEST(FuzzCorpus, EveryResultInputIsReadOrRefusedWithAResultErrorAndVerifies) {
+  const auto files = inputs("result");
+  ASSERT_GE(files.size(), 5u);
+  int verified = 0;
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    EXPECT_NO_THROW(verified += fuzz::result_input(read(file), fuzz::result_scene()));
+  }
+  EXPECT_GE(verified, 1) << "paper case 1's own result must verify against paper case 1";
+}
+
+}  // namespace
+}  // namespace heptaplan
