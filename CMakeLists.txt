@@ -45,6 +45,7 @@ add_library(heptaplan
   src/result_io.cpp
   src/verify.cpp
   src/study.cpp
+  src/study_file.cpp
 )
 add_library(heptaplan::heptaplan ALIAS heptaplan)
 target_include_directories(heptaplan PUBLIC

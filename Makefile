@@ -2,8 +2,11 @@
 # missing (Debian packages), configure a Release build and build it first.
 BUILD ?= build
 JOBS  ?= 2
+ASAN_BUILD   ?= build-asan
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench clean sanitize fuzz
 
 all: build
 
@@ -27,5 +30,29 @@ demo: build
 bench: build
 	$(BUILD)/bench/heptaplan_bench
 
+# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any
+# report fails the test); docs/reliability.md.
+sanitize: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEPTAPLAN_SANITIZE=ON -DHEPTAPLAN_BUILD_BENCH=OFF
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
+
+# Each libFuzzer target (clang, with ASan and UBSan) for FUZZ_SECONDS from its seed corpus and
+# regressions; inputs it finds go to $(FUZZ_BUILD)/corpus, a crash or hang to
+# $(FUZZ_BUILD)/artifacts (then add it to tests/fuzz/regressions); docs/reliability.md.
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEPTAPLAN_FUZZ=ON \
+	  -DHEPTAPLAN_BUILD_TESTS=OFF -DHEPTAPLAN_BUILD_BENCH=OFF -DHEPTAPLAN_BUILD_EXAMPLES=OFF
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene fuzz_result
+	@for t in scene result; do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts; \
+	  echo "fuzz_$$t: $(FUZZ_SECONDS) s (log: $(FUZZ_BUILD)/fuzz_$$t.log)"; \
+	  $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -dict=tests/fuzz/$$t.dict -artifact_prefix=$(FUZZ_BUILD)/artifacts/ -print_final_stats=1 \
+	    $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t \
+	    > $(FUZZ_BUILD)/fuzz_$$t.log 2>&1 || { tail -n 60 $(FUZZ_BUILD)/fuzz_$$t.log; exit 1; }; \
+	  grep -E '^stat::(number_of_executed_units|new_units_added|peak_rss_mb)' $(FUZZ_BUILD)/fuzz_$$t.log; \
+	done
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) out

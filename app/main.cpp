@@ -1,15 +1,20 @@
 // heptaplan: plan, verify and study point-to-point motions of planar arms.
-// Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input.
+// Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input;
+// a study stopped by SIGINT or SIGTERM: 130 or 143, its study.csv whole (docs/usage.md).
 #include "heptaplan/planner.hpp"
 #include "heptaplan/result_io.hpp"
 #include "heptaplan/scene.hpp"
 #include "heptaplan/study.hpp"
+#include "heptaplan/study_file.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <CLI/CLI.hpp>
+#include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -112,17 +117,79 @@ int run_verify(const std::string& scene_file, const std::string& result_file) {
   return v.passed() ? kSuccess : kNotFound;
 }
 
-int run_study_command(const std::string& scene_file, int runs, std::uint64_t seed, const std::string& out_arg) {
-  const Scene scene = load_scene(scene_file);
-  const fs::path out = out_arg.empty() ? default_folder(scene.name) : fs::path(out_arg);
-  std::string csv = study_csv_header(scene.robot.dof());
-  const auto all = run_study(scene, runs, seed, [&](const StudyRun& run) { csv += study_csv_row(run); });
+struct StudyArgs {
+  std::string scene, out;
+  int runs = 4;
+  std::uint64_t seed = 1;
+  bool seed_given = false, resume = false, force = false;
+};
+
+// SIGINT or SIGTERM: the study stops after the current run; a second one stops it at once.
+// Either way study.csv holds every finished run: it is rewritten whole after each run, with
+// both signals held back while it is written.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int signal) {
+  if (g_stop_signal != 0) _exit(128 + signal);
+  g_stop_signal = signal;
+}
+
+void write_uninterrupted(const fs::path& file, const std::string& text) {
+  sigset_t held, previous;
+  sigemptyset(&held);
+  sigaddset(&held, SIGINT);
+  sigaddset(&held, SIGTERM);
+  sigprocmask(SIG_BLOCK, &held, &previous);
+  try {
+    write_atomically(file, text);
+  } catch (...) {
+    sigprocmask(SIG_SETMASK, &previous, nullptr);
+    throw;
+  }
+  sigprocmask(SIG_SETMASK, &previous, nullptr);
+}
+
+int run_study_command(const StudyArgs& a) {
+  const Scene scene = load_scene(a.scene);
+  const fs::path out = a.out.empty() ? default_folder(scene.name) : fs::path(a.out);
+  const fs::path csv_file = out / "study.csv";
+  StudyProgress done;
+  if (a.resume && fs::exists(csv_file)) {
+    done = read_study_progress(out, a.scene, scene.robot.dof());
+    if (a.seed_given && !done.seeds.empty() && done.seeds.front() != a.seed)
+      throw StudyError(csv_file.string() + ": the study started at seed " + std::to_string(done.seeds.front()) +
+                       ", not --seed " + std::to_string(a.seed));
+  } else {
+    if (fs::exists(csv_file) && !a.force)
+      throw StudyError(csv_file.string() + ": exists; use --resume to continue that study or --force to overwrite it");
+    done.csv = study_csv_header(scene.robot.dof());
+  }
+  const std::uint64_t next = (done.seeds.empty() ? a.seed : done.seeds.front()) + done.seeds.size();
+  const int runs = std::max(0, a.runs - static_cast<int>(done.seeds.size()));
   fs::create_directories(out);
-  write_atomically(out / "study.csv", csv);
+  save_study_scene(out, a.scene);
+  write_uninterrupted(csv_file, done.csv);  // valid from the start, header only
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const auto all = run_study(
+      scene, runs, next,
+      [&](const StudyRun& run) {
+        done.csv += study_csv_row(run);
+        write_uninterrupted(csv_file, done.csv);
+      },
+      [] { return g_stop_signal != 0; });
   std::printf("%s", study_table(all).c_str());
-  std::printf("wrote %s\n", (out / "study.csv").string().c_str());
-  return std::any_of(all.begin(), all.end(), [](const StudyRun& r) { return r.result.success(); }) ? kSuccess
-                                                                                                    : kNotFound;
+  if (!done.seeds.empty()) std::printf("resumed after the %zu runs already in study.csv\n", done.seeds.size());
+  std::printf("wrote %s\n", csv_file.string().c_str());
+  if (g_stop_signal != 0) {
+    std::fprintf(stderr, "heptaplan: study interrupted by %s after %zu of %d runs; %s holds them (--resume continues)\n",
+                 g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM", done.seeds.size() + all.size(), a.runs,
+                 csv_file.string().c_str());
+    return 128 + g_stop_signal;
+  }
+  const bool any = done.successes > 0 ||
+                   std::any_of(all.begin(), all.end(), [](const StudyRun& r) { return r.result.success(); });
+  return any ? kSuccess : kNotFound;
 }
 
 }  // namespace
@@ -143,14 +210,14 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("SCENE", verify_scene, "scene file")->required();
   verify_cmd->add_option("RESULT", verify_result, "result.json")->required();
 
-  std::string study_scene, study_out;
-  int study_runs = 4;
-  std::uint64_t study_seed = 1;
+  StudyArgs study;
   CLI::App* study_cmd = app.add_subcommand("study", "the paper's Table 2 over seeded runs");
-  study_cmd->add_option("SCENE", study_scene, "scene file")->required();
-  study_cmd->add_option("--runs", study_runs, "number of runs")->check(CLI::Range(1, 1000000));
-  study_cmd->add_option("--seed", study_seed, "seed of the first run");
-  study_cmd->add_option("-o,--out", study_out, "output folder (default out/<scene name>)");
+  study_cmd->add_option("SCENE", study.scene, "scene file")->required();
+  study_cmd->add_option("--runs", study.runs, "number of runs")->check(CLI::Range(1, 1000000));
+  CLI::Option* seed_option = study_cmd->add_option("--seed", study.seed, "seed of the first run");
+  study_cmd->add_option("-o,--out", study.out, "output folder (default out/<scene name>)");
+  CLI::Option* resume = study_cmd->add_flag("--resume", study.resume, "continue the study in OUTDIR up to --runs runs");
+  study_cmd->add_flag("--force", study.force, "overwrite an existing OUTDIR/study.csv")->excludes(resume);
 
   try {
     app.parse(argc, argv);
@@ -161,10 +228,13 @@ int main(int argc, char** argv) {
   try {
     if (plan_cmd->parsed()) return run_plan(plan_args);
     if (verify_cmd->parsed()) return run_verify(verify_scene, verify_result);
-    return run_study_command(study_scene, study_runs, study_seed, study_out);
+    study.seed_given = seed_option->count() > 0;
+    return run_study_command(study);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "heptaplan: %s\n", e.what());
   } catch (const ResultError& e) {
+    std::fprintf(stderr, "heptaplan: %s\n", e.what());
+  } catch (const StudyError& e) {
     std::fprintf(stderr, "heptaplan: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heptaplan: error: %s\n", e.what());

@@ -38,9 +38,10 @@ std::string table_cell(const std::optional<GaIndividual>& i, bool with_duration)
 }  // namespace
 
 std::vector<StudyRun> run_study(const Scene& scene, int runs, std::uint64_t first_seed,
-                                const std::function<void(const StudyRun&)>& on_run) {
+                                const std::function<void(const StudyRun&)>& on_run,
+                                const std::function<bool()>& stop) {
   std::vector<StudyRun> out;
-  for (int i = 0; i < runs; ++i) {
+  for (int i = 0; i < runs && !(stop && stop()); ++i) {
     Scene s = scene;
     s.planner.seed = first_seed + static_cast<std::uint64_t>(i);
     out.push_back({s.planner.seed, plan(s)});

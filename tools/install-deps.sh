@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
-          python3 python3-yaml)  # python: the independent checker, tools/check_result.py
+          python3 python3-yaml   # python: the independent checker, tools/check_result.py
+          clang libfuzzer-14-dev libclang-rt-14-dev)  # `make fuzz` (libFuzzer, clang's sanitizers)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,8 +16,10 @@ struct StudyRun {
 };
 
 // Runs `runs` plans with seeds first_seed, first_seed + 1, ...; `on_run` sees each as it ends.
+// `stop`, asked before each run, ends the study early when it returns true.
 std::vector<StudyRun> run_study(const Scene& scene, int runs, std::uint64_t first_seed,
-                                const std::function<void(const StudyRun&)>& on_run = {});
+                                const std::function<void(const StudyRun&)>& on_run = {},
+                                const std::function<bool()>& stop = {});
 
 std::string study_csv_header(int dof);
 std::string study_csv_row(const StudyRun& run);
