@@ -98,6 +98,9 @@ PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
   for (const Coefficients& c : out.path.joints)
     out.joint_distance.push_back(travel_distance(c, intervals));
   out.certificate = certify_path(scene.robot, scene.world, out.path);
+  // The tight certificate can run out of intervals (a clearance that stays at its minimum over
+  // a stretch of r, e.g. an obstacle nearest to the base); verify() could not confirm it then.
+  if (!out.certificate.collision_free()) out.found = false;
   return out;
 }
 
