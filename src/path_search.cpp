@@ -97,9 +97,12 @@ PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
   const int intervals = simpson_intervals(o.samples);
   for (const Coefficients& c : out.path.joints)
     out.joint_distance.push_back(travel_distance(c, intervals));
-  out.certificate = certify_path(scene.robot, scene.world, out.path);
+  CertificateOptions tight;
+  tight.deadline = &deadline;
+  out.certificate = certify_path(scene.robot, scene.world, out.path, tight);
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
-  // a stretch of r, e.g. an obstacle nearest to the base); verify() could not confirm it then.
+  // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
+  // confirm the path then.
   if (!out.certificate.collision_free()) out.found = false;
   return out;
 }

@@ -32,6 +32,7 @@ using Keys = std::initializer_list<std::string_view>;
 constexpr int kMaxPopulation = 100'000;
 constexpr int kMaxSamples = 1'000'001;
 constexpr std::size_t kMaxVertices = 10'000;
+constexpr std::size_t kMaxLinks = 100;
 
 // Shortest text that reads back as the same double.
 std::string show(double v) {
@@ -269,6 +270,8 @@ Robot read_robot(const Reader& r) {
   const Reader links = r.get("links");
   for (const Reader& link : links.items("a list of links")) robot.links.push_back(read_link(link));
   if (robot.links.empty()) links.fail("needs at least one link");
+  if (robot.links.size() > kMaxLinks)  // step 2's torque profile costs O(links^2) per point
+    links.fail("more than " + std::to_string(kMaxLinks) + " links");
   return robot;
 }
 

@@ -71,6 +71,12 @@ TEST(HostileScene, PolygonWithTooManyVerticesIsRefused) {
   EXPECT_EQ(message(kScene + polygon), "test.yaml:7: obstacles[0].polygon: more than 10000 vertices");
 }
 
+TEST(HostileScene, MoreThanAHundredLinksAreRefused) {
+  std::string links = "robot:\n  links:\n";
+  for (int i = 0; i < 101; ++i) links += "    - " + kLink + "\n";
+  EXPECT_EQ(message(links + "start: {joints: [0.5]}\n"), "test.yaml:2: robot.links: more than 100 links");
+}
+
 TEST(TimeLimit, DefaultsToTenSecondsAndMustBePositive) {
   EXPECT_EQ(parse_scene(kScene, "test.yaml").planner.time_limit, 10.0);
   EXPECT_EQ(parse_scene(kScene + "planner: {time_limit: 0.25}\n", "test.yaml").planner.time_limit, 0.25);
