@@ -31,9 +31,10 @@ bench: build
 	$(BUILD)/bench/heptaplan_bench
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any
-# report fails the test); docs/reliability.md.
+# report fails the test), -O1 with line tables and assertions on; docs/reliability.md.
 sanitize: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEPTAPLAN_SANITIZE=ON -DHEPTAPLAN_BUILD_BENCH=OFF
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	  -DHEPTAPLAN_SANITIZE=ON -DHEPTAPLAN_BUILD_BENCH=OFF
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
 
@@ -44,15 +45,18 @@ fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEPTAPLAN_FUZZ=ON \
 	  -DHEPTAPLAN_BUILD_TESTS=OFF -DHEPTAPLAN_BUILD_BENCH=OFF -DHEPTAPLAN_BUILD_EXAMPLES=OFF
 	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene fuzz_result
+	@echo "fuzz_scene and fuzz_result side by side, $(FUZZ_SECONDS) s each (logs: $(FUZZ_BUILD)/fuzz_*.log)"
 	@for t in scene result; do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts; \
-	  echo "fuzz_$$t: $(FUZZ_SECONDS) s (log: $(FUZZ_BUILD)/fuzz_$$t.log)"; \
-	  $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	    -dict=tests/fuzz/$$t.dict -artifact_prefix=$(FUZZ_BUILD)/artifacts/ -print_final_stats=1 \
-	    $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t \
-	    > $(FUZZ_BUILD)/fuzz_$$t.log 2>&1 || { tail -n 60 $(FUZZ_BUILD)/fuzz_$$t.log; exit 1; }; \
-	  grep -E '^stat::(number_of_executed_units|new_units_added|peak_rss_mb)' $(FUZZ_BUILD)/fuzz_$$t.log; \
-	done
+	  { $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	      -dict=tests/fuzz/$$t.dict -artifact_prefix=$(FUZZ_BUILD)/artifacts/ -print_final_stats=1 \
+	      $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t \
+	      > $(FUZZ_BUILD)/fuzz_$$t.log 2>&1; echo $$? > $(FUZZ_BUILD)/fuzz_$$t.status; } & \
+	done; wait
+	@failed=0; for t in scene result; do \
+	  if [ "$$(cat $(FUZZ_BUILD)/fuzz_$$t.status)" != 0 ]; then tail -n 60 $(FUZZ_BUILD)/fuzz_$$t.log; failed=1; fi; \
+	  echo "fuzz_$$t:" $$(grep -E '^stat::(number_of_executed_units|new_units_added|peak_rss_mb)' $(FUZZ_BUILD)/fuzz_$$t.log); \
+	done; exit $$failed
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) out

@@ -403,7 +403,8 @@ constexpr std::size_t kMaxSceneBytes = 4u << 20;
 constexpr std::size_t kMaxNesting = 64;
 
 // Nesting of flow collections ([ {) and block levels (indentation, "- " and "? " entries),
-// outside quoted scalars and comments. Approximate, erring towards counting more.
+// outside quoted scalars and comments. Approximate (an apostrophe inside a plain scalar reads as
+// the start of a quoted one); yaml-cpp's own, higher depth limit stands behind it.
 void check_nesting(std::string_view text, const std::string& source) {
   auto refuse = [&](int line, const std::string& problem) {
     YAML::Mark mark;
