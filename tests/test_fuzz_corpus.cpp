@@ -5,11 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace heptaplan {
 namespace {
@@ -54,6 +58,30 @@ TEST(FuzzCorpus, EveryResultInputIsReadOrRefusedWithAResultErrorAndVerifies) {
     EXPECT_NO_THROW(verified += fuzz::result_input(read(file), fuzz::result_scene()));
   }
   EXPECT_GE(verified, 1) << "paper case 1's own result must verify against paper case 1";
+}
+
+// The CLI's exit status for `args`, its messages in `messages`.
+int cli(const std::string& args, const fs::path& messages) {
+  const int raw = std::system((std::string(HEPTAPLAN_CLI) + " " + args + " > " + messages.string() + " 2>&1").c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+TEST(FuzzCorpus, CliRefusesEveryRegressionInputWithExitTwoAndAMessage) {
+  const fs::path dir = fs::temp_directory_path() / ("heptaplan_regressions_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path messages = dir / "messages.txt";
+  const std::string scene = std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/paper_case_1.yaml";
+  for (const char* kind : {"scene", "result"}) {
+    for (const auto& entry : fs::directory_iterator(fs::path(HEPTAPLAN_SOURCE_DIR) / "tests/fuzz/regressions" / kind)) {
+      const std::string file = entry.path().string();
+      const std::string args = std::string(kind) == "scene" ? "plan " + file + " -q -o " + (dir / "out").string()
+                                                            : "verify " + scene + " " + file;
+      EXPECT_EQ(cli(args, messages), 2) << args;
+      EXPECT_EQ(read(messages).rfind("heptaplan: " + file + ":", 0), 0u) << read(messages);
+      EXPECT_FALSE(fs::exists(dir / "out")) << "plan wrote output for " << file;
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
