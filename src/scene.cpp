@@ -411,6 +411,9 @@ void check_nesting(std::string_view text, const std::string& source) {
     mark.line = line - 1;
     Reader({}, "", mark, source).fail(problem);
   };
+  auto too_deep = [&](std::size_t levels, int line) {
+    if (levels > kMaxNesting) refuse(line, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+  };
   if (text.size() > kMaxSceneBytes)
     refuse(1, "the file is larger than " + std::to_string(kMaxSceneBytes >> 20) + " MiB");
   std::vector<std::size_t> block;  // indentation columns of the open block levels
@@ -437,7 +440,7 @@ void check_nesting(std::string_view text, const std::string& source) {
     for (; i < n && text[i] != '\n'; ++i) {
       const char c = text[i];
       if (quote) {
-        if (c == '\\' && quote == '"') ++i;
+        if (c == '\\' && quote == '"' && i + 1 < n && text[i + 1] != '\n') ++i;
         else if (c == quote) quote = 0;
         continue;
       }
@@ -447,13 +450,10 @@ void check_nesting(std::string_view text, const std::string& source) {
         break;
       }
       if ((c == '\'' || c == '"') && token_start) quote = c;
-      else if (c == '[' || c == '{') ++flow;
+      else if (c == '[' || c == '{') too_deep(++flow + block.size(), line);
       else if ((c == ']' || c == '}') && flow > 0) --flow;
-      if (flow + block.size() > kMaxNesting)
-        refuse(line, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
     }
-    if (flow + block.size() > kMaxNesting)
-      refuse(line, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    too_deep(flow + block.size(), line);
     ++i, ++line;
   }
 }
