@@ -112,12 +112,22 @@ void for_each_torque(const Robot& robot, const JointPath& p, double t, int point
   }
 }
 
-// Largest |torque| per joint on the dense grid.
+// Largest |torque| per joint on the dense grid, refined to the local maximum around the
+// largest grid point: a sharp peak can rise above its grid points by more than the claim
+// tolerance (found by the property tests).
 std::vector<double> torque_peaks(const Robot& robot, const JointPath& p, double t) {
-  std::vector<double> peak(static_cast<std::size_t>(p.dof()), 0.0);
+  const auto n = static_cast<std::size_t>(p.dof());
+  std::vector<double> peak(n, 0.0);
+  std::vector<int> at(n, 0);
+  int i = 0;
   for_each_torque(robot, p, t, kTorqueGrid, [&](const std::vector<double>& tau) {
-    for (std::size_t k = 0; k < peak.size(); ++k) peak[k] = std::max(peak[k], std::abs(tau[k]));
+    for (std::size_t k = 0; k < n; ++k)
+      if (std::abs(tau[k]) > peak[k]) peak[k] = std::abs(tau[k]), at[k] = i;
+    ++i;
   });
+  const double spacing = 1.0 / (kTorqueGrid - 1);
+  for (std::size_t k = 0; k < n; ++k)
+    peak[k] = std::max(peak[k], local_torque_peak(robot, p, t, static_cast<int>(k), at[k] * spacing, spacing));
   return peak;
 }
 
@@ -145,7 +155,8 @@ void check_limits(Checks& c, const Robot& robot, const JointPath& p, const Resul
     const char* name[4] = {"velocity", "acceleration", "jerk", "torque"};
     for (int q = 0; q < 4; ++q) {
       c.at_most(joint(name[q], k), measured[q], limit[q] * (1.0 + kLimitTolerance),
-                q < 3 ? "exact peak over the motion" : "peak over " + std::to_string(kTorqueGrid) + " points");
+                q < 3 ? "exact peak over the motion"
+                      : "peak over " + std::to_string(kTorqueGrid) + " points, refined to the local maximum");
       if (r.peak) {
         const std::vector<double>* claimed[4] = {&r.peak->velocity, &r.peak->acceleration, &r.peak->jerk, &r.peak->torque};
         if (claimed[q]->size() == static_cast<std::size_t>(p.dof()))

@@ -179,6 +179,12 @@ TEST(Properties, RandomScenesNeverCrashNeverNanAndEverySuccessVerifies) {
   EXPECT_GT(successes, 0);
 }
 
+// Found by a run of 1000 scenes: a torque peak so sharp that the planner's refined peak (the
+// true one) lay 1.3e-6 above verify's best grid point, and verify refused the claim.
+TEST(Properties, SharpTorquePeakBetweenGridPointsVerifies) {
+  EXPECT_TRUE(check_properties(random_scene(990), "scene 990"));
+}
+
 // --- time limit
 
 TEST(Properties, PlanEndsWithinItsTimeLimitAndSaysSo) {
