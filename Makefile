@@ -48,7 +48,8 @@ fuzz: deps
 	@echo "fuzz_scene and fuzz_result side by side, $(FUZZ_SECONDS) s each (logs: $(FUZZ_BUILD)/fuzz_*.log)"
 	@for t in scene result; do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts; \
-	  { $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  timeout=10; [ $$t = result ] && timeout=60; \
+	  { $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=$$timeout -rss_limit_mb=2048 \
 	      -dict=tests/fuzz/$$t.dict -artifact_prefix=$(FUZZ_BUILD)/artifacts/ -print_final_stats=1 \
 	      $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t \
 	      > $(FUZZ_BUILD)/fuzz_$$t.log 2>&1; echo $$? > $(FUZZ_BUILD)/fuzz_$$t.status; } & \

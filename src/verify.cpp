@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace heptaplan {
@@ -83,7 +84,12 @@ void check_collisions(Checks& c, const Scene& s, const JointPath& p, const Resul
   const double sampled = dense_clearance(s, p);
   c.above("clearance at " + std::to_string(kDenseSamples) + " samples", sampled, 0.0,
           "smallest distance from the arm to an obstacle");
-  const Certificate cert = certify_path(s.robot, s.world, p);
+  // A proof of positive clearance settles the collision check; tightening the bound to 1e-6 m
+  // (up to a million intervals when the clearance stays at its minimum over a stretch of r)
+  // is needed only to check a claimed clearance.
+  CertificateOptions options;
+  if (!r.clearance) options.tolerance = std::numeric_limits<double>::infinity();
+  const Certificate cert = certify_path(s.robot, s.world, p, options);
   c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +
                  std::to_string(cert.intervals) + " intervals");

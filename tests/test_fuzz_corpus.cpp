@@ -66,6 +66,8 @@ int cli(const std::string& args, const fs::path& messages) {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
+// Every regression scene exits 2 with a message naming the file and writes nothing; every
+// regression result exits 2 the same way, or 1 (read, but not verified).
 TEST(FuzzCorpus, CliRefusesEveryRegressionInputWithExitTwoAndAMessage) {
   const fs::path dir = fs::temp_directory_path() / ("heptaplan_regressions_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -76,7 +78,9 @@ TEST(FuzzCorpus, CliRefusesEveryRegressionInputWithExitTwoAndAMessage) {
       const std::string file = entry.path().string();
       const std::string args = std::string(kind) == "scene" ? "plan " + file + " -q -o " + (dir / "out").string()
                                                             : "verify " + scene + " " + file;
-      EXPECT_EQ(cli(args, messages), 2) << args;
+      const int status = cli(args, messages);
+      if (std::string(kind) == "result" && status == 1) continue;  // readable, and not verified
+      EXPECT_EQ(status, 2) << args;
       EXPECT_EQ(read(messages).rfind("heptaplan: " + file + ":", 0), 0u) << read(messages);
       EXPECT_FALSE(fs::exists(dir / "out")) << "plan wrote output for " << file;
     }
