@@ -11,6 +11,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HEPTAPLAN_BUILD_TESTS "Build the test suite" ON)
 option(HEPTAPLAN_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+# Reliability builds, each in a directory of its own (`make sanitize`, `make fuzz`; docs/reliability.md).
+option(HEPTAPLAN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEPTAPLAN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang++ only; implies the sanitizers)" OFF)
+if(HEPTAPLAN_SANITIZE OR HEPTAPLAN_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HEPTAPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -52,6 +62,7 @@ add_library(heptaplan
   src/figure_study.cpp
   src/report.cpp
   src/report_html.cpp
+  src/study_file.cpp
 )
 add_library(heptaplan::heptaplan ALIAS heptaplan)
 target_include_directories(heptaplan PUBLIC
@@ -92,6 +103,9 @@ endif()
 
 if(HEPTAPLAN_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(HEPTAPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(HEPTAPLAN_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -92,8 +92,8 @@ struct LaneResult {
 
 class Lane {
  public:
-  Lane(const Scene& scene, int index, long budget)
-      : scene_(scene), evaluator_(scene), budget_(budget),
+  Lane(const Scene& scene, int index, long budget, const Deadline& deadline)
+      : scene_(scene), deadline_(deadline), evaluator_(scene), budget_(budget),
         seed_(mix(scene.planner.seed ^ mix(static_cast<std::uint64_t>(index) + 1))),
         kind_(scene.planner.optimizer),
         size_(scene.planner.optimizer_population > 0 ? scene.planner.optimizer_population : default_population(kind_)),
@@ -104,7 +104,7 @@ class Lane {
   LaneResult run() {
     restart(std::nullopt);
     for (int generation = 1; spent() < limit() && fruitless_ < kFruitlessRestarts; ++generation) {
-      // The single place where a deadline would stop the search.
+      if (deadline_.expired()) break;  // the single place where the deadline stops the search
       population_ = algorithm_.evolve(population_);
       const double f = population_.champion_f()[0];
       if (f < last_champion_ * (1 - 1e-12)) last_champion_ = f, stalled_ = 0;
@@ -166,7 +166,7 @@ class Lane {
   void consider() {
     const Incumbent candidate = *std::exchange(pending_, std::nullopt);
     const CandidateCheck check =
-        certify_candidate(scene_, JointPath::from_genes(scene_.start, scene_.goal, candidate.genes));
+        certify_candidate(scene_, JointPath::from_genes(scene_.start, scene_.goal, candidate.genes), deadline_);
     if (check.certified) {
       out_.best = candidate;
       if (!out_.first) out_.first = out_.best;
@@ -191,6 +191,7 @@ class Lane {
   }
 
   const Scene& scene_;
+  const Deadline& deadline_;
   PathEvaluator evaluator_;
   long budget_;
   std::uint64_t seed_, draws_ = 0;
@@ -210,13 +211,13 @@ class Lane {
 
 }  // namespace
 
-PathSearchResult evolutionary_search(const Scene& scene) {
+PathSearchResult evolutionary_search(const Scene& scene, const Deadline& deadline) {
   const PlannerOptions& o = scene.planner;
   const int lanes = std::max(1, o.lanes);
   const long total = o.evaluations > 0 ? o.evaluations : kDefaultEvaluations;
   const long budget = (total + lanes - 1) / lanes;
   std::vector<LaneResult> results(static_cast<std::size_t>(lanes));
-  tbb::parallel_for(0, lanes, [&](int i) { results[static_cast<std::size_t>(i)] = Lane(scene, i, budget).run(); });
+  tbb::parallel_for(0, lanes, [&](int i) { results[static_cast<std::size_t>(i)] = Lane(scene, i, budget, deadline).run(); });
 
   // Lanes in index order, so ties go to the lower index whatever finished first.
   PathSearchResult out;
@@ -248,9 +249,6 @@ PathSearchResult evolutionary_search(const Scene& scene) {
   out.ga.best = GaIndividual{winner->best->genes, 1.0 / winner->best->distance, winner->best->generation};
   out.path = JointPath::from_genes(scene.start, scene.goal, winner->best->genes);
   out.fitness = out.ga.best.fitness;
-  const int intervals = simpson_intervals(o.samples);
-  for (const Coefficients& c : out.path.joints) out.joint_distance.push_back(travel_distance(c, intervals));
-  out.certificate = certify_path(inflated(scene.robot, o.min_clearance), scene.world, out.path);
   return out;
 }
 

@@ -67,9 +67,10 @@ namespace {
 
 // Inside the search a proof of positive clearance is enough; the tight clearance is computed
 // once, for the path returned.
-CertificateOptions proof_only() {
+CertificateOptions proof_only(const Deadline& deadline) {
   CertificateOptions o;
   o.tolerance = std::numeric_limits<double>::infinity();
+  o.deadline = &deadline;
   return o;
 }
 
@@ -84,7 +85,7 @@ bool within_joint_limits(const Robot& robot, const JointPath& path) {
   return true;
 }
 
-CandidateCheck certify_candidate(const Scene& scene, const JointPath& path) {
+CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, const Deadline& deadline) {
   // Joint ranges: the worst excess sits at an end or at a real root of the joint's velocity.
   CandidateCheck out;
   double worst = 0.0;
@@ -97,7 +98,8 @@ CandidateCheck certify_candidate(const Scene& scene, const JointPath& path) {
     }
   }
   if (worst > 0) return out;
-  const Certificate cert = certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, path, proof_only());
+  const Certificate cert =
+      certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, path, proof_only(deadline));
   out.certified = cert.collision_free();
   out.witness = cert.witness;
   return out;
@@ -105,16 +107,17 @@ CandidateCheck certify_candidate(const Scene& scene, const JointPath& path) {
 
 namespace {
 
-PathSearchResult paper_ga(const Scene& scene) {
+PathSearchResult paper_ga(const Scene& scene, const Deadline& deadline) {
   const PlannerOptions& o = scene.planner;
   const PathFitness fitness(scene);
   const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
-                     o.coefficient_min, o.coefficient_max,  o.seed};
+                     o.coefficient_min, o.coefficient_max,  o.seed,           &deadline};
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
   const Robot robot = inflated(scene.robot, o.min_clearance);
+  const CertificateOptions certify_options = proof_only(deadline);
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = fitness.path(genes);
-    return within_joint_limits(scene.robot, p) && certify_path(robot, scene.world, p, proof_only()).collision_free();
+    return within_joint_limits(scene.robot, p) && certify_path(robot, scene.world, p, certify_options).collision_free();
   };
 
   PathSearchResult out;
@@ -122,19 +125,27 @@ PathSearchResult paper_ga(const Scene& scene) {
   out.ga = run_genetic_algorithm(2 * scene.robot.dof(), ga, evaluate, certify);
   out.path = fitness.path(out.ga.best.genes);
   out.found = out.ga.best.fitness > 0.0;
-  if (!out.found) return out;
-  out.fitness = out.ga.best.fitness;
-  const int intervals = simpson_intervals(o.samples);
-  for (const Coefficients& c : out.path.joints)
-    out.joint_distance.push_back(travel_distance(c, intervals));
-  out.certificate = certify_path(robot, scene.world, out.path);
+  if (out.found) out.fitness = out.ga.best.fitness;
   return out;
 }
 
 }  // namespace
 
-PathSearchResult search_path(const Scene& scene) {
-  return scene.planner.optimizer == Optimizer::paper_ga ? paper_ga(scene) : evolutionary_search(scene);
+PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
+  PathSearchResult out = scene.planner.optimizer == Optimizer::paper_ga ? paper_ga(scene, deadline)
+                                                                         : evolutionary_search(scene, deadline);
+  if (!out.found) return out;
+  const int intervals = simpson_intervals(scene.planner.samples);
+  out.joint_distance.clear();
+  for (const Coefficients& c : out.path.joints) out.joint_distance.push_back(travel_distance(c, intervals));
+  CertificateOptions tight;
+  tight.deadline = &deadline;
+  out.certificate = certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, out.path, tight);
+  // The tight certificate can run out of intervals (a clearance that stays at its minimum over
+  // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
+  // confirm the path then.
+  if (!out.certificate.collision_free()) out.found = false;
+  return out;
 }
 
 }  // namespace heptaplan

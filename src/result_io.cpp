@@ -47,7 +47,8 @@ json settings_json(const PlannerOptions& o) {
           {"evaluations", o.evaluations},
           {"optimizer_population", o.optimizer_population},
           {"lanes", o.lanes},
-          {"min_clearance", o.min_clearance}};
+          {"min_clearance", o.min_clearance},
+          {"time_limit", o.time_limit}};
 }
 
 // Shortest text that reads back as the same double.
@@ -191,6 +192,7 @@ std::string result_json(const Result& r) {
               {"certificate", {{"intervals", r.certificate_intervals}, {"tolerance", 1e-6},
                                {"min_clearance", r.settings.min_clearance}}},
               {"settings", settings_json(r.settings)},
+              {"time_limit_reached", r.time_limit_reached},
               {"timing", {{"path_seconds", r.path_seconds},
                           {"duration_seconds", r.duration_seconds},
                           {"total_seconds", r.total_seconds}}}};
@@ -269,7 +271,7 @@ ResultFile parse_result(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     throw ResultError(source + ": not valid JSON (" + e.what() + ")");
   }
   if (!j.is_object()) fail(source, "(top level)", "expected an object");

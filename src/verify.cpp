@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace heptaplan {
@@ -83,7 +84,12 @@ void check_collisions(Checks& c, const Scene& s, const JointPath& p, const Resul
   const double sampled = dense_clearance(s, p);
   c.above("clearance at " + std::to_string(kDenseSamples) + " samples", sampled, 0.0,
           "smallest distance from the arm to an obstacle");
-  const Certificate cert = certify_path(s.robot, s.world, p);
+  // A proof of positive clearance settles the collision check; tightening the bound to 1e-6 m
+  // (up to a million intervals when the clearance stays at its minimum over a stretch of r)
+  // is needed only to check a claimed clearance.
+  CertificateOptions options;
+  if (!r.clearance) options.tolerance = std::numeric_limits<double>::infinity();
+  const Certificate cert = certify_path(s.robot, s.world, p, options);
   c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +
                  std::to_string(cert.intervals) + " intervals");
@@ -121,12 +127,22 @@ void for_each_torque(const Robot& robot, const JointPath& p, double t, int point
   }
 }
 
-// Largest |torque| per joint on the dense grid.
+// Largest |torque| per joint on the dense grid, refined to the local maximum around the
+// largest grid point: a sharp peak can rise above its grid points by more than the claim
+// tolerance (found by the property tests).
 std::vector<double> torque_peaks(const Robot& robot, const JointPath& p, double t) {
-  std::vector<double> peak(static_cast<std::size_t>(p.dof()), 0.0);
+  const auto n = static_cast<std::size_t>(p.dof());
+  std::vector<double> peak(n, 0.0);
+  std::vector<int> at(n, 0);
+  int i = 0;
   for_each_torque(robot, p, t, kTorqueGrid, [&](const std::vector<double>& tau) {
-    for (std::size_t k = 0; k < peak.size(); ++k) peak[k] = std::max(peak[k], std::abs(tau[k]));
+    for (std::size_t k = 0; k < n; ++k)
+      if (std::abs(tau[k]) > peak[k]) peak[k] = std::abs(tau[k]), at[k] = i;
+    ++i;
   });
+  const double spacing = 1.0 / (kTorqueGrid - 1);
+  for (std::size_t k = 0; k < n; ++k)
+    peak[k] = std::max(peak[k], local_torque_peak(robot, p, t, static_cast<int>(k), at[k] * spacing, spacing));
   return peak;
 }
 
@@ -154,7 +170,8 @@ void check_limits(Checks& c, const Robot& robot, const JointPath& p, const Resul
     const char* name[4] = {"velocity", "acceleration", "jerk", "torque"};
     for (int q = 0; q < 4; ++q) {
       c.at_most(joint(name[q], k), measured[q], limit[q] * (1.0 + kLimitTolerance),
-                q < 3 ? "exact peak over the motion" : "peak over " + std::to_string(kTorqueGrid) + " points");
+                q < 3 ? "exact peak over the motion"
+                      : "peak over " + std::to_string(kTorqueGrid) + " points, refined to the local maximum");
       if (r.peak) {
         const std::vector<double>* claimed[4] = {&r.peak->velocity, &r.peak->acceleration, &r.peak->jerk, &r.peak->torque};
         if (claimed[q]->size() == static_cast<std::size_t>(p.dof()))

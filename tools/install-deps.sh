@@ -7,7 +7,8 @@ packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli
           libompl-dev            # bench/ompl: the OMPL baseline (RRTConnect) heptaplan is compared with
           python3 python3-yaml   # python: the independent checker, tools/check_result.py
           pkg-config libcairo2-dev libfontconfig-dev fonts-dejavu-core  # PNG figures (cairo)
-          chromium)              # tests only: report.html played in a headless browser
+          chromium               # tests only: report.html played in a headless browser
+          clang libfuzzer-14-dev libclang-rt-14-dev)  # `make fuzz` (libFuzzer, clang's sanitizers)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

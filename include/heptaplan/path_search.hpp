@@ -3,6 +3,7 @@
 #pragma once
 
 #include "heptaplan/certificate.hpp"
+#include "heptaplan/deadline.hpp"
 #include "heptaplan/genetic_algorithm.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/scene.hpp"
@@ -52,10 +53,14 @@ struct PathSearchResult {
 // paper_ga: the paper's GA with the death penalty. Every candidate that becomes the best is
 // certified continuously (certificate.hpp) and the joint ranges are checked exactly; one that
 // fails is marked infeasible and the search carries on.
+// Once `deadline` expires a search stops after the current generation (a certificate cut
+// short counts as failed).
 // cmaes, sade, de, pso: pagmo2's optimizers on feasibility.hpp's ranking, in planner.lanes
 // independent restart chains (evolutionary_search.cpp).
-PathSearchResult search_path(const Scene& scene);
-PathSearchResult evolutionary_search(const Scene& scene);
+PathSearchResult search_path(const Scene& scene, const Deadline& deadline = {});
+// The pagmo search alone, without the final tight certificate and Eq. 9 distances that
+// search_path adds to whatever either search found.
+PathSearchResult evolutionary_search(const Scene& scene, const Deadline& deadline = {});
 
 // Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
 // of the robot grown by min_clearance. On failure, `witness` is an r where it fails.
@@ -63,7 +68,7 @@ struct CandidateCheck {
   bool certified = false;
   double witness = 0.0;
 };
-CandidateCheck certify_candidate(const Scene& scene, const JointPath& path);
+CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, const Deadline& deadline = {});
 
 // True when every joint of `path` stays within its limits for all r (exact extrema).
 bool within_joint_limits(const Robot& robot, const JointPath& path);

@@ -41,6 +41,7 @@ struct PlannerOptions {
   int optimizer_population = 0;    // individuals of a pagmo optimizer; 0 = its default
   int lanes = 1;                   // independent restart chains sharing the evaluations, run in parallel
   double min_clearance = 0.0;      // m: the certified clearance a success must keep
+  double time_limit = 10.0;        // s of wall time per plan (not in the paper; deadline.hpp)
 };
 
 struct Scene {
