@@ -106,7 +106,7 @@ endif()
 ]=])
   set(scenes ${PROJECT_SOURCE_DIR}/examples)
   foreach(spec "paper_case_1|plan ${scenes}/paper_case_1.yaml"
-               "no_path|plan ${scenes}/paper_case_1.yaml --seed 1"
+               "no_path|plan ${PROJECT_SOURCE_DIR}/tests/scenes/blocked.yaml"
                "five_links|plan ${scenes}/five_links.yaml"
                "vertical_plane|plan ${scenes}/vertical_plane.yaml"
                "study|study ${scenes}/paper_case_1.yaml --runs 3 --seed 6")
