@@ -17,6 +17,10 @@ option(HEPTAPLAN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang++ only; 
 if(HEPTAPLAN_SANITIZE OR HEPTAPLAN_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen assumes glibc's malloc is not 16-byte aligned under ASan and switches to its own
+  # aligned allocator; libpagmo.so (built without ASan) frees what our inlined pagmo code
+  # allocates and vice versa, so both must agree: glibc's and ASan's malloc are 16-aligned.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 if(HEPTAPLAN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

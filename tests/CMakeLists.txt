@@ -10,7 +10,8 @@ foreach(source ${test_sources})
   target_link_libraries(${name} PRIVATE heptaplan GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
   target_compile_definitions(${name} PRIVATE
     HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>")
+    HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>"
+    $<$<BOOL:${HEPTAPLAN_SANITIZE}>:HEPTAPLAN_SANITIZED>)  # sweep.hpp
   add_dependencies(${name} heptaplan_cli)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
 endforeach()

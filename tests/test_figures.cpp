@@ -505,7 +505,8 @@ TEST(ReportHtml, ATamperedResultIsShownOverItsLimits) {
   EXPECT_NE(page.find("A limit is exceeded"), std::string::npos);
   EXPECT_EQ(page.find("Every limit holds"), std::string::npos);
   EXPECT_NE(page.find("class=\"over\""), std::string::npos);
-  const auto notes = marks<TextMark>(group(joints_figure(case1().scene, fast), "joints-jerk"), "panel-peak");
+  const Figure joints = joints_figure(case1().scene, fast);  // kept alive: marks() points into it
+  const auto notes = marks<TextMark>(group(joints, "joints-jerk"), "panel-peak");
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes.front()->text.find(": OVER"), std::string::npos) << notes.front()->text;
   EXPECT_EQ(notes.front()->color.r, kOkabeIto[1].r);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include "sweep.hpp"
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -46,7 +47,7 @@ class EveryOptimizer : public ::testing::TestWithParam<std::tuple<Optimizer, con
 TEST_P(EveryOptimizer, EverySuccessOfSeedsOneToTwentyVerifies) {
   const auto [optimizer, scene] = GetParam();
   int successes = 0;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+  for (std::uint64_t seed = 1; seed <= sweep_seeds(20); ++seed) {
     const Scene s = bundled(scene, seed, optimizer);
     const Result r = plan(s);
     if (!r.success()) continue;
@@ -68,6 +69,7 @@ INSTANTIATE_TEST_SUITE_P(Bundled, EveryOptimizer,
 TEST(DefaultOptimizer, SolvesEveryPaperCaseAndIsAtLeastAsShortAsThePapersMode) {
   // 40 seeds: the paper mode's median is over its successes only (its lucky runs), and over
   // 20 seeds of case 1 the two medians lie within 1% of each other.
+  if (kSanitized) GTEST_SKIP() << "a statistical claim: the normal build checks it";
   for (const char* scene : {"paper_case_1", "paper_case_2", "paper_case_3"}) {
     std::vector<double> paper, ours;
     for (std::uint64_t seed = 1; seed <= 40; ++seed) {

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include "sweep.hpp"
 
 #include <string>
 
@@ -36,7 +37,7 @@ class BundledScene : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BundledScene, EverySuccessVerifiesAndExactNeverLosesToTheGa) {
   int successes = 0;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+  for (std::uint64_t seed = 1; seed <= sweep_seeds(20); ++seed) {
     const Result ga = plan(bundled(GetParam(), seed, DurationSearch::ga));
     const Scene exact_scene = bundled(GetParam(), seed, DurationSearch::exact);
     const Result exact = plan(exact_scene);
@@ -53,7 +54,7 @@ TEST_P(BundledScene, EverySuccessVerifiesAndExactNeverLosesToTheGa) {
       EXPECT_LE(*exact.duration, *ga.duration * (1 + 1e-9) + 1e-9) << "seed " << seed;
     }
   }
-  EXPECT_GT(successes, 0) << "no seed of 1..20 solves " << GetParam();
+  if (!kSanitized) EXPECT_GT(successes, 0) << "no seed of 1..20 solves " << GetParam();  // sweep.hpp
 }
 
 TEST_P(BundledScene, SameSeedSameResult) {

@@ -12,6 +12,7 @@
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>
+#include "sweep.hpp"
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -168,7 +169,7 @@ bool check_properties(const Scene& s, const std::string& label) {
 
 int property_cases() {
   const char* n = std::getenv("HEPTAPLAN_PROPERTY_CASES");
-  return n ? std::atoi(n) : 40;
+  return n ? std::atoi(n) : static_cast<int>(sweep_seeds(40));
 }
 
 TEST(Properties, RandomScenesNeverCrashNeverNanAndEverySuccessVerifies) {
