@@ -40,10 +40,11 @@ compare: build  # every mode on every bundled scene, 100 seeds, one thread (a fe
 	$(BUILD)/bench/heptaplan_compare --seeds 100 --markdown docs/benchmarks.md
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any
-# report fails the test), -O1 with line tables and assertions on; docs/reliability.md.
+# report fails the test), -O1 with line tables and assertions on; the benchmarks and the OMPL
+# comparison (bench/, not the library) are left out to keep CI short; docs/reliability.md.
 sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-	  -DHEPTAPLAN_SANITIZE=ON -DHEPTAPLAN_BUILD_BENCH=OFF
+	  -DHEPTAPLAN_SANITIZE=ON -DHEPTAPLAN_BUILD_BENCH=OFF -DHEPTAPLAN_BUILD_OMPL_BASELINE=OFF
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
 
@@ -51,8 +52,9 @@ sanitize: deps
 # regressions; inputs it finds go to $(FUZZ_BUILD)/corpus, a crash or hang to
 # $(FUZZ_BUILD)/artifacts (then add it to tests/fuzz/regressions); docs/reliability.md.
 fuzz: deps
-	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEPTAPLAN_FUZZ=ON \
-	  -DHEPTAPLAN_BUILD_TESTS=OFF -DHEPTAPLAN_BUILD_BENCH=OFF -DHEPTAPLAN_BUILD_EXAMPLES=OFF
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DHEPTAPLAN_FUZZ=ON -DHEPTAPLAN_BUILD_TESTS=OFF \
+	  -DHEPTAPLAN_BUILD_BENCH=OFF -DHEPTAPLAN_BUILD_EXAMPLES=OFF -DHEPTAPLAN_BUILD_OMPL_BASELINE=OFF
 	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene fuzz_result
 	@echo "fuzz_scene and fuzz_result side by side, $(FUZZ_SECONDS) s each (logs: $(FUZZ_BUILD)/fuzz_*.log)"
 	@for t in scene result; do \
