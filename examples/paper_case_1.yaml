@@ -20,7 +20,8 @@ obstacles:
 start: {joints: [0.3, 1.2, 0.8]}
 goal:  {joints: [2.1, 0.6, 1.5]}
 planner:                           # the paper's settings (these are the defaults)
-  seed: 7                          # seeds 1-6 never escape zero fitness; see `heptaplan study`
+  seed: 7                          # with optimizer: paper-ga, seeds 1-6 never escape zero
+                                   #   fitness (`heptaplan study`); the default search solves every seed
   population: 20
   path_generations: 100
   trajectory_generations: 1000
