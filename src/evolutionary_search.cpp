@@ -25,7 +25,7 @@ namespace heptaplan {
 namespace {
 
 // Measured on the bundled scenes (docs/benchmarks.md): see docs/method.md.
-constexpr long kDefaultEvaluations = 3000;
+constexpr long kDefaultEvaluations = 2500;
 constexpr int kStallGenerations = 15;   // generations without a better champion before a restart
 constexpr double kCollapsed = 1e-9;     // population spread (unit box) that also means a stall
 constexpr int kCertifyEvery = 10;       // generations between certifications of a pending champion
