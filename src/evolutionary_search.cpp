@@ -30,7 +30,7 @@ constexpr int kStallGenerations = 15;   // generations without a better champion
 constexpr double kCollapsed = 1e-9;     // population spread (unit box) that also means a stall
 constexpr int kCertifyEvery = 10;       // generations between certifications of a pending champion
 constexpr int kFruitlessRestarts = 3;   // restarts in a row that improve on no incumbent: converged
-constexpr long kNoPathExtension = 4;    // a lane without a certified path may spend this many budgets
+constexpr long kNoPathExtension = 8;    // a lane without a certified path may spend this many budgets
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser: well-spread seeds from small inputs
   x += 0x9E3779B97F4A7C15ull;

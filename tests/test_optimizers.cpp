@@ -132,7 +132,7 @@ TEST(DefaultOptimizer, AnUnsolvableSceneFailsWithItsLeastViolation) {
   EXPECT_EQ(r.status, Status::no_collision_free_path);
   ASSERT_TRUE(r.path_violation);
   EXPECT_GT(*r.path_violation, 0.0);
-  // Without a certified path the lane spends four budgets, plus at most one population.
-  EXPECT_GE(r.path_evaluations, 4000);
-  EXPECT_LT(r.path_evaluations, 4100);
+  // Without a certified path the lane spends eight budgets, plus at most one population.
+  EXPECT_GE(r.path_evaluations, 8000);
+  EXPECT_LT(r.path_evaluations, 8100);
 }
