@@ -6,6 +6,7 @@
 //
 // More rows (another planner) need only a Mode, or Run records from elsewhere fed to table().
 #include "heptaplan/planner.hpp"
+#include "heptaplan/study.hpp"  // median
 
 #include <tbb/global_control.h>
 
@@ -78,13 +79,6 @@ double quantile(std::vector<double> x, double q) {  // nearest rank; 0 for no da
   std::sort(x.begin(), x.end());
   const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(x.size()))) - (q > 0 ? 1 : 0);
   return x[std::min(i, x.size() - 1)];
-}
-
-double median(std::vector<double> x) {
-  if (x.empty()) return 0.0;
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
 // One row per (scene, mode), in the order first seen. Times over all runs, fitness and T over successes.

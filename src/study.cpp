@@ -7,13 +7,6 @@
 namespace heptaplan {
 namespace {
 
-double median(std::vector<double> x) {
-  if (x.empty()) return 0.0;
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
-}
-
 // generation, fitness, genes (space-separated) of a GA individual; empty cells when absent.
 std::string individual_cells(const std::optional<GaIndividual>& i) {
   if (!i) return ",,";
@@ -36,6 +29,13 @@ std::string table_cell(const std::optional<GaIndividual>& i, bool with_duration)
 }
 
 }  // namespace
+
+double median(std::vector<double> x) {
+  if (x.empty()) return 0.0;
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
 
 std::vector<StudyRun> run_study(const Scene& scene, int runs, std::uint64_t first_seed,
                                 const std::function<void(const StudyRun&)>& on_run,

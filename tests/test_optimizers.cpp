@@ -3,6 +3,7 @@
 // min_clearance is kept and checked.
 #include "heptaplan/planner.hpp"
 #include "heptaplan/result_io.hpp"
+#include "heptaplan/study.hpp"  // median
 #include "heptaplan/verify.hpp"
 
 #include <nlohmann/json.hpp>
@@ -33,11 +34,6 @@ std::string without_timing(const Result& r) {
   nlohmann::json j = nlohmann::json::parse(result_json(r));
   j.erase("timing");
   return j.dump();
-}
-
-double median(std::vector<double> x) {
-  std::sort(x.begin(), x.end());
-  return x.empty() ? 0.0 : x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
 }
 
 class EveryOptimizer : public ::testing::TestWithParam<std::tuple<Optimizer, const char*>> {};

@@ -23,6 +23,10 @@ std::vector<StudyRun> run_study(const Scene& scene, int runs, std::uint64_t firs
 
 std::string study_csv_header(int dof);
 std::string study_csv_row(const StudyRun& run);
+// The median of `x` (the mean of the middle two for an even count), 0 when empty; the
+// statistic of the study table, the benchmarks and the tests.
+double median(std::vector<double> x);
+
 // The terminal table: one row per run, then success rate and medians.
 std::string study_table(const std::vector<StudyRun>& runs);
 
