@@ -1,0 +1,119 @@
+// Every bundled scene, seeds 1-20, both duration searches and every optimizer: result.json
+// (timings aside) and trajectory.csv must stay byte-identical to the recorded outputs, so a
+// change of the code's shape cannot change what users get. Each output is pinned by a 64-bit
+// FNV-1a hash of its bytes. Regenerate (only on purpose, and say why in the commit) with
+// HEPTAPLAN_WRITE_GOLDEN=1 build/tests/test_golden_outputs.
+#include "heptaplan/planner.hpp"
+#include "heptaplan/result_io.hpp"
+
+#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sweep.hpp"
+
+using namespace heptaplan;
+
+namespace {
+
+const std::string kGolden = std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/golden/outputs.tsv";
+const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3",
+                               "free_space",   "vertical_plane", "five_links"};
+const Optimizer kOptimizers[] = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de,
+                                 Optimizer::pso};
+const DurationSearch kDurations[] = {DurationSearch::ga, DurationSearch::exact};
+constexpr int kSeeds = 20;
+
+std::string hex(std::uint64_t h) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
+  return buffer;
+}
+
+std::string fnv1a(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
+  return hex(h);
+}
+
+struct Case {
+  std::string scene;
+  Optimizer optimizer;
+  DurationSearch duration;
+  std::uint64_t seed;
+  std::string key() const {
+    return scene + "\t" + to_string(optimizer) + "\t" + (duration == DurationSearch::ga ? "ga" : "exact") + "\t" +
+           std::to_string(seed);
+  }
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  const int seeds = static_cast<int>(sweep_seeds(kSeeds));
+  for (const char* scene : kScenes)
+    for (Optimizer optimizer : kOptimizers)
+      for (DurationSearch duration : kDurations)
+        for (int seed = 1; seed <= seeds; ++seed) out.push_back({scene, optimizer, duration, std::uint64_t(seed)});
+  return out;
+}
+
+// "RESULT_HASH\tCSV_HASH" of one plan; the CSV hash is "-" without a trajectory.
+std::string outputs(const Case& c) {
+  Scene scene = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + c.scene + ".yaml");
+  scene.planner.seed = c.seed;
+  scene.planner.optimizer = c.optimizer;
+  scene.planner.duration_search = c.duration;
+  const Result result = plan(scene);
+  nlohmann::json j = nlohmann::json::parse(result_json(result));
+  j.erase("timing");
+  const std::string csv =
+      result.success() ? fnv1a(trajectory_csv(scene.robot, *result.path, *result.duration)) : std::string("-");
+  return fnv1a(j.dump(2)) + "\t" + csv;
+}
+
+std::map<std::string, std::string> read_golden() {
+  std::map<std::string, std::string> golden;
+  std::ifstream in(kGolden);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    // scene, optimizer, duration, seed, then the two hashes
+    std::size_t tab = 0;
+    for (int i = 0; i < 4 && tab != std::string::npos; ++i) tab = line.find('\t', tab + 1);
+    if (tab == std::string::npos) continue;
+    golden[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  return golden;
+}
+
+}  // namespace
+
+TEST(GoldenOutputs, ByteIdenticalToTheRecordedOutputs) {
+  const std::vector<Case> all = cases();
+  std::vector<std::string> got(all.size());
+  tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) { got[i] = outputs(all[i]); });
+
+  if (std::getenv("HEPTAPLAN_WRITE_GOLDEN")) {
+    std::ofstream out(kGolden);
+    out << "# scene\toptimizer\tduration_search\tseed\tresult.json (timing removed)\ttrajectory.csv\n";
+    for (std::size_t i = 0; i < all.size(); ++i) out << all[i].key() << "\t" << got[i] << "\n";
+    GTEST_SKIP() << "wrote " << kGolden;
+  }
+  const auto golden = read_golden();
+  ASSERT_EQ(golden.size(), std::size_t(std::size(kScenes) * std::size(kOptimizers) * std::size(kDurations) * kSeeds))
+      << kGolden;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto it = golden.find(all[i].key());
+    ASSERT_NE(it, golden.end()) << all[i].key();
+    EXPECT_EQ(got[i], it->second) << all[i].key();
+  }
+}
