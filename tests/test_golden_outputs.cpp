@@ -4,6 +4,7 @@
 // FNV-1a hash of its bytes. Regenerate (only on purpose, and say why in the commit) with
 // HEPTAPLAN_WRITE_GOLDEN=1 build/tests/test_golden_outputs.
 #include "heptaplan/planner.hpp"
+#include "heptaplan/report.hpp"
 #include "heptaplan/result_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -116,4 +117,37 @@ TEST(GoldenOutputs, ByteIdenticalToTheRecordedOutputs) {
     ASSERT_NE(it, golden.end()) << all[i].key();
     EXPECT_EQ(got[i], it->second) << all[i].key();
   }
+}
+
+// The figures and report.html of each bundled scene with its own settings (timings zeroed),
+// and of a scene where no path exists: pinned the same way in tests/golden/report.tsv.
+TEST(GoldenOutputs, FiguresAndReportByteIdentical) {
+  const std::string golden_file = std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/golden/report.tsv";
+  std::vector<std::string> files;
+  for (const char* name : kScenes) files.push_back(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
+  files.push_back(std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/scenes/blocked.yaml");
+  std::vector<std::string> lines(files.size());
+  tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
+    const Scene scene = load_scene(files[i]);
+    nlohmann::json j = nlohmann::json::parse(result_json(plan(scene)));
+    for (auto& [key, value] : j["timing"].items()) value = 0.0;
+    const ResultFile result = parse_result(j.dump(2), "result.json");
+    std::string line = scene.name + "\t" + fnv1a(to_svg(motion_figure(scene, result))) + "\t" +
+                       fnv1a(to_svg(search_figure(result))) + "\t" + fnv1a(report_html(scene, result));
+    line += "\t" + (result.duration ? fnv1a(to_svg(joints_figure(scene, result))) : std::string("-"));
+    lines[i] = line;
+  });
+  if (std::getenv("HEPTAPLAN_WRITE_GOLDEN")) {
+    std::ofstream out(golden_file);
+    out << "# scene\tmotion.svg\tsearch.svg\treport.html\tjoints.svg\n";
+    for (const std::string& line : lines) out << line << "\n";
+    GTEST_SKIP() << "wrote " << golden_file;
+  }
+  std::ifstream in(golden_file);
+  ASSERT_TRUE(in) << golden_file;
+  std::vector<std::string> golden;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') golden.push_back(line);
+  ASSERT_EQ(golden.size(), lines.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_EQ(lines[i], golden[i]) << files[i];
 }
