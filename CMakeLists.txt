@@ -32,52 +32,52 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-# PNG figures, confined to src/png.cpp (fontconfig only to hand cairo's fonts back at exit)
+# PNG figures, confined to src/report/png.cpp (fontconfig only to hand cairo's fonts back at exit)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
-find_package(Pagmo REQUIRED)   # the path search's optimizers (src/evolutionary_search.cpp only)
+find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 
 add_library(heptaplan
-  src/geometry.cpp
-  src/world.cpp
-  src/kinematics.cpp
-  src/dynamics.cpp
-  src/polynomial.cpp
-  src/joint_path.cpp
-  src/certificate.cpp
-  src/torque_certificate.cpp
-  src/genetic_algorithm.cpp
-  src/scene.cpp
-  src/path_search.cpp
-  src/feasibility.cpp
-  src/evolutionary_search.cpp
-  src/time_scaling.cpp
-  src/planner.cpp
-  src/result_io.cpp
-  src/verify.cpp
-  src/study.cpp
-  src/figure.cpp
-  src/svg.cpp
-  src/png.cpp
-  src/plot.cpp
-  src/figure_motion.cpp
-  src/figure_joints.cpp
-  src/figure_search.cpp
-  src/figure_study.cpp
-  src/report.cpp
-  src/report_html.cpp
-  src/study_file.cpp
+  src/core/math/polynomial.cpp
+  src/core/model/geometry.cpp
+  src/core/model/world.cpp
+  src/core/model/kinematics.cpp
+  src/core/model/dynamics.cpp
+  src/core/model/joint_path.cpp
+  src/core/path/genetic_algorithm.cpp
+  src/core/path/feasibility.cpp
+  src/core/path/evolutionary_search.cpp
+  src/core/path/path_search.cpp
+  src/core/timing/time_scaling.cpp
+  src/core/certify/certificate.cpp
+  src/core/certify/torque_certificate.cpp
+  src/core/certify/verify.cpp
+  src/core/planner.cpp
+  src/core/study.cpp
+  src/io/scene.cpp
+  src/io/result.cpp
+  src/report/figure.cpp
+  src/report/svg.cpp
+  src/report/png.cpp
+  src/report/plot.cpp
+  src/report/figure_motion.cpp
+  src/report/figure_joints.cpp
+  src/report/figure_search.cpp
+  src/report/figure_study.cpp
+  src/report/report.cpp
+  src/report/report_html.cpp
 )
 add_library(heptaplan::heptaplan ALIAS heptaplan)
 target_include_directories(heptaplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heptaplan
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json Pagmo::pagmo TBB::tbb PkgConfig::CAIRO)
 target_compile_options(heptaplan PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(heptaplan_cli app/main.cpp)
+add_executable(heptaplan_cli app/main.cpp app/study_file.cpp)
 set_target_properties(heptaplan_cli PROPERTIES OUTPUT_NAME heptaplan)
 target_link_libraries(heptaplan_cli PRIVATE heptaplan CLI11::CLI11 TBB::tbb)
 target_compile_options(heptaplan_cli PRIVATE -Wall -Wextra -Wpedantic)

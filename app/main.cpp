@@ -2,11 +2,11 @@
 // Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input;
 // a study stopped by SIGINT or SIGTERM: 130 or 143, its study.csv whole (docs/usage.md).
 #include "heptaplan/planner.hpp"
-#include "heptaplan/report.hpp"
-#include "heptaplan/result_io.hpp"
-#include "heptaplan/scene.hpp"
+#include "heptaplan/report/report.hpp"
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "heptaplan/study.hpp"
-#include "heptaplan/study_file.hpp"
+#include "study_file.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <CLI/CLI.hpp>

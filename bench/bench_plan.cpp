@@ -1,10 +1,10 @@
 // Timings of a whole plan of paper case 1 (the paper's mode and the default) and of its parts.
 // Run: make bench  (or build/bench/heptaplan_bench --benchmark_repetitions=10)
-#include "heptaplan/certificate.hpp"
-#include "heptaplan/feasibility.hpp"
+#include "core/certify/certificate.hpp"
+#include "core/path/feasibility.hpp"
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
-#include "heptaplan/torque_certificate.hpp"
+#include "heptaplan/io/result.hpp"
+#include "core/certify/torque_certificate.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
 // Timings of the figures and the report of paper case 1 (what `heptaplan plan` adds to a plan).
-#include "heptaplan/report.hpp"
+#include "heptaplan/report/report.hpp"
 
 #include <benchmark/benchmark.h>
 

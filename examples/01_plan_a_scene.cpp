@@ -1,7 +1,7 @@
 // Example 1: load a scene file, plan, and print the motion's duration and peaks.
 //   build/examples/01_plan_a_scene examples/paper_case_1.yaml
 #include <heptaplan/planner.hpp>
-#include <heptaplan/scene.hpp>
+#include <heptaplan/io/scene.hpp>
 
 #include <cstdio>
 

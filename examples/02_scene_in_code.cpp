@@ -2,7 +2,7 @@
 // evaluate the motion at any time, and write result.json and trajectory.csv.
 #include <heptaplan/kinematics.hpp>
 #include <heptaplan/planner.hpp>
-#include <heptaplan/result_io.hpp>
+#include <heptaplan/io/result.hpp>
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "heptaplan/certificate.hpp"
+#include "core/certify/certificate.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The deadline behind planner.time_limit: it expires when due and latches, the GA stops at a
 // generation boundary once it has, and a plan that ends before it is unchanged by it.
-#include "heptaplan/deadline.hpp"
-#include "heptaplan/genetic_algorithm.hpp"
+#include "core/deadline.hpp"
+#include "core/path/genetic_algorithm.hpp"
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/io/result.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

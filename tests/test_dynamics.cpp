@@ -1,6 +1,6 @@
 // Newton-Euler inverse dynamics checked against an independent Lagrangian model: COM
 // Jacobians written from the geometry, torques from finite differences of L = T - V.
-#include "heptaplan/dynamics.hpp"
+#include "core/model/dynamics.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

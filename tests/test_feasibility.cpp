@@ -1,8 +1,8 @@
 // The feasibility rules: the ranking, its one-number encoding, the violation measure against
 // the paper's death penalty and a plain re-computation, the margin and adaptive samples.
-#include "heptaplan/feasibility.hpp"
+#include "core/path/feasibility.hpp"
 
-#include "heptaplan/path_search.hpp"
+#include "core/path/path_search.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>

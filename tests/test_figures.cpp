@@ -2,7 +2,7 @@
 // the curves read back through the figure's own tick labels agree with an independent
 // derivation (finite differences of the plotted angle; the trajectory's rows).
 #include "heptaplan/kinematics.hpp"
-#include "heptaplan/report.hpp"
+#include "heptaplan/report/report.hpp"
 
 #include <cairo.h>
 #include <nlohmann/json.hpp>

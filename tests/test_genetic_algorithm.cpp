@@ -1,6 +1,6 @@
 // The Haupt & Haupt continuous GA: determinism, elitism, convergence, the escape record and
 // the certification hook.
-#include "heptaplan/genetic_algorithm.hpp"
+#include "core/path/genetic_algorithm.hpp"
 
 #include <gtest/gtest.h>
 

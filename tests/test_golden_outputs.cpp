@@ -4,8 +4,8 @@
 // FNV-1a hash of its bytes. Regenerate (only on purpose, and say why in the commit) with
 // HEPTAPLAN_WRITE_GOLDEN=1 build/tests/test_golden_outputs.
 #include "heptaplan/planner.hpp"
-#include "heptaplan/report.hpp"
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/report/report.hpp"
+#include "heptaplan/io/result.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>

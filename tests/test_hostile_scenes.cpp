@@ -1,6 +1,6 @@
 // Hostile scene text: what the fuzzer found or could find, refused before it can crash, hang
 // or exhaust memory, each with the file, line and key; and planner.time_limit.
-#include "heptaplan/scene.hpp"
+#include "heptaplan/io/scene.hpp"
 
 #include <gtest/gtest.h>
 

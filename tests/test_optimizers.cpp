@@ -2,7 +2,7 @@
 // the default is at least as short as the paper's mode, threads change nothing, and
 // min_clearance is kept and checked.
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/io/result.hpp"
 #include "heptaplan/study.hpp"  // median
 #include "heptaplan/verify.hpp"
 

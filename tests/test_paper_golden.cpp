@@ -3,7 +3,7 @@
 // describes the motion must stay bit-identical. Regenerate (only on purpose) with
 // HEPTAPLAN_WRITE_GOLDEN=1 build/tests/test_paper_golden.
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/io/result.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>

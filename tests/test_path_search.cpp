@@ -1,6 +1,6 @@
 // Step 1: Eq. 9 by Simpson's rule against a fine quadrature, Eq. 8's death penalty against a
 // plain re-implementation, and the search's certification of what it returns.
-#include "heptaplan/path_search.hpp"
+#include "core/path/path_search.hpp"
 
 #include "heptaplan/kinematics.hpp"
 

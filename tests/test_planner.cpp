@@ -2,7 +2,7 @@
 // tests/test_optimizers.cpp): every success passes verify, the exact duration is never worse
 // than the paper's GA, and the same seed gives the same result.
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/io/result.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <nlohmann/json.hpp>

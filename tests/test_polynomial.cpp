@@ -1,5 +1,5 @@
 // Roots and extrema against polynomials built from known roots and against dense sampling.
-#include "heptaplan/polynomial.hpp"
+#include "core/math/polynomial.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 // an obstacle's boundary, one link, 100 m and 1 mm arms.
 #include "heptaplan/kinematics.hpp"
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/io/result.hpp"
 #include "heptaplan/verify.hpp"
 #include "heptaplan/world.hpp"
 

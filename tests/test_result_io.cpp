@@ -1,7 +1,7 @@
 // result.json and trajectory.csv: exact round trip, the contract's keys, atomic replacement.
-#include "heptaplan/result_io.hpp"
+#include "heptaplan/io/result.hpp"
 
-#include "heptaplan/dynamics.hpp"
+#include "core/model/dynamics.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Scene files: every key and default of the contract (docs: /work/shared/spec/formats.md,
 // "Scene file"), and every refusal, each checked for the file, line, key and problem.
-#include "heptaplan/scene.hpp"
+#include "heptaplan/io/scene.hpp"
 
 #include "heptaplan/kinematics.hpp"
 

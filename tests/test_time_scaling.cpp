@@ -1,8 +1,8 @@
 // Step 2: the exact duration solver against closed forms, against bisection, against the
 // paper's GA, and every returned T re-checked with inverse dynamics directly.
-#include "heptaplan/dynamics.hpp"
-#include "heptaplan/time_scaling.hpp"
-#include "heptaplan/torque_certificate.hpp"
+#include "core/model/dynamics.hpp"
+#include "core/timing/time_scaling.hpp"
+#include "core/certify/torque_certificate.hpp"
 
 #include <gtest/gtest.h>
 

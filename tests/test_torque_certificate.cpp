@@ -1,11 +1,11 @@
 // The torque certificate: interval arithmetic against point evaluations, the generic
 // Newton-Euler against inverse_dynamics, its dual-interval derivative against finite
 // differences, and certify_torque against dense sampling, closed forms and constructed cases.
-#include "heptaplan/torque_certificate.hpp"
-#include "torque_detail.hpp"
+#include "core/certify/torque_certificate.hpp"
+#include "core/certify/torque_detail.hpp"
 
-#include "heptaplan/dynamics.hpp"
-#include "heptaplan/time_scaling.hpp"
+#include "core/model/dynamics.hpp"
+#include "core/timing/time_scaling.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // then OMPL's path simplifier. Plain structs in and out; OMPL stays inside ompl_baseline.cpp.
 #pragma once
 
-#include "heptaplan/scene.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "retime.hpp"
 
 #include <cstdint>

@@ -1,10 +1,10 @@
 #include "retime.hpp"
 
-#include "heptaplan/dynamics.hpp"
-#include "heptaplan/path_search.hpp"
+#include "core/model/dynamics.hpp"
+#include "core/path/path_search.hpp"
 #include "heptaplan/planner.hpp"
-#include "heptaplan/polynomial.hpp"
-#include "heptaplan/time_scaling.hpp"
+#include "core/math/polynomial.hpp"
+#include "core/timing/time_scaling.hpp"
 
 #include <algorithm>
 #include <cmath>

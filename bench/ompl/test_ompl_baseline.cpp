@@ -2,7 +2,7 @@
 // the same path whatever ran before it in the process.
 #include "ompl_baseline.hpp"
 
-#include "heptaplan/certificate.hpp"
+#include "core/certify/certificate.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>

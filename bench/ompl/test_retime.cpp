@@ -2,8 +2,8 @@
 // derivatives by finite differences, torque from inverse dynamics at those derivatives.
 #include "retime.hpp"
 
-#include "heptaplan/dynamics.hpp"
-#include "heptaplan/scene.hpp"
+#include "core/model/dynamics.hpp"
+#include "heptaplan/io/scene.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 #include "ompl_baseline.hpp"
 #include "retime.hpp"
 
-#include "heptaplan/certificate.hpp"
+#include "core/certify/certificate.hpp"
 #include "heptaplan/planner.hpp"
-#include "heptaplan/result_io.hpp"
-#include "heptaplan/scene.hpp"
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>

@@ -3,9 +3,9 @@
 #pragma once
 
 #include "heptaplan/joint_path.hpp"
-#include "heptaplan/path_search.hpp"
-#include "heptaplan/scene.hpp"
-#include "heptaplan/time_scaling.hpp"
+#include "core/path/path_search.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "core/timing/time_scaling.hpp"
 
 #include <array>
 #include <optional>

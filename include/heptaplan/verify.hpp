@@ -3,8 +3,8 @@
 // own claims.
 #pragma once
 
-#include "heptaplan/result_io.hpp"
-#include "heptaplan/scene.hpp"
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
 
 #include <string>
 #include <vector>

@@ -3,8 +3,8 @@
 // The only exceptions allowed out of the loaders are their documented error types.
 #pragma once
 
-#include "heptaplan/result_io.hpp"
-#include "heptaplan/scene.hpp"
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <string>

@@ -1,0 +1,142 @@
+#include "core/certify/certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+namespace heptaplan {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// A sub-interval [a, b] of r and the clearance certified on all of it.
+struct Interval {
+  double lower;
+  double a;
+  double b;
+};
+
+// Lowest bound first (ties by position), so the heap top is always the weakest leaf.
+struct Weaker {
+  bool operator()(const Interval& x, const Interval& y) const {
+    return x.lower != y.lower ? x.lower > y.lower : x.a > y.a;
+  }
+};
+
+// Bounds how far any point of each link can move while r stays within `half` of a midpoint.
+// Joint j turns at most d_j: the smaller of V_j h (V_j = peak |dtheta_j/dr|) and the Taylor
+// bound |theta'| h + |theta''| h^2 / 2 + J_j h^3 / 6 from the midpoint (J_j = peak jerk in r),
+// much tighter where the joint is slow, e.g. near the ends of the path. Link i's absolute angle
+// then turns at most Phi_i = d_1 + ... + d_i, and as |e(x) - e(y)| <= min(|x - y|, 2) for unit
+// vectors, a point of link k moves at most sum_{i<k} l_i min(Phi_i, 2) + l_k min(Phi_k, 2).
+class Sweep {
+ public:
+  Sweep(const Robot& robot, const JointPath& path) : robot_(robot), path_(path) {
+    for (int k = 0; k < path.dof(); ++k) {
+      speed_.push_back(path.peak(k, 1));
+      jerk_.push_back(path.peak(k, 3));
+    }
+    velocity_.resize(path.dof());
+    acceleration_.resize(path.dof());
+  }
+
+  void link_bounds(double mid, double half, std::span<double> out) {
+    path_.evaluate(mid, 1, velocity_);
+    path_.evaluate(mid, 2, acceleration_);
+    double phi = 0.0;
+    double joint = 0.0;  // the bound for the joint at the start of link k
+    for (int k = 0; k < path_.dof(); ++k) {
+      const double taylor =
+          half * (std::abs(velocity_[k]) +
+                  half * (0.5 * std::abs(acceleration_[k]) + half * jerk_[k] / 6));
+      phi += std::min(speed_[k] * half, taylor);
+      out[k] = joint + robot_.links[k].length * std::min(phi, 2.0);
+      joint = out[k];
+    }
+  }
+
+ private:
+  const Robot& robot_;
+  const JointPath& path_;
+  std::vector<double> speed_, jerk_, velocity_, acceleration_;
+};
+
+}  // namespace
+
+Certificate certify_path(const Robot& robot, const World& world, const JointPath& path,
+                         const CertificateOptions& options) {
+  Certificate cert;
+  if (world.empty()) {
+    cert.verdict = CertificateVerdict::collision_free;
+    cert.clearance_lower = cert.clearance_upper = inf;
+    return cert;
+  }
+  if (path.dof() != robot.dof())
+    throw std::invalid_argument("certify_path: the path and the robot differ in joints");
+
+  Sweep sweep(robot, path);
+  std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof());
+  std::priority_queue<Interval, std::vector<Interval>, Weaker> leaves;
+  cert.clearance_upper = inf;
+
+  // Measures the clearance at the midpoint and bounds it over [a, b]; false on a collision.
+  auto examine = [&](double a, double b) {
+    ++cert.intervals;
+    const double mid = 0.5 * (a + b);
+    const double half = 0.5 * (b - a);
+    path.evaluate(mid, 0, theta);
+    link_clearances(robot, world, theta, clearance);
+    sweep.link_bounds(mid, half, moves);
+    double measured = inf;
+    double lower = inf;
+    for (int k = 0; k < robot.dof(); ++k) {
+      measured = std::min(measured, clearance[k]);
+      lower = std::min(lower, clearance[k] - moves[k]);
+    }
+    if (measured < cert.clearance_upper) {
+      cert.clearance_upper = measured;
+      cert.witness = mid;
+    }
+    if (measured <= 0) return false;
+    leaves.push({lower, a, b});
+    return true;
+  };
+  auto collision = [&] {
+    // Distances are >= 0, so no clearance is below minus the largest link radius.
+    double radius = 0.0;
+    for (const Link& link : robot.links) radius = std::max(radius, link.radius);
+    cert.verdict = CertificateVerdict::collision;
+    cert.clearance_lower = std::min(-radius, cert.clearance_upper);
+    return cert;
+  };
+
+  const int n = std::max(1, options.initial_intervals);
+  for (int i = 0; i < n; ++i)
+    if (!examine(static_cast<double>(i) / n, static_cast<double>(i + 1) / n)) return collision();
+
+  // Refine the weakest leaf until it is both positive and within tolerance of the measured
+  // minimum; every other leaf is then at least as good.
+  while (true) {
+    const Interval weakest = leaves.top();
+    cert.clearance_lower = weakest.lower;
+    if (weakest.lower > 0 && weakest.lower >= cert.clearance_upper - options.tolerance) {
+      cert.verdict = CertificateVerdict::collision_free;
+      return cert;
+    }
+    if (weakest.b - weakest.a <= options.min_width || cert.intervals >= options.max_intervals ||
+        (options.deadline && cert.intervals % 256 == 0 && options.deadline->expired())) {
+      cert.verdict = CertificateVerdict::undecided;
+      return cert;
+    }
+    leaves.pop();
+    const double mid = 0.5 * (weakest.a + weakest.b);
+    if (!examine(weakest.a, mid) || !examine(mid, weakest.b)) return collision();
+  }
+}
+
+}  // namespace heptaplan

@@ -1,0 +1,43 @@
+// A continuous collision certificate for a joint path: proof that no point of the arm
+// touches an obstacle for any r in [0, 1], not just at samples, and a certified clearance.
+#pragma once
+
+#include "core/deadline.hpp"
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/world.hpp"
+
+namespace heptaplan {
+
+struct CertificateOptions {
+  int initial_intervals = 100;   // the first partition of [0, 1]
+  double tolerance = 1e-6;       // m: how tight the certified clearance must be
+  double min_width = 1e-9;       // narrowest sub-interval before giving up (undecided)
+  long max_intervals = 2'000'000;
+  const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
+};
+
+enum class CertificateVerdict {
+  collision_free,  // proven: the arm keeps a positive clearance for all r in [0, 1]
+  collision,       // proven: at r = witness the arm touches or enters an obstacle
+  undecided,       // neither could be proven within the limits: treat as not collision-free
+};
+
+struct Certificate {
+  CertificateVerdict verdict = CertificateVerdict::undecided;
+  // Certified lower bound on the clearance over all r (the true minimum lies in
+  // [clearance_lower, clearance_upper], and the two are within `tolerance` when collision_free).
+  double clearance_lower = 0.0;
+  double clearance_upper = 0.0;  // smallest clearance actually measured, at r = witness
+  double witness = 0.0;
+  long intervals = 0;            // sub-intervals examined
+
+  bool collision_free() const { return verdict == CertificateVerdict::collision_free; }
+};
+
+// Bounds how far any point of each link can move within a sub-interval of r (from the exact
+// peak joint speeds |dtheta/dr|), and bisects every sub-interval whose bound reaches the
+// clearance measured at its midpoint. For an empty world: collision_free, clearance +inf.
+Certificate certify_path(const Robot& robot, const World& world, const JointPath& path,
+                         const CertificateOptions& options = {});
+
+}  // namespace heptaplan

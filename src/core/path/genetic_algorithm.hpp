@@ -1,0 +1,50 @@
+// The standard real-coded ("continuous") genetic algorithm of Haupt & Haupt, Practical
+// Genetic Algorithms, the one the paper's parameters come from. Maximises a fitness >= 0.
+#pragma once
+
+#include "core/deadline.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace heptaplan {
+
+struct GaOptions {
+  int population = 20;
+  int generations = 100;         // generation 1 is the random initial population
+  double mutation_rate = 0.3;
+  double selection_rate = 0.5;   // fraction of the population kept each generation (elitist)
+  double gene_min = -100.0;
+  double gene_max = 100.0;
+  std::uint64_t seed = 1;
+  const Deadline* deadline = nullptr;  // checked before each generation after the first
+};
+
+struct GaIndividual {
+  std::vector<double> genes;
+  double fitness = 0.0;
+  int generation = 0;  // 1-based generation in which it was first the best
+};
+
+struct GaResult {
+  GaIndividual best;                    // the best at the end (fitness 0 if none escaped)
+  std::optional<GaIndividual> escape;   // the first best with non-zero fitness
+  std::vector<double> history;          // best fitness of each generation
+  long evaluations = 0;                 // fitness calls made
+  long rejected = 0;                    // best candidates that failed `certify`
+};
+
+using Fitness = std::function<double(std::span<const double> genes)>;
+// Called on a generation's best individual with non-zero fitness before it is accepted as
+// the best; returning false marks it infeasible (fitness 0) and the next best is tried.
+using Certify = std::function<bool(std::span<const double> genes)>;
+
+// Runs the GA over `genes` genes. Deterministic for a given seed (its own uniform draws from
+// std::mt19937_64, so the same on every standard library).
+GaResult run_genetic_algorithm(int genes, const GaOptions& options, const Fitness& fitness,
+                               const Certify& certify = {});
+
+}  // namespace heptaplan

@@ -1,0 +1,151 @@
+#include "core/path/path_search.hpp"
+
+#include "core/math/polynomial.hpp"
+#include "heptaplan/world.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace heptaplan {
+
+int simpson_intervals(int samples) {
+  const int n = std::max(2, samples - 1);
+  return n + n % 2;
+}
+
+double travel_distance(const Coefficients& c, int intervals) {
+  const int m = intervals + intervals % 2;
+  const double h = 1.0 / m;
+  auto integrand = [&](double r) {
+    double d = 0.0;  // dtheta/dr by Horner
+    for (int i = 7; i >= 1; --i) d = d * r + i * c[static_cast<std::size_t>(i)];
+    return std::sqrt(1.0 + d * d);
+  };
+  double sum = integrand(0.0) + integrand(1.0);
+  for (int i = 1; i < m; ++i) sum += (i % 2 ? 4.0 : 2.0) * integrand(i * h);
+  return sum * h / 3.0;
+}
+
+PathFitness::PathFitness(const Scene& scene) : scene_(scene) {
+  const int n = std::max(2, scene.planner.samples);
+  for (int i = 0; i < n; ++i) {
+    const double r = static_cast<double>(i) / (n - 1), b = r * r * r * (r - 1) * (r - 1) * (r - 1);
+    basis_.push_back({r * r * r * (10.0 + r * (-15.0 + 6.0 * r)), b, b * (r + 3.0)});
+  }
+}
+
+JointPath PathFitness::path(std::span<const double> genes) const {
+  return JointPath::from_genes(scene_.start, scene_.goal, genes);
+}
+
+double PathFitness::operator()(std::span<const double> genes) const {
+  const Robot& robot = scene_.robot;
+  const auto n = static_cast<std::size_t>(robot.dof());
+  // Angles at every sample, row by row; kept for the collision pass.
+  thread_local std::vector<double> theta;
+  theta.resize(basis_.size() * n);
+  // Joint ranges first: they are cheap and reject most random chromosomes.
+  for (std::size_t i = 0; i < basis_.size(); ++i) {
+    const auto [quintic, b6, b7] = basis_[i];
+    for (std::size_t k = 0; k < n; ++k) {
+      const double q = scene_.start[k] + (scene_.goal[k] - scene_.start[k]) * quintic + genes[2 * k] * b6 +
+                       genes[2 * k + 1] * b7;
+      if (q < robot.links[k].joint_min || q > robot.links[k].joint_max) return 0.0;
+      theta[i * n + k] = q;
+    }
+  }
+  if (!scene_.world.empty())
+    for (std::size_t i = 0; i < basis_.size(); ++i)
+      if (arm_collides(robot, scene_.world, std::span<const double>(theta.data() + i * n, n))) return 0.0;
+  const int intervals = simpson_intervals(static_cast<int>(basis_.size()));
+  double total = 0.0;
+  for (const Coefficients& c : path(genes).joints) total += travel_distance(c, intervals);
+  return 1.0 / total;
+}
+
+namespace {
+
+// Inside the search a proof of positive clearance is enough; the tight clearance is computed
+// once, for the path returned.
+CertificateOptions proof_only(const Deadline& deadline) {
+  CertificateOptions o;
+  o.tolerance = std::numeric_limits<double>::infinity();
+  o.deadline = &deadline;
+  return o;
+}
+
+}  // namespace
+
+bool within_joint_limits(const Robot& robot, const JointPath& path) {
+  for (int k = 0; k < path.dof(); ++k) {
+    const auto [lo, hi] = path.range(k);
+    const Link& link = robot.links[static_cast<std::size_t>(k)];
+    if (lo < link.joint_min || hi > link.joint_max) return false;
+  }
+  return true;
+}
+
+CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, const Deadline& deadline) {
+  // Joint ranges: the worst excess sits at an end or at a real root of the joint's velocity.
+  CandidateCheck out;
+  double worst = 0.0;
+  for (int k = 0; k < path.dof(); ++k) {
+    const Link& link = scene.robot.links[static_cast<std::size_t>(k)];
+    const Coefficients& c = path.joints[static_cast<std::size_t>(k)];
+    for (double r : real_roots(derivative(c), 0.0, 1.0)) {
+      const double q = path.value(k, r), excess = std::max(link.joint_min - q, q - link.joint_max);
+      if (excess > worst) worst = excess, out.witness = r;
+    }
+  }
+  if (worst > 0) return out;
+  const Certificate cert =
+      certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, path, proof_only(deadline));
+  out.certified = cert.collision_free();
+  out.witness = cert.witness;
+  return out;
+}
+
+namespace {
+
+PathSearchResult paper_ga(const Scene& scene, const Deadline& deadline) {
+  const PlannerOptions& o = scene.planner;
+  const PathFitness fitness(scene);
+  const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
+                     o.coefficient_min, o.coefficient_max,  o.seed,           &deadline};
+  const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
+  const Robot robot = inflated(scene.robot, o.min_clearance);
+  const CertificateOptions certify_options = proof_only(deadline);
+  const Certify certify = [&](std::span<const double> genes) {
+    const JointPath p = fitness.path(genes);
+    return within_joint_limits(scene.robot, p) && certify_path(robot, scene.world, p, certify_options).collision_free();
+  };
+
+  PathSearchResult out;
+  out.optimizer = Optimizer::paper_ga;
+  out.ga = run_genetic_algorithm(2 * scene.robot.dof(), ga, evaluate, certify);
+  out.path = fitness.path(out.ga.best.genes);
+  out.found = out.ga.best.fitness > 0.0;
+  if (out.found) out.fitness = out.ga.best.fitness;
+  return out;
+}
+
+}  // namespace
+
+PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
+  PathSearchResult out = scene.planner.optimizer == Optimizer::paper_ga ? paper_ga(scene, deadline)
+                                                                         : evolutionary_search(scene, deadline);
+  if (!out.found) return out;
+  const int intervals = simpson_intervals(scene.planner.samples);
+  out.joint_distance.clear();
+  for (const Coefficients& c : out.path.joints) out.joint_distance.push_back(travel_distance(c, intervals));
+  CertificateOptions tight;
+  tight.deadline = &deadline;
+  out.certificate = certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, out.path, tight);
+  // The tight certificate can run out of intervals (a clearance that stays at its minimum over
+  // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
+  // confirm the path then.
+  if (!out.certificate.collision_free()) out.found = false;
+  return out;
+}
+
+}  // namespace heptaplan

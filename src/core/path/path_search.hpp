@@ -1,0 +1,76 @@
+// Step 1 of the paper: the joint path of least joint travelling distance whose links
+// never touch an obstacle and whose joints stay in range (Eqs. 8 and 9).
+#pragma once
+
+#include "core/certify/certificate.hpp"
+#include "core/deadline.hpp"
+#include "core/path/genetic_algorithm.hpp"
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/io/scene.hpp"
+
+#include <array>
+#include <vector>
+
+namespace heptaplan {
+
+// Eq. 9, f = integral over [0, 1] of sqrt(1 + (dtheta/dr)^2) dr, by composite Simpson's rule
+// on `intervals` sub-intervals (rounded up to an even number).
+double travel_distance(const Coefficients& joint, int intervals);
+
+// Simpson sub-intervals used with `samples` checked points: samples - 1, rounded up to even.
+int simpson_intervals(int samples);
+
+// The paper's fitness of a chromosome (a6_1, a7_1, a6_2, ...), Eq. 8: 0 when a link touches an
+// obstacle or a joint leaves its range at one of `samples` evenly spaced points of r (the
+// death penalty), else 1 / (f_1 + ... + f_N).
+class PathFitness {
+ public:
+  explicit PathFitness(const Scene& scene);
+  double operator()(std::span<const double> genes) const;
+  JointPath path(std::span<const double> genes) const;
+
+ private:
+  const Scene& scene_;
+  // At each checked point r: the quintic 10r^3 - 15r^4 + 6r^5 and the shapes r^3 (r-1)^3 and
+  // r^3 (r-1)^3 (r+3) that a6 and a7 multiply (joint_path.hpp), so an angle costs 3 products.
+  std::vector<std::array<double, 3>> basis_;
+};
+
+struct PathSearchResult {
+  bool found = false;                // a path passed the samples and the continuous certificate
+  JointPath path;                    // the best path (certified when found)
+  double fitness = 0.0;              // Eq. 8
+  std::vector<double> joint_distance;  // f_k of Eq. 9
+  GaResult ga;                       // the paper's GA, or the same record of a pagmo optimizer
+  Certificate certificate;           // of `path` with the links grown by min_clearance (when found)
+  Optimizer optimizer = Optimizer::paper_ga;
+  int restarts = 0;                  // pagmo optimizers: fresh populations after a stall
+  int samples_added = 0;             // pagmo optimizers: points of r added where a certificate found contact
+  double violation = 0.0;            // feasibility.hpp's measure of the best (0 when found)
+};
+
+// planner.optimizer selects the search:
+// paper_ga: the paper's GA with the death penalty. Every candidate that becomes the best is
+// certified continuously (certificate.hpp) and the joint ranges are checked exactly; one that
+// fails is marked infeasible and the search carries on.
+// Once `deadline` expires a search stops after the current generation (a certificate cut
+// short counts as failed).
+// cmaes, sade, de, pso: pagmo2's optimizers on feasibility.hpp's ranking, in planner.lanes
+// independent restart chains (evolutionary_search.cpp).
+PathSearchResult search_path(const Scene& scene, const Deadline& deadline = {});
+// The pagmo search alone, without the final tight certificate and Eq. 9 distances that
+// search_path adds to whatever either search found.
+PathSearchResult evolutionary_search(const Scene& scene, const Deadline& deadline = {});
+
+// Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
+// of the robot grown by min_clearance. On failure, `witness` is an r where it fails.
+struct CandidateCheck {
+  bool certified = false;
+  double witness = 0.0;
+};
+CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, const Deadline& deadline = {});
+
+// True when every joint of `path` stays within its limits for all r (exact extrema).
+bool within_joint_limits(const Robot& robot, const JointPath& path);
+
+}  // namespace heptaplan

@@ -1,0 +1,295 @@
+#include "core/timing/time_scaling.hpp"
+
+#include "core/model/dynamics.hpp"
+#include "core/certify/torque_certificate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace heptaplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// When nothing limits T (a path that does not move), the shortest duration considered.
+constexpr double kShortestDuration = 1e-3;
+// The certificate proves a little more than the solver asks, so a limit the solver makes bind
+// at max_torque (1 - kLimitMargin) can still be proven, with room for rounding.
+constexpr double kCertifyMargin = 0.5 * kLimitMargin;
+constexpr int kMaxCuttingRounds = 20;
+
+// Appends the inertial and gravity torque parts at each r to the rows of `inertial`, `gravity`.
+void add_torque_points(const Robot& robot, const JointPath& path, std::span<const double> rs,
+                       std::vector<double>& r_out, std::vector<double>& inertial, std::vector<double>& gravity) {
+  const auto dof = static_cast<std::size_t>(robot.dof());
+  std::vector<double> q(dof), qd(dof), qdd(dof), zero(dof, 0.0);
+  const bool has_gravity = robot.gravity.squaredNorm() > 0.0;
+  inertial.reserve(inertial.size() + rs.size() * dof);
+  gravity.reserve(gravity.size() + rs.size() * dof);
+  for (const double r : rs) {
+    path.evaluate(r, 0, q);
+    path.evaluate(r, 1, qd);
+    path.evaluate(r, 2, qdd);
+    r_out.push_back(r);
+    inertial.resize(inertial.size() + dof);
+    gravity.resize(gravity.size() + dof, 0.0);
+    inverse_dynamics(robot, q, qd, qdd, Vec2::Zero(), std::span(inertial).last(dof));
+    if (has_gravity) inverse_dynamics(robot, q, zero, zero, robot.gravity, std::span(gravity).last(dof));
+  }
+}
+
+// The torque parts at n evenly spaced points of r.
+void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<double>& r_out,
+                  std::vector<double>& inertial, std::vector<double>& gravity) {
+  std::vector<double> rs(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) rs[static_cast<std::size_t>(j)] = static_cast<double>(j) / (n - 1);
+  add_torque_points(robot, path, rs, r_out, inertial, gravity);
+}
+
+// min over u in [lo, hi] of |A u + G| for vectors A, G of `dof` elements.
+double min_norm(const double* a, const double* g, int dof, double lo, double hi) {
+  double u = lo;
+  if (hi > lo) {
+    double aa = 0.0, ag = 0.0;
+    for (int k = 0; k < dof; ++k) {
+      aa += a[k] * a[k];
+      ag += a[k] * g[k];
+    }
+    if (aa > 0.0) u = std::clamp(-ag / aa, lo, hi);
+  }
+  double s = 0.0;
+  for (int k = 0; k < dof; ++k) s += (a[k] * u + g[k]) * (a[k] * u + g[k]);
+  return std::sqrt(s);
+}
+
+// Mean over the cost samples of min over u in [lo, hi] of the torque norm: a lower bound of
+// S(T) for every T with 1/T^2 in [lo, hi], and S(T) itself when lo == hi == 1/T^2.
+double torque_term(const DurationProfile& p, double lo, double hi) {
+  const std::size_t n = p.cost_inertial.size() / static_cast<std::size_t>(p.dof);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t at = j * static_cast<std::size_t>(p.dof);
+    sum += min_norm(&p.cost_inertial[at], &p.cost_gravity[at], p.dof, lo, hi);
+  }
+  return sum / static_cast<double>(n);
+}
+
+struct KinematicBound {
+  double duration = 0.0;  // the shortest T meeting every kinematic limit
+  std::string binding;
+};
+
+KinematicBound kinematic_bound(const Robot& robot, const DurationProfile& p) {
+  KinematicBound out;
+  auto consider = [&](double t, const char* what, int k) {
+    t *= 1.0 + kLimitMargin;
+    if (t > out.duration) {
+      out.duration = t;
+      out.binding = std::string(what) + " joint " + std::to_string(k + 1);
+    }
+  };
+  for (int k = 0; k < p.dof; ++k) {
+    const Link& l = robot.links[static_cast<std::size_t>(k)];
+    const auto i = static_cast<std::size_t>(k);
+    consider(p.peak_velocity[i] / l.max_velocity, "velocity", k);
+    consider(std::sqrt(p.peak_acceleration[i] / l.max_acceleration), "acceleration", k);
+    consider(std::cbrt(p.peak_jerk[i] / l.max_jerk), "jerk", k);
+  }
+  return out;
+}
+
+// The interval of u = 1/T^2 where every |A u + G| <= max_torque on the check grid.
+struct UInterval {
+  double lo = 0.0, hi = kInf;
+  std::string binding;  // the constraint that sets hi
+  bool empty() const { return !(lo <= hi); }
+};
+
+// Over torque parts at points r (row-major [j * dof + k]).
+UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inertial,
+                            const std::vector<double>& gravity, const std::vector<double>& r) {
+  UInterval u;
+  const auto dof = static_cast<std::size_t>(robot.dof());
+  std::size_t binding_j = 0, binding_k = 0;
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    for (std::size_t k = 0; k < dof; ++k) {
+      const double a = inertial[j * dof + k], g = gravity[j * dof + k];
+      const double limit = robot.links[k].max_torque * (1.0 - kLimitMargin);
+      if (a == 0.0) {
+        if (std::abs(g) > limit) u.lo = kInf;
+        continue;
+      }
+      double lo = (-limit - g) / a, hi = (limit - g) / a;
+      if (a < 0.0) std::swap(lo, hi);
+      u.lo = std::max(u.lo, lo);
+      if (hi < u.hi) u.hi = hi, binding_j = j, binding_k = k;
+    }
+  }
+  if (!std::isinf(u.hi))
+    u.binding = "torque joint " + std::to_string(binding_k + 1) + " at r = " + std::to_string(r[binding_j]);
+  return u;
+}
+
+// u-interval a, narrowed to b; the binding is whichever sets the upper end.
+UInterval intersect(UInterval a, const UInterval& b) {
+  a.lo = std::max(a.lo, b.lo);
+  if (b.hi < a.hi) a.hi = b.hi, a.binding = b.binding;
+  return a;
+}
+
+// The interval of T that the kinematic limits, `torque` (an interval of u = 1/T^2) and
+// duration_range allow; found false when empty.
+DurationResult duration_interval(const KinematicBound& kin, UInterval u, const PlannerOptions& o) {
+  DurationResult out;
+  auto cap = [&](double t, const std::string& why) {
+    if (t > 0.0 && 1.0 / (t * t) <= u.hi) u.hi = 1.0 / (t * t), u.binding = why;
+  };
+  cap(kin.duration, kin.binding);
+  cap(o.duration_min, "duration_range");
+  if (std::isinf(u.hi)) cap(kShortestDuration, "nothing (the path does not move)");
+  u.lo = std::max(u.lo, 1.0 / (o.duration_max * o.duration_max));
+  if (u.empty()) return out;
+  out.found = true;
+  out.feasible_min = 1.0 / std::sqrt(u.hi);
+  out.feasible_max = 1.0 / std::sqrt(u.lo);
+  out.binding = u.binding;
+  return out;
+}
+
+}  // namespace
+
+DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples) {
+  DurationProfile p;
+  p.dof = robot.dof();
+  p.path = path;
+  for (int k = 0; k < p.dof; ++k) {
+    p.peak_velocity.push_back(path.peak(k, 1));
+    p.peak_acceleration.push_back(path.peak(k, 2));
+    p.peak_jerk.push_back(path.peak(k, 3));
+  }
+  torque_parts(robot, path, kTorqueGrid, p.check_r, p.check_inertial, p.check_gravity);
+  torque_parts(robot, path, std::max(2, samples), p.cost_r, p.cost_inertial, p.cost_gravity);
+  return p;
+}
+
+double duration_cost(const DurationProfile& p, double duration, double a) {
+  const double u = 1.0 / (duration * duration);
+  return a * duration + (1.0 - a) * torque_term(p, u, u);
+}
+
+double torque_ratio(const Robot& robot, const DurationProfile& p, double duration) {
+  const double u = 1.0 / (duration * duration);
+  double worst = 0.0;
+  for (std::size_t at = 0; at < p.check_inertial.size(); ++at) {
+    const double tau = p.check_inertial[at] * u + p.check_gravity[at];
+    worst = std::max(worst, std::abs(tau) / robot.links[at % static_cast<std::size_t>(p.dof)].max_torque);
+  }
+  return worst;
+}
+
+// Cutting planes: the interval from the check grid (plus the points added so far) is certified
+// for all r at both ends; as |A u + G| is convex in u, that certifies every T in between. A
+// violation at an end adds its local torque peak as a constraint, and the interval is redone.
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+                                  const Deadline& deadline) {
+  auto uncertified = [&] {
+    DurationResult none;
+    none.binding = deadline.reached() ? "time limit reached before torque was certified"
+                                      : "torque could not be certified between grid points";
+    return none;
+  };
+  TorqueCertificateOptions certificate;
+  certificate.deadline = &deadline;
+  const KinematicBound kin = kinematic_bound(robot, p);
+  const UInterval grid = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
+  std::vector<double> extra_r, extra_inertial, extra_gravity;
+  // The first round runs even after the deadline: a path that certifies quickly still gets a
+  // duration, while the certificate itself gives up (undecided) soon after the deadline.
+  for (int round = 0; round < kMaxCuttingRounds && (round == 0 || !deadline.expired()); ++round) {
+    DurationResult out = duration_interval(
+        kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
+    if (!out.found) return out;
+    bool certified = true;
+    for (const double t : {out.feasible_min, out.feasible_max}) {
+      const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin, certificate);
+      if (c.holds) continue;
+      certified = false;
+      if (c.undecided) return uncertified();  // never seen: a limit met exactly to within rounding
+      add_torque_points(robot, p.path, std::array{c.witness}, extra_r, extra_inertial, extra_gravity);
+    }
+    if (certified) {
+      out.torque_certified = true;
+      out.torque_points_added = static_cast<int>(extra_r.size());
+      return out;
+    }
+  }
+  return uncertified();
+}
+
+DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+                              const Deadline& deadline) {
+  DurationResult out = feasible_durations(robot, p, o, deadline);
+  if (!out.found) return out;
+  const double t_lo = out.feasible_min, t_hi = out.feasible_max;
+
+  // Best-first branch and bound on [t_lo, t_hi]; a T + (1 - a) S(T) >= a t1 + (1 - a) min S.
+  const double a = o.torque_weight;
+  auto cost = [&](double t) { return duration_cost(p, t, a); };
+  auto bound = [&](double t1, double t2) {
+    return a * t1 + (1.0 - a) * torque_term(p, 1.0 / (t2 * t2), 1.0 / (t1 * t1));
+  };
+  struct Piece {
+    double lower, t1, t2;
+    bool operator<(const Piece& other) const { return lower > other.lower; }
+  };
+  double best_t = t_lo, best = cost(t_lo);
+  if (const double c = cost(t_hi); c < best) best = c, best_t = t_hi;
+  std::priority_queue<Piece> queue;
+  queue.push({bound(t_lo, t_hi), t_lo, t_hi});
+  for (int iteration = 0; !queue.empty() && iteration < 200000; ++iteration) {
+    if (iteration % 256 == 255 && deadline.expired()) break;  // best_t is feasible: keep it
+    const Piece piece = queue.top();
+    if (piece.lower >= best - 1e-12 * best) break;
+    queue.pop();
+    const double mid = 0.5 * (piece.t1 + piece.t2);
+    if (!(mid > piece.t1 && mid < piece.t2)) continue;
+    if (const double c = cost(mid); c < best) best = c, best_t = mid;
+    queue.push({bound(piece.t1, mid), piece.t1, mid});
+    queue.push({bound(mid, piece.t2), mid, piece.t2});
+  }
+  out.duration = best_t;
+  out.fitness = 1.0 / best;
+  return out;
+}
+
+DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+                           const Deadline& deadline) {
+  // Eq. 10 at the samples: T meets the kinematic limits and the torque limits at the samples
+  // exactly when T >= the kinematic bound and 1/T^2 lies in the samples' torque interval.
+  const double kinematic = kinematic_bound(robot, p).duration;
+  const UInterval at_samples = torque_feasible_u(robot, p.cost_inertial, p.cost_gravity, p.cost_r);
+  const Fitness fitness = [&](std::span<const double> genes) {
+    const double t = genes[0], u = 1.0 / (t * t);
+    if (!(t > 0.0) || t < kinematic || u < at_samples.lo || u > at_samples.hi) return 0.0;
+    return 1.0 / duration_cost(p, t, o.torque_weight);
+  };
+  // The exact feasible interval is the yardstick reported beside the GA's answer, and the
+  // check on the full torque grid: that check holds exactly where T lies in the interval.
+  DurationResult out = feasible_durations(robot, p, o, deadline);
+  const Certify certify = [&](std::span<const double> genes) {
+    return out.found && genes[0] >= out.feasible_min && genes[0] <= out.feasible_max;
+  };
+  // A stream of its own, so the duration search does not replay the path search's draws.
+  const GaOptions ga{o.population,   o.trajectory_generations, o.mutation_rate,
+                     o.selection_rate, o.duration_min,         o.duration_max,
+                     o.seed ^ 0x9E3779B97F4A7C15ull, &deadline};
+  out.ga = run_genetic_algorithm(1, ga, fitness, certify);
+  out.found = out.ga->best.fitness > 0.0;
+  out.duration = out.found ? out.ga->best.genes[0] : 0.0;
+  out.fitness = out.ga->best.fitness;
+  return out;
+}
+
+}  // namespace heptaplan

@@ -1,0 +1,72 @@
+// Step 2 of the paper: the total time T of the fixed path (Eqs. 1-4, 10, 11). With linear
+// time scaling theta(t) = theta(t / T), velocity scales as 1/T, acceleration as 1/T^2, jerk as
+// 1/T^3 and torque as A(r)/T^2 + G(r), A the inertial part at T = 1 and G gravity's part.
+#pragma once
+
+#include "core/deadline.hpp"
+#include "core/path/genetic_algorithm.hpp"
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/io/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace heptaplan {
+
+// Torques are checked on this many evenly spaced points of r (a superset of 11, 101, 1001,
+// 2001 and 5001 evenly spaced points).
+inline constexpr int kTorqueGrid = 10001;
+// Limits are met with this relative margin, so a result survives rounding in any checker.
+inline constexpr double kLimitMargin = 1e-9;
+
+// What step 2 needs of the path, computed once.
+struct DurationProfile {
+  int dof = 0;
+  JointPath path;
+  std::vector<double> peak_velocity;      // exact max |dtheta_k/dr|
+  std::vector<double> peak_acceleration;  // exact max |d2theta_k/dr2|
+  std::vector<double> peak_jerk;          // exact max |d3theta_k/dr3|
+  // Torque parts at points r_j, row-major [j * dof + k].
+  std::vector<double> check_r, check_inertial, check_gravity;  // the kTorqueGrid points
+  std::vector<double> cost_r, cost_inertial, cost_gravity;     // the `samples` points (Eq. 11)
+};
+
+DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples);
+
+// Eq. 11's denominator a T + (1 - a) S(T), S the mean torque-vector norm over the samples.
+double duration_cost(const DurationProfile& profile, double duration, double torque_weight);
+
+// Largest |torque_k| / max_torque_k over the check grid at duration T.
+double torque_ratio(const Robot& robot, const DurationProfile& profile, double duration);
+
+struct DurationResult {
+  bool found = false;
+  double duration = 0.0;                     // s
+  double fitness = 0.0;                      // F2 = 1 / duration_cost
+  double feasible_min = 0.0, feasible_max = 0.0;  // the feasible set of T (exact solver)
+  std::string binding;                       // which limit sets feasible_min
+  bool torque_certified = false;             // torque proven within its limit for all r, all T in the interval
+  int torque_points_added = 0;               // local torque peaks added to the check grid
+  std::optional<GaResult> ga;                // the paper's GA, when it was used
+};
+
+// The exact feasible interval of T (feasible_min, feasible_max, binding; found false when
+// empty): every kinematic limit exactly, duration_range, and torque on the check grid plus
+// the local peaks between grid points that the torque certificate finds, until every T in
+// the interval is certified for all r (torque_certified). Every solver here gives up, or keeps
+// the best certified answer so far, once `deadline` expires.
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile,
+                                  const PlannerOptions& options, const Deadline& deadline = {});
+
+// Global optimum of Eq. 11 over the exactly computed feasible interval of T: branch and bound
+// on T with a rigorous lower bound of the torque term on each sub-interval.
+DurationResult exact_duration(const Robot& robot, const DurationProfile& profile,
+                              const PlannerOptions& options, const Deadline& deadline = {});
+
+// The paper's GA over T in duration_range with Eq. 10's death penalty (kinematic limits
+// exact, torque at the samples); the best is re-checked on the full torque grid.
+DurationResult ga_duration(const Robot& robot, const DurationProfile& profile,
+                           const PlannerOptions& options, const Deadline& deadline = {});
+
+}  // namespace heptaplan

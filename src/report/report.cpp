@@ -1,0 +1,56 @@
+// Writing the figures and the page of a result, all drawn before any file is written.
+#include "heptaplan/report/report.hpp"
+
+#include "report/report_detail.hpp"
+
+#include <system_error>
+
+namespace heptaplan {
+
+void check_fits(const Scene& s, const ResultFile& r, const std::string& source) {
+  const auto dof = static_cast<std::size_t>(s.robot.dof());
+  const auto says = [&](std::size_t n) { return std::to_string(n) + " but the scene's arm has " + std::to_string(dof) + " joints"; };
+  if (!r.coefficients.empty() && r.coefficients.size() != dof)
+    throw ResultError(source + ": path.coefficients: " + says(r.coefficients.size()) + " rows");
+  if (r.peak)
+    for (const auto& [name, v] : {std::pair{"velocity", &r.peak->velocity}, std::pair{"acceleration", &r.peak->acceleration},
+                                  std::pair{"jerk", &r.peak->jerk}, std::pair{"torque", &r.peak->torque}})
+      if (v->size() != dof) throw ResultError(source + ": trajectory.peak." + name + ": " + says(v->size()) + " values");
+  if (!r.joint_distance.empty() && r.joint_distance.size() != dof)
+    throw ResultError(source + ": path.joint_distance: " + says(r.joint_distance.size()) + " values");
+}
+
+std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Scene& s,
+                                                const ResultFile& r, bool png) {
+  check_fits(s, r, "result");
+  std::vector<std::pair<std::string, std::string>> files;  // name, content
+  const Figure motion = motion_figure(s, r), search = search_figure(r);
+  const bool trajectory = r.duration.has_value() && !r.coefficients.empty();
+  files.emplace_back("motion.svg", to_svg(motion));
+  std::optional<Figure> joints;
+  if (trajectory) {
+    joints = joints_figure(s, r);
+    files.emplace_back("joints.svg", to_svg(*joints));
+  }
+  files.emplace_back("search.svg", to_svg(search));
+  files.emplace_back("report.html", detail::report_page(s, r, files.front().second, trajectory ? files[1].second : "",
+                                                        files[trajectory ? 2 : 1].second));
+  if (png) {
+    files.emplace_back("motion.png", to_png(motion));
+    if (joints) files.emplace_back("joints.png", to_png(*joints));
+    files.emplace_back("search.png", to_png(search));
+  }
+  std::filesystem::create_directories(folder);
+  std::vector<std::filesystem::path> written;
+  for (const auto& [name, content] : files) {
+    write_atomically(folder / name, content, /*sync=*/false);  // redrawn from result.json at will
+    written.push_back(folder / name);
+  }
+  if (!trajectory) {  // figures of an earlier run would mislead
+    std::error_code ignored;
+    for (const char* stale : {"joints.svg", "joints.png"}) std::filesystem::remove(folder / stale, ignored);
+  }
+  return written;
+}
+
+}  // namespace heptaplan
