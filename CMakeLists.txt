@@ -52,10 +52,17 @@ add_library(heptaplan
   src/core/certify/certificate.cpp
   src/core/certify/torque_certificate.cpp
   src/core/certify/verify.cpp
-  src/core/planner.cpp
+  src/core/timing/trajectory.cpp
+  src/core/timing/motion_peaks.cpp
+  src/core/options.cpp
+  src/core/result.cpp
+  src/core/plan.cpp
   src/core/study.cpp
   src/io/scene.cpp
-  src/io/result.cpp
+  src/io/atomic_file.cpp
+  src/io/result_json.cpp
+  src/io/trajectory_csv.cpp
+  src/io/write_outputs.cpp
   src/report/figure.cpp
   src/report/svg.cpp
   src/report/png.cpp

@@ -1,9 +1,10 @@
 // heptaplan: plan, verify and study point-to-point motions of planar arms.
 // Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input;
 // a study stopped by SIGINT or SIGTERM: 130 or 143, its study.csv whole (docs/usage.md).
-#include "heptaplan/planner.hpp"
+#include "heptaplan/plan.hpp"
 #include "heptaplan/report/report.hpp"
 #include "heptaplan/io/result.hpp"
+#include "io/atomic_file.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/study.hpp"
 #include "study_file.hpp"
@@ -47,7 +48,7 @@ fs::path default_folder(const std::string& name) {
 
 Scene load(const std::string& file, const std::optional<std::uint64_t>& seed) {
   Scene scene = load_scene(file);
-  if (seed) scene.planner.seed = *seed;
+  if (seed) scene.options.seed = *seed;
   return scene;
 }
 
@@ -64,75 +65,73 @@ std::string worst_share(const std::vector<double>& peak, const Robot& robot, dou
   return buffer;
 }
 
-void print_summary(const Scene& s, const Result& r, const fs::path& out) {
+void print_summary(const Problem& s, const Result& r, const fs::path& out) {
+  const Options& o = r.options;
   std::printf("heptaplan: %s (%d links, %zu obstacles), seed %llu: %s\n", s.name.c_str(), s.robot.dof(),
-              s.world.polygons.size() + s.world.circles.size(), static_cast<unsigned long long>(r.seed),
+              s.world.polygons.size() + s.world.circles.size(), static_cast<unsigned long long>(o.seed),
               to_string(r.status));
   if (r.time_limit_reached)
-    std::printf("  time      planner.time_limit of %g s reached: the search was cut short%s\n", s.planner.time_limit,
+    std::printf("  time      planner.time_limit of %g s reached: the search was cut short%s\n", o.time_limit,
                 r.success() ? " (the result is certified all the same)" : "");
-  if (s.planner.optimizer != Optimizer::paper_ga)
-    std::printf("  path      %s: %s; %ld evaluations, %d restarts, %d samples added\n", to_string(s.planner.optimizer),
-                r.path ? "certified path found" : "no certified path", r.path_evaluations, r.path_restarts,
-                r.path_samples_added);
-  else if (r.escape_generation())
-    std::printf("  path      escaped zero fitness at generation %d of %d\n", *r.escape_generation(),
-                s.planner.path_generations);
+  const PathReport& p = r.path;
+  if (o.path.optimizer != Optimizer::paper_ga)
+    std::printf("  path      %s: %s; %ld evaluations, %d restarts, %d samples added\n", to_string(o.path.optimizer),
+                p.path ? "certified path found" : "no certified path", p.evaluations, p.restarts, p.samples_added);
+  else if (p.escape_generation())
+    std::printf("  path      escaped zero fitness at generation %d of %d\n", *p.escape_generation(), o.path.generations);
   else
-    std::printf("  path      never escaped zero fitness in %d generations\n", s.planner.path_generations);
-  if (r.path) {
-    std::printf("            fitness %.6f (joint distance", r.path_fitness);
-    for (double f : r.joint_distance) std::printf(" %.4f", f);
-    std::printf("), %ld paths rejected by the continuous certificate\n", r.path_rejected);
-    if (r.clearance) std::printf("            certified clearance %.6f m\n", *r.clearance);
+    std::printf("  path      never escaped zero fitness in %d generations\n", o.path.generations);
+  if (p.path) {
+    std::printf("            fitness %.6f (joint distance", p.fitness);
+    for (double f : p.joint_distance) std::printf(" %.4f", f);
+    std::printf("), %ld paths rejected by the continuous certificate\n", p.rejected);
+    if (r.certificates.clearance) std::printf("            certified clearance %.6f m\n", *r.certificates.clearance);
   }
-  if (r.duration) {
+  const DurationReport& d = r.duration;
+  if (r.trajectory) {
     std::printf("  duration  T = %.4f s, fitness F2 = %.6f (%s search; feasible T in [%.4f, %.4f] s)\n",
-                *r.duration, r.trajectory_fitness,
-                s.planner.duration_search == DurationSearch::exact ? "exact" : "GA", r.feasible_min,
-                r.feasible_max);
+                r.trajectory->duration(), d.fitness, o.duration.search == DurationSearch::exact ? "exact" : "GA",
+                d.feasible.min, d.feasible.max);
     std::printf("  peaks     velocity %s, acceleration %s, jerk %s, torque %s of the limit\n",
-                worst_share(r.peak->velocity, s.robot, &Link::max_velocity).c_str(),
-                worst_share(r.peak->acceleration, s.robot, &Link::max_acceleration).c_str(),
-                worst_share(r.peak->jerk, s.robot, &Link::max_jerk).c_str(),
-                worst_share(r.peak->torque, s.robot, &Link::max_torque).c_str());
-  } else if (r.path) {
-    std::printf("  duration  no T in [%g, %g] s meets every limit\n", s.planner.duration_min, s.planner.duration_max);
+                worst_share(d.peak->velocity, s.robot, &Link::max_velocity).c_str(),
+                worst_share(d.peak->acceleration, s.robot, &Link::max_acceleration).c_str(),
+                worst_share(d.peak->jerk, s.robot, &Link::max_jerk).c_str(),
+                worst_share(d.peak->torque, s.robot, &Link::max_torque).c_str());
+  } else if (p.path) {
+    std::printf("  duration  no T in [%g, %g] s meets every limit\n", o.duration.range.min, o.duration.range.max);
   }
   std::printf("  wrote     %s (%.1f ms planning)\n",
               (out / (r.success() ? "{result.json,trajectory.csv}" : "result.json")).string().c_str(),
-              1e3 * r.total_seconds);
+              1e3 * r.timing.total_seconds);
 }
 
 int run_plan(const PlanArgs& a) {
   const Scene scene = load(a.scene, a.seed);
-  const Result result = plan(scene);
-  const fs::path out = a.out.empty() ? default_folder(scene.name) : fs::path(a.out);
-  write_outputs(out, scene, result);
-  // The figures are drawn from the result as saved, exactly as `heptaplan report` draws them.
+  const Result result = plan(scene.problem, scene.options);
+  const fs::path out = a.out.empty() ? default_folder(scene.problem.name) : fs::path(a.out);
+  write_outputs(out, result);
   const auto drawing = std::chrono::steady_clock::now();
-  write_report(out, scene, parse_result(result_json(result), (out / "result.json").string()));
+  write_report(out, scene.problem, result);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawing).count();
   if (!a.quiet) {
-    print_summary(scene, result, out);
+    print_summary(scene.problem, result, out);
     std::printf("  report    %s and its figures (%.1f ms drawing)\n", (out / "report.html").string().c_str(), ms);
   }
   return result.success() ? kSuccess : kNotFound;
 }
 
 int run_report(const std::string& scene_file, const std::string& result_file, const std::string& out_arg, bool png) {
-  const Scene scene = load_scene(scene_file);
-  const ResultFile result = read_result(result_file);
-  check_fits(scene, result, result_file);
+  const Problem problem = load_scene(scene_file).problem;
+  const Result result = read_result(result_file, problem);
   const fs::path out = out_arg.empty() ? fs::path(result_file).parent_path() : fs::path(out_arg);
-  for (const fs::path& f : write_report(out.empty() ? fs::path(".") : out, scene, result, png))
+  for (const fs::path& f : write_report(out.empty() ? fs::path(".") : out, problem, result, png))
     std::printf("wrote %s\n", f.string().c_str());
   return kSuccess;
 }
 
 int run_verify(const std::string& scene_file, const std::string& result_file) {
-  const Scene scene = load_scene(scene_file);
-  const Verification v = verify(scene, read_result(result_file));
+  const Problem problem = load_scene(scene_file).problem;
+  const Verification v = verify(problem, read_result(result_file, problem));
   for (const Check& c : v.checks)
     std::printf("%s  %-52s %14.9g %s %-14.9g %s\n", c.passed ? "pass" : "FAIL", c.name.c_str(), c.measured,
                 c.relation, c.limit, c.detail.c_str());
@@ -176,18 +175,19 @@ void write_uninterrupted(const fs::path& file, const std::string& text) {
 
 int run_study_command(const StudyArgs& a) {
   const Scene scene = load_scene(a.scene);
-  const fs::path out = a.out.empty() ? default_folder(scene.name) : fs::path(a.out);
+  const Problem& problem = scene.problem;
+  const fs::path out = a.out.empty() ? default_folder(problem.name) : fs::path(a.out);
   const fs::path csv_file = out / "study.csv";
   StudyProgress done;
   if (a.resume && fs::exists(csv_file)) {
-    done = read_study_progress(out, a.scene, scene.robot.dof());
+    done = read_study_progress(out, a.scene, problem.robot.dof());
     if (a.seed_given && !done.seeds.empty() && done.seeds.front() != a.seed)
       throw StudyError(csv_file.string() + ": the study started at seed " + std::to_string(done.seeds.front()) +
                        ", not --seed " + std::to_string(a.seed));
   } else {
     if (fs::exists(csv_file) && !a.force)
       throw StudyError(csv_file.string() + ": exists; use --resume to continue that study or --force to overwrite it");
-    done.csv = study_csv_header(scene.robot.dof());
+    done.csv = study_csv_header(problem.robot.dof());
   }
   const std::uint64_t next = (done.seeds.empty() ? a.seed : done.seeds.front()) + done.seeds.size();
   const int runs = std::max(0, a.runs - static_cast<int>(done.seeds.size()));
@@ -197,7 +197,7 @@ int run_study_command(const StudyArgs& a) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   const auto all = run_study(
-      scene, runs, next,
+      problem, scene.options, runs, next,
       [&](const StudyRun& run) {
         done.csv += study_csv_row(run);
         write_uninterrupted(csv_file, done.csv);
@@ -206,7 +206,7 @@ int run_study_command(const StudyArgs& a) {
   std::printf("%s", study_table(all).c_str());
   if (!done.seeds.empty()) std::printf("resumed after the %zu runs already in study.csv\n", done.seeds.size());
   // The figure shows this invocation's runs (a resumed study's earlier runs are in the CSV only).
-  write_uninterrupted(out / "study.svg", to_svg(study_figure(all)));
+  write_uninterrupted(out / "study.svg", study_svg(all));
   std::printf("wrote %s and study.svg\n", csv_file.string().c_str());
   if (g_stop_signal != 0) {
     std::fprintf(stderr, "heptaplan: study interrupted by %s after %zu of %d runs; %s holds them (--resume continues)\n",

@@ -1,5 +1,7 @@
 #include "study_file.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/study.hpp"
 

@@ -1,10 +1,10 @@
-// An independent re-check of a result against its scene: dense samples, the continuous
+// An independent re-check of a result against its problem: dense samples, the continuous
 // collision certificate, exact kinematic extrema, torque on a dense grid, and the result's
 // own claims.
 #pragma once
 
-#include "heptaplan/io/result.hpp"
-#include "heptaplan/io/scene.hpp"
+#include "heptaplan/problem.hpp"
+#include "heptaplan/result.hpp"
 
 #include <string>
 #include <vector>
@@ -12,11 +12,11 @@
 namespace heptaplan {
 
 struct Check {
-  std::string name;    // e.g. "velocity joint 2"
-  double measured;     // what was measured
-  double limit;        // what it is compared with
-  const char* relation;  // what must hold: "<=", ">=" or ">" (measured relation limit)
-  bool passed;
+  std::string name;        // e.g. "velocity joint 2"
+  double measured = 0.0;   // what was measured
+  double limit = 0.0;      // what it is compared with
+  const char* relation = "<=";  // what must hold: "<=", ">=" or ">" (measured relation limit)
+  bool passed = false;
   std::string detail;
 };
 
@@ -25,6 +25,6 @@ struct Verification {
   bool passed() const;
 };
 
-Verification verify(const Scene& scene, const ResultFile& result);
+Verification verify(const Problem& problem, const Result& result);
 
 }  // namespace heptaplan

@@ -1,5 +1,7 @@
 #include "heptaplan/study.hpp"
 
+#include "core/math/statistics.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -8,7 +10,7 @@ namespace heptaplan {
 namespace {
 
 // generation, fitness, genes (space-separated) of a GA individual; empty cells when absent.
-std::string individual_cells(const std::optional<GaIndividual>& i) {
+std::string individual_cells(const std::optional<Individual>& i) {
   if (!i) return ",,";
   std::ostringstream out;
   out.precision(10);
@@ -18,7 +20,7 @@ std::string individual_cells(const std::optional<GaIndividual>& i) {
 }
 
 // "(gen 12, 0.17341)" or "fail", the paper's Table 2 cell.
-std::string table_cell(const std::optional<GaIndividual>& i, bool with_duration) {
+std::string table_cell(const std::optional<Individual>& i, bool with_duration) {
   if (!i) return "fail";
   char buffer[80];
   if (with_duration)
@@ -30,21 +32,14 @@ std::string table_cell(const std::optional<GaIndividual>& i, bool with_duration)
 
 }  // namespace
 
-double median(std::vector<double> x) {
-  if (x.empty()) return 0.0;
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
-}
-
-std::vector<StudyRun> run_study(const Scene& scene, int runs, std::uint64_t first_seed,
+std::vector<StudyRun> run_study(const Problem& problem, const Options& options, int runs, std::uint64_t first_seed,
                                 const std::function<void(const StudyRun&)>& on_run,
                                 const std::function<bool()>& stop) {
   std::vector<StudyRun> out;
+  Options o = options;
   for (int i = 0; i < runs && !(stop && stop()); ++i) {
-    Scene s = scene;
-    s.planner.seed = first_seed + static_cast<std::uint64_t>(i);
-    out.push_back({s.planner.seed, plan(s)});
+    o.seed = first_seed + static_cast<std::uint64_t>(i);
+    out.push_back({o.seed, plan(problem, o)});
     if (on_run) on_run(out.back());
   }
   return out;
@@ -66,12 +61,11 @@ std::string study_csv_row(const StudyRun& run) {
   std::ostringstream out;
   out.precision(10);
   out << run.seed << ',' << to_string(r.status);
-  for (const auto* i : {&r.path_escape, &r.path_evolved, &r.duration_escape, &r.duration_evolved})
+  for (const auto* i : {&r.path.escape, &r.path.evolved, &r.duration.escape, &r.duration.evolved})
     out << ',' << individual_cells(*i);
   out << ',';
-  if (r.duration) out << *r.duration;
-  out << ',' << r.path_seconds << ','
-      << r.duration_seconds << ',' << r.total_seconds << '\n';
+  if (r.trajectory) out << r.trajectory->duration();
+  out << ',' << r.timing.path_seconds << ',' << r.timing.duration_seconds << ',' << r.timing.total_seconds << '\n';
   return out.str();
 }
 
@@ -86,21 +80,22 @@ std::string study_table(const std::vector<StudyRun>& runs) {
   for (const StudyRun& run : runs) {
     const Result& r = run.result;
     std::snprintf(line, sizeof line, "%6llu  %-18s  %-18s  %-26s  %-26s  %9.2f\n",
-                  static_cast<unsigned long long>(run.seed), table_cell(r.path_escape, false).c_str(),
-                  table_cell(r.path_evolved, false).c_str(), table_cell(r.duration_escape, true).c_str(),
-                  table_cell(r.duration_evolved, true).c_str(), 1e3 * r.total_seconds);
+                  static_cast<unsigned long long>(run.seed), table_cell(r.path.escape, false).c_str(),
+                  table_cell(r.path.evolved, false).c_str(), table_cell(r.duration.escape, true).c_str(),
+                  table_cell(r.duration.evolved, true).c_str(), 1e3 * r.timing.total_seconds);
     out << line;
-    seconds.push_back(r.total_seconds);
+    seconds.push_back(r.timing.total_seconds);
     if (r.success()) {
       ++successes;
-      path_fitness.push_back(r.path_fitness);
-      trajectory_fitness.push_back(r.trajectory_fitness);
+      path_fitness.push_back(r.path.fitness);
+      trajectory_fitness.push_back(r.duration.fitness);
     }
   }
   std::snprintf(line, sizeof line,
                 "success %d/%zu (%.0f%%); median over successes: path fitness %.5f, F2 %.5f; median wall time %.2f ms\n",
                 successes, runs.size(), runs.empty() ? 0.0 : 100.0 * successes / runs.size(),
-                median(path_fitness), median(trajectory_fitness), 1e3 * median(seconds));
+                statistics::median(path_fitness), statistics::median(trajectory_fitness),
+                1e3 * statistics::median(seconds));
   out << line;
   return out.str();
 }

@@ -5,6 +5,8 @@
 #include "heptaplan/geometry.hpp"
 #include "heptaplan/kinematics.hpp"
 #include "heptaplan/world.hpp"
+#include "io/number_text.hpp"
+#include "io/option_keys.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -29,18 +31,10 @@ namespace {
 using Keys = std::initializer_list<std::string_view>;
 
 // Caps that keep a hostile scene from exhausting memory or time before the deadline applies.
-constexpr int kMaxPopulation = 100'000;
-constexpr int kMaxSamples = 1'000'001;
 constexpr std::size_t kMaxVertices = 10'000;
 constexpr std::size_t kMaxLinks = 100;
-constexpr int kMaxLanes = 1024;              // parallel restart chains, each with its own population
 
-// Shortest text that reads back as the same double.
-std::string show(double v) {
-  std::array<char, 32> buf{};
-  auto result = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), result.ptr);
-}
+std::string show(double v) { return shortest_text(v); }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -57,7 +51,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::string unknown_key(std::string_view name, Keys known) {
+std::string unknown_key(std::string_view name, const std::vector<std::string_view>& known) {
   std::string_view nearest;
   std::size_t best = std::numeric_limits<std::size_t>::max();
   std::string all;
@@ -94,7 +88,8 @@ class Reader {
 
   // Requires a map whose keys are all known and each given once. yaml-cpp keeps duplicate
   // keys (lookups see the first), so they are caught here rather than silently ignored.
-  void keys(Keys known) const {
+  void keys(Keys known) const { keys(std::vector<std::string_view>(known)); }
+  void keys(const std::vector<std::string_view>& known) const {
     if (!node_.IsMap()) fail("expected a map, got " + describe());
     std::vector<std::pair<std::string, int>> seen;
     for (const auto& kv : node_) {
@@ -198,7 +193,8 @@ class Reader {
 
   std::string text() const { return scalar("text"); }
 
-  std::string choice(Keys allowed) const {
+  std::string choice(Keys allowed) const { return choice(std::vector<std::string_view>(allowed)); }
+  std::string choice(const std::vector<std::string_view>& allowed) const {
     const std::string& s = scalar("one of " + list(allowed));
     if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
       fail("must be one of " + list(allowed) + ", got '" + s + "'");
@@ -212,7 +208,7 @@ class Reader {
   std::string child(std::string_view key) const {
     return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
   }
-  static std::string list(Keys words) {
+  static std::string list(const std::vector<std::string_view>& words) {
     std::string out;
     for (std::string_view w : words) out += (out.empty() ? "" : " | ") + std::string(w);
     return out;
@@ -356,44 +352,53 @@ std::vector<double> read_configuration(const Reader& r, const Robot& robot, cons
   return theta;
 }
 
-PlannerOptions read_planner(const Reader& r) {
-  r.keys({"seed", "population", "path_generations", "trajectory_generations", "mutation_rate",
-          "selection_rate", "coefficient_range", "duration_range", "torque_weight", "samples",
-          "duration_search", "optimizer", "evaluations", "optimizer_population", "lanes", "min_clearance",
-          "time_limit"});
-  PlannerOptions o;
-  if (auto v = r.find("seed")) o.seed = v->seed();
-  if (auto v = r.find("population")) o.population = v->integer(2, kMaxPopulation);
-  if (auto v = r.find("path_generations")) o.path_generations = v->integer(1);
-  if (auto v = r.find("trajectory_generations")) o.trajectory_generations = v->integer(1);
-  if (auto v = r.find("mutation_rate")) o.mutation_rate = v->fraction();
-  if (auto v = r.find("selection_rate")) {
-    o.selection_rate = v->fraction();
+// One planner key into its field, checked against its rule (option_keys.hpp).
+struct PlannerKeyReader {
+  const Reader& section;
+  Options& options;
+
+  template <class Field, class Rule>
+  void operator()(std::string_view name, Field& field, Rule rule) const {
+    if (auto v = section.find(name)) read(*v, field, rule);
+  }
+
+ private:
+  void read(const Reader& v, std::uint64_t& x, option_keys::Seed) const { x = v.seed(); }
+  void read(const Reader& v, int& x, option_keys::Whole w) const { x = v.integer(w.min, w.max); }
+  void read(const Reader& v, long& x, option_keys::Whole w) const { x = v.integer(w.min, w.max); }
+  void read(const Reader& v, double& x, option_keys::Fraction) const { x = v.fraction(); }
+  void read(const Reader& v, double& x, option_keys::Positive) const { x = v.positive(); }
+  void read(const Reader& v, double& x, option_keys::NonNegative) const { x = v.non_negative(); }
+  void read(const Reader& v, Range& x, option_keys::AnyRange) const { std::tie(x.min, x.max) = v.range(); }
+  void read(const Reader& v, Range& x, option_keys::RangeFromZero) const {
+    std::tie(x.min, x.max) = v.range();
+    if (x.min < 0) v.fail("the lower end must be >= 0, got " + show(x.min));
+  }
+  void read(const Reader& v, double& x, option_keys::SelectionRate) const {
+    x = v.fraction();
     // Checked on the exact product, so that it holds whichever way the GA rounds it.
-    const double kept = o.selection_rate * o.population;
-    if (kept < 1 || kept > o.population - 1)
-      v->fail("keeps " + show(kept) + " of " + std::to_string(o.population) +
-              " individuals; must keep at least 1 and at most population - 1");
+    const int population = options.ga.population;
+    const double kept = x * population;
+    if (kept < 1 || kept > population - 1)
+      v.fail("keeps " + show(kept) + " of " + std::to_string(population) +
+             " individuals; must keep at least 1 and at most population - 1");
   }
-  if (auto v = r.find("coefficient_range")) std::tie(o.coefficient_min, o.coefficient_max) = v->range();
-  if (auto v = r.find("duration_range")) {
-    std::tie(o.duration_min, o.duration_max) = v->range();
-    if (o.duration_min < 0) v->fail("the lower end must be >= 0, got " + show(o.duration_min));
+  template <class Enum>
+  void read(const Reader& v, Enum& x, option_keys::Choice) const {
+    std::vector<std::string_view> names;
+    for (Enum e : option_keys::values_of(x)) names.emplace_back(to_string(e));
+    const std::string name = v.choice(names);
+    for (Enum e : option_keys::values_of(x))
+      if (name == to_string(e)) x = e;
   }
-  if (auto v = r.find("torque_weight")) o.torque_weight = v->fraction();
-  if (auto v = r.find("samples")) o.samples = v->integer(3, kMaxSamples);
-  if (auto v = r.find("duration_search"))
-    o.duration_search = v->choice({"ga", "exact"}) == "ga" ? DurationSearch::ga : DurationSearch::exact;
-  if (auto v = r.find("optimizer")) {
-    const std::string name = v->choice({"cmaes", "sade", "de", "pso", "paper-ga"});
-    for (Optimizer k : {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
-      if (name == to_string(k)) o.optimizer = k;
-  }
-  if (auto v = r.find("evaluations")) o.evaluations = v->integer(1);
-  if (auto v = r.find("optimizer_population")) o.optimizer_population = v->integer(7, kMaxPopulation);  // 7: the fewest pagmo's sade accepts
-  if (auto v = r.find("lanes")) o.lanes = v->integer(1, kMaxLanes);
-  if (auto v = r.find("min_clearance")) o.min_clearance = v->non_negative();
-  if (auto v = r.find("time_limit")) o.time_limit = v->positive();
+};
+
+Options read_planner(const Reader& r) {
+  std::vector<std::string_view> known;
+  Options o;
+  option_keys::for_each(o, [&](std::string_view name, auto&, auto) { known.push_back(name); });
+  r.keys(known);
+  option_keys::for_each(o, PlannerKeyReader{r, o});
   return o;
 }
 
@@ -541,27 +546,17 @@ YAML::Node load_document(std::string_view text, const std::string& source) {
 
 }  // namespace
 
-const char* to_string(Optimizer optimizer) {
-  switch (optimizer) {
-    case Optimizer::paper_ga: return "paper-ga";
-    case Optimizer::cmaes: return "cmaes";
-    case Optimizer::sade: return "sade";
-    case Optimizer::de: return "de";
-    case Optimizer::pso: return "pso";
-  }
-  return "unknown";
-}
-
 Scene parse_scene(std::string_view text, const std::string& source) {
   const Reader top(load_document(text, source), "", YAML::Mark{}, source);
   top.keys({"name", "robot", "obstacles", "start", "goal", "planner"});
   Scene scene;
-  scene.name = read_name(top.find("name"), source);
-  scene.robot = read_robot(top.get("robot"));
-  if (auto v = top.find("obstacles")) scene.world = read_world(*v);
-  scene.start = read_configuration(top.get("start"), scene.robot, scene.world);
-  scene.goal = read_configuration(top.get("goal"), scene.robot, scene.world);
-  if (auto v = top.find("planner")) scene.planner = read_planner(*v);
+  Problem& p = scene.problem;
+  p.name = read_name(top.find("name"), source);
+  p.robot = read_robot(top.get("robot"));
+  if (auto v = top.find("obstacles")) p.world = read_world(*v);
+  p.start = read_configuration(top.get("start"), p.robot, p.world);
+  p.goal = read_configuration(top.get("goal"), p.robot, p.world);
+  if (auto v = top.find("planner")) scene.options = read_planner(*v);
   return scene;
 }
 

@@ -1,6 +1,6 @@
 // joints.svg: the paper's panels (b)-(f) of Figs. 5-7 stacked on one time axis, every limit dashed.
 #include "core/model/dynamics.hpp"
-#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 #include "core/certify/torque_certificate.hpp"
 
 #include "report/plot.hpp"
@@ -32,23 +32,15 @@ constexpr Quantity kQuantities[] = {
 // values[q][k][i]: quantity q of joint k at sample i.
 using Curves = std::vector<std::vector<std::vector<double>>>;
 
-Curves sample(const Robot& robot, const JointPath& path, double duration) {
-  const auto n = static_cast<std::size_t>(robot.dof());
+Curves sample(const Trajectory& trajectory) {
+  const auto n = static_cast<std::size_t>(trajectory.dof());
   Curves c(5, std::vector<std::vector<double>>(n, std::vector<double>(kSamples)));
-  std::vector<double> d[4], tau(n);
-  for (auto& v : d) v.resize(n);
+  State state;
   for (int i = 0; i < kSamples; ++i) {
-    const double r = static_cast<double>(i) / (kSamples - 1);
-    double scale = 1.0;
-    for (int order = 0; order < 4; ++order, scale /= duration) {
-      path.evaluate(r, order, d[order]);
-      for (double& x : d[order]) x *= scale;
-    }
-    inverse_dynamics(robot, d[0], d[1], d[2], robot.gravity, tau);
-    for (std::size_t k = 0; k < n; ++k) {
-      for (int order = 0; order < 4; ++order) c[order][k][static_cast<std::size_t>(i)] = d[order][k];
-      c[4][k][static_cast<std::size_t>(i)] = tau[k];
-    }
+    trajectory.state_at(static_cast<double>(i) / (kSamples - 1), state);
+    const std::vector<double>* q[5] = {&state.angle, &state.velocity, &state.acceleration, &state.jerk, &state.torque};
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t order = 0; order < 5; ++order) c[order][k][static_cast<std::size_t>(i)] = (*q[order])[k];
   }
   return c;
 }
@@ -60,7 +52,7 @@ std::string percent(double share) {
 }
 
 // Peaks against limits, given the sampled curves c (the torque's largest sample is refined).
-std::vector<LimitShare> shares(const Scene& s, const JointPath& path, double t, const Curves& c) {
+std::vector<LimitShare> shares(const Problem& s, const JointPath& path, double t, const Curves& c) {
   std::vector<LimitShare> out;
   for (int q = 1; q < 5; ++q)
     for (int k = 0; k < s.robot.dof(); ++k) {
@@ -81,10 +73,10 @@ std::vector<LimitShare> shares(const Scene& s, const JointPath& path, double t, 
 
 }  // namespace
 
-std::vector<LimitShare> limit_shares(const Scene& s, const ResultFile& r) {
-  if (!r.duration || static_cast<int>(r.coefficients.size()) != s.robot.dof()) return {};
-  const JointPath path{r.coefficients};
-  return shares(s, path, *r.duration, sample(s.robot, path, *r.duration));
+std::vector<LimitShare> limit_shares(const Problem& s, const Result& r) {
+  if (!r.trajectory || r.trajectory->dof() != s.robot.dof()) return {};
+  const Trajectory& trajectory = *r.trajectory;
+  return shares(s, trajectory.path(), trajectory.duration(), sample(trajectory));
 }
 
 namespace {
@@ -151,12 +143,12 @@ Group panel(const Robot& robot, int q, const Curves& c, const std::vector<LimitS
 
 }  // namespace
 
-Figure joints_figure(const Scene& s, const ResultFile& r) {
-  if (!r.duration || static_cast<int>(r.coefficients.size()) != s.robot.dof())
+Figure joints_figure(const Problem& s, const Result& r) {
+  if (!r.trajectory || r.trajectory->dof() != s.robot.dof())
     throw std::invalid_argument("joints_figure: the result has no trajectory");
-  const JointPath path{r.coefficients};
-  const double t = *r.duration;
-  const Curves c = sample(s.robot, path, t);
+  const JointPath& path = r.trajectory->path();
+  const double t = r.trajectory->duration();
+  const Curves c = sample(*r.trajectory);
 
   Figure f;
   f.title = "Joint angle, velocity, acceleration, jerk and torque of " + s.name;

@@ -1,6 +1,6 @@
 // motion.svg: the paper's panel (a) of Figs. 5-7, at equal aspect and with a scale bar.
 #include "heptaplan/kinematics.hpp"
-#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include "report/plot.hpp"
 
@@ -32,14 +32,14 @@ struct Box2 {
 };
 
 // Joint positions at r (the path), or at the start (r < 0.5) / goal when there is no path.
-std::vector<Vec2> pose(const Scene& s, const JointPath* path, double r) {
+std::vector<Vec2> pose(const Problem& s, const JointPath* path, double r) {
   if (!path) return joint_positions(s.robot, r < 0.5 ? s.start : s.goal);
   std::vector<double> q(static_cast<std::size_t>(s.robot.dof()));
   path->evaluate(r, 0, q);
   return joint_positions(s.robot, q);
 }
 
-void draw_arm(Group& g, const Axes& a, const Scene& s, const std::vector<Vec2>& p, const Rgb& color, double width,
+void draw_arm(Group& g, const Axes& a, const Problem& s, const std::vector<Vec2>& p, const Rgb& color, double width,
               const std::string& role) {
   std::vector<Point> pts;
   for (const Vec2& v : p) pts.push_back(a.at(v.x(), v.y()));
@@ -52,19 +52,20 @@ void draw_arm(Group& g, const Axes& a, const Scene& s, const std::vector<Vec2>& 
 }
 
 // The title and the legend, wrapped to the plot's width; *bottom is the legend's last row.
-Group header(const Scene& s, const ResultFile& r, bool has_path, double left, double right, double* bottom) {
+Group header(const Problem& s, const Result& r, bool has_path, double left, double right, double* bottom) {
   Group head{"motion-legend", "legend", "", {}};
-  const std::string outcome = r.duration                            ? ""
-                              : r.status == "no_collision_free_path" ? ": no collision-free path found"
-                              : has_path                             ? ": a path, but no feasible duration"
-                                                                     : ": " + r.status;
+  const std::string outcome = r.trajectory                                      ? ""
+                              : r.status == Status::no_collision_free_path ? ": no collision-free path found"
+                              : has_path                                   ? ": a path, but no feasible duration"
+                                                                           : std::string(": ") + to_string(r.status);
   TextMark title = text({left, 20}, "Motion: " + s.name + outcome, 14);
   title.bold = true;
   head.marks.push_back(title);
   std::vector<LegendEntry> entries;
   if (has_path) {
     char arm_label[64];
-    if (r.duration) std::snprintf(arm_label, sizeof arm_label, "arm every %.2f s, light to dark", *r.duration / (kInstants - 1));
+    if (r.trajectory)
+      std::snprintf(arm_label, sizeof arm_label, "arm every %.2f s, light to dark", r.trajectory->duration() / (kInstants - 1));
     else std::snprintf(arm_label, sizeof arm_label, "arm at %d instants", kInstants);
     entries.push_back({arm_label, kDark, {}, 3.0});
     entries.push_back({"end-effector path", kTrace, {}, 2.0});
@@ -78,10 +79,9 @@ Group header(const Scene& s, const ResultFile& r, bool has_path, double left, do
 
 }  // namespace
 
-Figure motion_figure(const Scene& s, const ResultFile& r) {
-  const bool has_path = static_cast<int>(r.coefficients.size()) == s.robot.dof();
-  const JointPath path{r.coefficients};
-  const JointPath* p = has_path ? &path : nullptr;
+Figure motion_figure(const Problem& s, const Result& r) {
+  const bool has_path = r.path.path && r.path.path->dof() == s.robot.dof();
+  const JointPath* p = has_path ? &*r.path.path : nullptr;
 
   Box2 box;
   box.add(s.robot.base);

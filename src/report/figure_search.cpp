@@ -1,6 +1,6 @@
 // search.svg: best fitness per generation of both searches, the escape from zero fitness
 // marked (the paper's Fig. 4).
-#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include "report/plot.hpp"
 
@@ -59,40 +59,42 @@ Group history_panel(const std::string& id, const std::string& title, double left
   return g;
 }
 
+std::optional<int> duration_escape(const Result& r) {
+  return r.duration.escape ? std::optional<int>(r.duration.escape->generation) : std::nullopt;
+}
+
 }  // namespace
 
-Figure search_figure(const ResultFile& r) {
+Figure search_figure(const Result& r) {
   Figure f;
   f.width = kLeft + 2 * kPanelWidth + kGap + 24;
   f.height = kTop + kPanelHeight + 52;
   f.title = "Best fitness per generation of the path and duration searches";
   Group head{"search-legend", "legend", "", {}};
-  TextMark t = text({kLeft, 22}, "Search: " + (r.scene.empty() ? std::string("result") : r.scene) + ", " + r.status, 14);
+  TextMark t = text({kLeft, 22}, "Search: " + (r.problem.empty() ? std::string("result") : r.problem) + ", " + to_string(r.status), 14);
   t.bold = true;
   head.marks.push_back(t);
   f.groups.push_back(std::move(head));
-  f.groups.push_back(history_panel("path-search", "Step 1: path (Eq. 8)", kLeft, r.path_history, r.escape_generation,
+  f.groups.push_back(history_panel("path-search", "Step 1: path (Eq. 8)", kLeft, r.path.history, r.path.escape_generation(),
                                    {"no history in the result"}, kOkabeIto[0]));
   std::vector<std::string> note = {"no history in the result"};
   char buffer[96];
-  if (r.coefficients.empty()) {
+  if (!r.path.path) {
     note = {"not reached: no path was found"};
-  } else if (r.duration_search == "exact") {
+  } else if (r.options.duration.search == DurationSearch::exact) {
     note = {"the exact solver: no generations"};
-    if (r.duration) {
-      std::snprintf(buffer, sizeof buffer, "T = %.4f s, F2 = %.4f,", *r.duration, r.trajectory_fitness.value_or(0));
+    if (r.trajectory) {
+      std::snprintf(buffer, sizeof buffer, "T = %.4f s, F2 = %.4f,", r.trajectory->duration(), r.duration.fitness);
       note.push_back(buffer);
-      if (r.feasible_duration) {
-        std::snprintf(buffer, sizeof buffer, "the optimum over T in [%.4g, %.4g] s", r.feasible_duration->first,
-                      r.feasible_duration->second);
-        note.push_back(buffer);
-      }
+      std::snprintf(buffer, sizeof buffer, "the optimum over T in [%.4g, %.4g] s", r.duration.feasible.min,
+                    r.duration.feasible.max);
+      note.push_back(buffer);
     } else {
       note.push_back("no T meets every limit");
     }
   }
   f.groups.push_back(history_panel("duration-search", "Step 2: duration (Eq. 11)", kLeft + kPanelWidth + kGap,
-                                   r.duration_history, r.duration_escape_generation, note, kOkabeIto[2]));
+                                   r.duration.history, duration_escape(r), note, kOkabeIto[2]));
   return f;
 }
 

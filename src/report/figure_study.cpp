@@ -1,5 +1,5 @@
 // study.svg: escape generation and final fitness of every run of a study (Table 2 as a picture).
-#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include "report/plot.hpp"
 
@@ -32,12 +32,12 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
   int generations = 1, successes = 0;
   double best = 0.0;
   for (const StudyRun& run : runs) {
-    generations = std::max(generations, run.result.settings.path_generations);
-    best = std::max({best, run.result.path_fitness, run.result.trajectory_fitness});
+    generations = std::max(generations, run.result.options.path.generations);
+    best = std::max({best, run.result.path.fitness, run.result.duration.fitness});
     successes += run.result.success();
   }
   Group head{"study-legend", "legend", "", {}};
-  TextMark t = text({kLeft, 22}, "Study: " + (runs.empty() ? std::string() : runs.front().result.scene + ", ") + std::to_string(successes) + " of " + std::to_string(runs.size()) +
+  TextMark t = text({kLeft, 22}, "Study: " + (runs.empty() ? std::string() : runs.front().result.problem + ", ") + std::to_string(successes) + " of " + std::to_string(runs.size()) +
                                      " runs succeeded", 14);
   t.bold = true;
   head.marks.push_back(t);
@@ -57,7 +57,7 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
   label_x(escape, a, "seed");
   label_y(escape, a, "escape generation");
   for (const StudyRun& run : runs) {  // a cross on the top edge: never escaped within the generations
-    const auto g = run.result.escape_generation();
+    const auto g = run.result.path.escape_generation();
     const Point p = a.at(static_cast<double>(run.seed), g ? *g : a.y.d1);
     escape.marks.push_back(g ? marker(Key::dot, p, kInk, "run") : marker(Key::cross, p, kOkabeIto[1], "run-failed"));
   }
@@ -71,11 +71,11 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
   label_x(fitness, b, "seed");
   label_y(fitness, b, "fitness");
   for (const StudyRun& run : runs) {
-    if (!run.result.path) continue;
+    if (!run.result.path.path) continue;
     const double x = static_cast<double>(run.seed);
-    fitness.marks.push_back(marker(Key::dot, b.at(x, run.result.path_fitness), kOkabeIto[0], "path-fitness"));
+    fitness.marks.push_back(marker(Key::dot, b.at(x, run.result.path.fitness), kOkabeIto[0], "path-fitness"));
     if (run.result.success())  // a square, so the two series differ in shape as well as colour
-      fitness.marks.push_back(marker(Key::square, b.at(x, run.result.trajectory_fitness), kOkabeIto[2], "trajectory-fitness"));
+      fitness.marks.push_back(marker(Key::square, b.at(x, run.result.duration.fitness), kOkabeIto[2], "trajectory-fitness"));
   }
   f.groups.push_back(std::move(escape));
   f.groups.push_back(std::move(fitness));

@@ -1,31 +1,21 @@
 // Writing the figures and the page of a result, all drawn before any file is written.
 #include "heptaplan/report/report.hpp"
 
+#include "io/atomic_file.hpp"
+#include "report/figures.hpp"
 #include "report/report_detail.hpp"
 
 #include <system_error>
 
 namespace heptaplan {
 
-void check_fits(const Scene& s, const ResultFile& r, const std::string& source) {
-  const auto dof = static_cast<std::size_t>(s.robot.dof());
-  const auto says = [&](std::size_t n) { return std::to_string(n) + " but the scene's arm has " + std::to_string(dof) + " joints"; };
-  if (!r.coefficients.empty() && r.coefficients.size() != dof)
-    throw ResultError(source + ": path.coefficients: " + says(r.coefficients.size()) + " rows");
-  if (r.peak)
-    for (const auto& [name, v] : {std::pair{"velocity", &r.peak->velocity}, std::pair{"acceleration", &r.peak->acceleration},
-                                  std::pair{"jerk", &r.peak->jerk}, std::pair{"torque", &r.peak->torque}})
-      if (v->size() != dof) throw ResultError(source + ": trajectory.peak." + name + ": " + says(v->size()) + " values");
-  if (!r.joint_distance.empty() && r.joint_distance.size() != dof)
-    throw ResultError(source + ": path.joint_distance: " + says(r.joint_distance.size()) + " values");
-}
+std::string study_svg(const std::vector<StudyRun>& runs) { return to_svg(study_figure(runs)); }
 
-std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Scene& s,
-                                                const ResultFile& r, bool png) {
-  check_fits(s, r, "result");
+std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Problem& s,
+                                                const Result& r, bool png) {
   std::vector<std::pair<std::string, std::string>> files;  // name, content
   const Figure motion = motion_figure(s, r), search = search_figure(r);
-  const bool trajectory = r.duration.has_value() && !r.coefficients.empty();
+  const bool trajectory = r.trajectory.has_value();
   files.emplace_back("motion.svg", to_svg(motion));
   std::optional<Figure> joints;
   if (trajectory) {

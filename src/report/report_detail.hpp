@@ -5,7 +5,7 @@
 
 namespace heptaplan::detail {
 
-std::string report_page(const Scene& scene, const ResultFile& result, const std::string& motion_svg,
+std::string report_page(const Problem& scene, const Result& result, const std::string& motion_svg,
                         const std::string& joints_svg, const std::string& search_svg);
 
 }  // namespace heptaplan::detail

@@ -1,8 +1,9 @@
 // report.html: one self-contained page (inline CSS, script, SVG and frame data; nothing is
 // fetched) with the arm animated on a canvas, the figures and the numbers.
 #include "heptaplan/kinematics.hpp"
-#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
+#include "heptaplan/io/result.hpp"
 #include "report/markup.hpp"
 #include "report/report_detail.hpp"
 
@@ -27,7 +28,7 @@ std::string format(const char* pattern, double x) {
 double rounded(double x) { return std::round(x * 1e5) / 1e5; }
 
 // What the script draws: obstacles, the arm at each frame, the end-effector trace, all in metres.
-nlohmann::json frames_json(const Scene& s, const ResultFile& r) {
+nlohmann::json frames_json(const Problem& s, const Result& r) {
   using nlohmann::json;
   json polygons = json::array(), circles = json::array(), frames = json::array();
   for (const Polygon& p : s.world.polygons) {
@@ -41,9 +42,8 @@ nlohmann::json frames_json(const Scene& s, const ResultFile& r) {
     for (const Vec2& v : p) out.push_back(rounded(v.x())), out.push_back(rounded(v.y()));
     return out;
   };
-  const bool has_path = static_cast<int>(r.coefficients.size()) == s.robot.dof();
-  if (has_path) {
-    const JointPath path{r.coefficients};
+  if (r.path.path && r.path.path->dof() == s.robot.dof()) {
+    const JointPath& path = *r.path.path;
     std::vector<double> q(static_cast<std::size_t>(s.robot.dof()));
     for (int i = 0; i < kFrames; ++i) {
       path.evaluate(static_cast<double>(i) / (kFrames - 1), 0, q);
@@ -52,7 +52,7 @@ nlohmann::json frames_json(const Scene& s, const ResultFile& r) {
   }
   json radius = json::array();
   for (const Link& l : s.robot.links) radius.push_back(l.radius);
-  return {{"duration", r.duration ? json(*r.duration) : json(nullptr)},
+  return {{"duration", r.trajectory ? json(r.trajectory->duration()) : json(nullptr)},
           {"frames", frames},
           {"start", flat(joint_positions(s.robot, s.start))},
           {"goal", flat(joint_positions(s.robot, s.goal))},
@@ -66,9 +66,10 @@ std::string row(const std::string& name, const std::string& value) {
 }
 
 // Whether every joint stays in its range for the whole motion (exact extrema), and the ranges.
-bool within_ranges(const Scene& s, const ResultFile& r, std::string* cells) {
+bool within_ranges(const Problem& s, const Result& r, std::string* cells) {
   bool all = true;
-  const JointPath path{r.coefficients};
+  if (!r.path.path) return all;
+  const JointPath& path = *r.path.path;
   for (int k = 0; k < path.dof(); ++k) {
     const auto [lo, hi] = path.range(k);
     const Link& link = s.robot.links[static_cast<std::size_t>(k)];
@@ -83,7 +84,7 @@ bool within_ranges(const Scene& s, const ResultFile& r, std::string* cells) {
 }
 
 // The limits table: a row per quantity, a column per joint; each peak against its limit.
-std::string limits_table(const Scene& s, const ResultFile& r, const std::vector<LimitShare>& shares) {
+std::string limits_table(const Problem& s, const Result& r, const std::vector<LimitShare>& shares) {
   if (shares.empty()) return "<p class=\"note\">No trajectory: nothing to compare with the limits.</p>\n";
   std::string out = "<table class=\"limits\"><caption>Peaks over the whole motion, as a share of each limit</caption>\n"
                     "<thead><tr><th scope=\"col\">quantity</th>";
@@ -108,12 +109,12 @@ std::string limits_table(const Scene& s, const ResultFile& r, const std::vector<
   return out + "</tbody></table>\n";
 }
 
-std::string verdict(const Scene& s, const ResultFile& r, const std::vector<LimitShare>& shares) {
-  if (r.status != "success")
+std::string verdict(const Problem& s, const Result& r, const std::vector<LimitShare>& shares) {
+  if (!r.success())
     return "<p class=\"verdict bad\" id=\"verdict\">No trajectory: " +
-           html(r.status == "no_collision_free_path" ? "the path search found no collision-free path"
-                                                     : "no duration meets every limit on the path found") +
-           " (status <code>" + html(r.status) + "</code>).</p>\n";
+           html(r.status == Status::no_collision_free_path ? "the path search found no collision-free path"
+                                                           : "no duration meets every limit on the path found") +
+           " (status <code>" + html(to_string(r.status)) + "</code>).</p>\n";
   const LimitShare* worst = nullptr;
   for (const LimitShare& l : shares)
     if (!worst || l.share() > worst->share()) worst = &l;
@@ -122,34 +123,37 @@ std::string verdict(const Scene& s, const ResultFile& r, const std::vector<Limit
          (holds ? "Every limit holds: every joint within its range, " : "A limit is exceeded: ") +
          std::to_string(shares.size()) + " peaks, the largest " + worst->quantity + " of joint " + std::to_string(worst->joint) + " at " +
          format("%.1f%%", 100.0 * worst->share()) + " of its limit." +
-         (r.clearance ? " Certified clearance " + format("%.3g", 1e3 * *r.clearance) + " mm." : std::string()) + "</p>\n";
+         (r.certificates.clearance ? " Certified clearance " + format("%.3g", 1e3 * *r.certificates.clearance) + " mm."
+                                  : std::string()) + "</p>\n";
 }
 
-std::string summary_table(const Scene& s, const ResultFile& r) {
+std::string summary_table(const Problem& s, const Result& r) {
   std::string out = "<table class=\"summary\"><caption>The plan</caption><tbody>\n";
-  out += row("status", "<code>" + html(r.status) + "</code>");
-  out += row("duration T", r.duration ? format("%.4f s", *r.duration) : "none");
-  if (r.path_fitness) out += row("path fitness (Eq. 8)", format("%.6f", *r.path_fitness));
-  if (r.trajectory_fitness && r.duration) out += row("trajectory fitness F2 (Eq. 11)", format("%.6f", *r.trajectory_fitness));
-  out += row("certified clearance", r.clearance ? format("%.6f m", *r.clearance)
-                                    : s.world.empty() ? "no obstacles" : "none");
-  out += row("path search escape", r.escape_generation ? "generation " + std::to_string(*r.escape_generation)
-                                                        : "never escaped zero fitness");
-  if (r.duration_escape_generation) out += row("duration search escape", "generation " + std::to_string(*r.duration_escape_generation));
-  if (!r.duration_search.empty()) out += row("duration search", r.duration_search == "exact" ? "exact solver" : "the paper's GA");
-  if (r.feasible_duration)
-    out += row("feasible T", format("[%.4f, ", r.feasible_duration->first) + format("%.4f] s", r.feasible_duration->second));
-  if (!r.binding.empty()) out += row("shortest T set by", html(r.binding));
-  if (r.torque_certified) out += row("torque certified for every t", *r.torque_certified ? "yes" : "no");
-  if (r.seed) out += row("seed", std::to_string(*r.seed));
-  if (r.total_seconds) out += row("planning time", format("%.1f ms", 1e3 * *r.total_seconds));
+  const bool has_path = r.path.path.has_value();
+  out += row("status", "<code>" + html(to_string(r.status)) + "</code>");
+  out += row("duration T", r.trajectory ? format("%.4f s", r.trajectory->duration()) : "none");
+  if (has_path) out += row("path fitness (Eq. 8)", format("%.6f", r.path.fitness));
+  if (r.trajectory) out += row("trajectory fitness F2 (Eq. 11)", format("%.6f", r.duration.fitness));
+  const auto& clearance = r.certificates.clearance;
+  out += row("certified clearance", clearance ? format("%.6f m", *clearance) : s.world.empty() ? "no obstacles" : "none");
+  const auto escape = r.path.escape_generation();
+  out += row("path search escape", escape ? "generation " + std::to_string(*escape) : "never escaped zero fitness");
+  if (r.duration.escape)
+    out += row("duration search escape", "generation " + std::to_string(r.duration.escape->generation));
+  const bool exact = r.options.duration.search == DurationSearch::exact;
+  out += row("duration search", exact ? "exact solver" : "the paper's GA");
+  if (has_path)
+    out += row("feasible T", format("[%.4f, ", r.duration.feasible.min) + format("%.4f] s", r.duration.feasible.max));
+  if (!r.duration.binding.empty()) out += row("shortest T set by", html(r.duration.binding));
+  if (has_path) out += row("torque certified for every t", r.certificates.torque ? "yes" : "no");
+  out += row("seed", std::to_string(r.options.seed));
+  out += row("planning time", format("%.1f ms", 1e3 * r.timing.total_seconds));
   return out + "</tbody></table>\n";
 }
 
-std::string settings_table(const ResultFile& r) {
-  if (r.settings.empty()) return "";
+std::string settings_table(const Result& r) {
   std::string out = "<details><summary>Planner settings</summary><table class=\"summary\"><tbody>\n";
-  for (const auto& [key, value] : r.settings) out += row(key, "<code>" + html(value) + "</code>");
+  for (const auto& [key, value] : settings_text(r.options)) out += row(key, "<code>" + html(value) + "</code>");
   return out + "</tbody></table></details>\n";
 }
 
@@ -355,7 +359,7 @@ constexpr const char* kScript = R"js(
 
 namespace detail {
 
-std::string report_page(const Scene& s, const ResultFile& r, const std::string& motion_svg,
+std::string report_page(const Problem& s, const Result& r, const std::string& motion_svg,
                         const std::string& joints_svg, const std::string& search_svg) {
   const std::vector<LimitShare> shares = limit_shares(s, r);
   std::string data = frames_json(s, r).dump();
@@ -368,9 +372,9 @@ std::string report_page(const Scene& s, const ResultFile& r, const std::string& 
          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; "
          "script-src 'unsafe-inline'; img-src data:\">\n<title>heptaplan: " + name + "</title>\n<style>" + kStyle +
          "</style>\n</head>\n<body data-ready=\"false\" data-errors=\"0\" data-frames-played=\"0\" data-status=\"" +
-         html(r.status) + "\">\n<header>\n<h1>" + name + "</h1>\n<p class=\"sub\">" + std::to_string(s.robot.dof()) +
+         html(to_string(r.status)) + "\">\n<header>\n<h1>" + name + "</h1>\n<p class=\"sub\">" + std::to_string(s.robot.dof()) +
          " links, " + std::to_string(s.world.polygons.size() + s.world.circles.size()) + " obstacles" +
-         (r.duration ? format(", a %.3f s motion", *r.duration) : std::string()) + ". Planned by heptaplan.</p>\n" +
+         (r.trajectory ? format(", a %.3f s motion", r.trajectory->duration()) : std::string()) + ". Planned by heptaplan.</p>\n" +
          verdict(s, r, shares) + "</header>\n<main>\n<div class=\"grid\">\n<section class=\"card\" aria-labelledby=\"h-motion\">\n"
          "<h2 id=\"h-motion\">The motion</h2>\n"
          "<canvas id=\"stage\" width=\"720\" height=\"480\" role=\"img\" aria-label=\"The arm moving from A to B among the obstacles\"></canvas>\n"
@@ -399,8 +403,8 @@ std::string report_page(const Scene& s, const ResultFile& r, const std::string& 
 
 }  // namespace detail
 
-std::string report_html(const Scene& s, const ResultFile& r) {
-  const bool trajectory = r.duration.has_value() && !r.coefficients.empty();
+std::string report_html(const Problem& s, const Result& r) {
+  const bool trajectory = r.trajectory.has_value();
   return detail::report_page(s, r, to_svg(motion_figure(s, r)), trajectory ? to_svg(joints_figure(s, r)) : "",
                              to_svg(search_figure(r)));
 }

@@ -1,6 +1,7 @@
 #include "core/certify/torque_certificate.hpp"
 
 #include "core/model/dynamics.hpp"
+#include "heptaplan/trajectory.hpp"
 #include "core/certify/torque_detail.hpp"
 
 #include <algorithm>
@@ -208,31 +209,20 @@ class Certifier {
 };
 
 // |tau_joint(r; T)| by the ordinary inverse dynamics.
-double torque_abs(const Robot& robot, const JointPath& path, double duration, int joint, double r,
-                  std::vector<double>& buffer) {
-  const std::size_t n = static_cast<std::size_t>(robot.dof());
-  buffer.resize(4 * n);
-  const std::span<double> q(buffer.data(), n), qd(q.data() + n, n), qdd(qd.data() + n, n),
-      tau(qdd.data() + n, n);
-  path.evaluate(r, 0, q);
-  path.evaluate(r, 1, qd);
-  path.evaluate(r, 2, qdd);
-  for (std::size_t k = 0; k < n; ++k) {
-    qd[k] /= duration;
-    qdd[k] /= duration * duration;
-  }
-  inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
-  return std::abs(tau[static_cast<std::size_t>(joint)]);
+double torque_abs(const Trajectory& trajectory, int joint, double r, State& buffer) {
+  trajectory.state_at(r, buffer);
+  return std::abs(buffer.torque[static_cast<std::size_t>(joint)]);
 }
 
 }  // namespace
 
 double local_torque_peak(const Robot& robot, const JointPath& path, double duration, int joint,
                          double r0, double h, double* r_at) {
-  std::vector<double> buffer;
-  double best_r = r0, best = torque_abs(robot, path, duration, joint, r0, buffer);
+  const Trajectory trajectory(robot, path, duration);
+  State buffer;
+  double best_r = r0, best = torque_abs(trajectory, joint, r0, buffer);
   auto f = [&](double r) {
-    const double v = torque_abs(robot, path, duration, joint, r, buffer);
+    const double v = torque_abs(trajectory, joint, r, buffer);
     if (v > best) best = v, best_r = r;
     return v;
   };

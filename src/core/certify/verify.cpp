@@ -48,7 +48,7 @@ class Checks {
 
 std::string joint(const char* what, int k) { return std::string(what) + " joint " + std::to_string(k + 1); }
 
-void check_boundaries(Checks& c, const Scene& s, const JointPath& p) {
+void check_boundaries(Checks& c, const Problem& s, const JointPath& p) {
   double worst = 0.0;
   for (int k = 0; k < p.dof(); ++k) {
     const auto i = static_cast<std::size_t>(k);
@@ -69,7 +69,7 @@ void check_joint_ranges(Checks& c, const Robot& robot, const JointPath& p) {
   }
 }
 
-double dense_clearance(const Scene& s, const JointPath& p) {
+double dense_clearance(const Problem& s, const JointPath& p) {
   std::vector<double> q(static_cast<std::size_t>(p.dof()));
   double lowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kDenseSamples; ++i) {
@@ -79,7 +79,8 @@ double dense_clearance(const Scene& s, const JointPath& p) {
   return lowest;
 }
 
-void check_collisions(Checks& c, const Scene& s, const JointPath& p, const ResultFile& r) {
+void check_collisions(Checks& c, const Problem& s, const JointPath& p, const Result& r) {
+  const Options& o = r.options;
   if (s.world.empty()) return;
   const double sampled = dense_clearance(s, p);
   c.above("clearance at " + std::to_string(kDenseSamples) + " samples", sampled, 0.0,
@@ -88,24 +89,25 @@ void check_collisions(Checks& c, const Scene& s, const JointPath& p, const Resul
   // (up to a million intervals when the clearance stays at its minimum over a stretch of r)
   // is needed only to check a claimed clearance.
   CertificateOptions options;
-  if (!r.clearance) options.tolerance = std::numeric_limits<double>::infinity();
+  if (!r.certificates.clearance) options.tolerance = std::numeric_limits<double>::infinity();
   const Certificate cert = certify_path(s.robot, s.world, p, options);
   c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +
                  std::to_string(cert.intervals) + " intervals");
-  const double margin = s.planner.min_clearance;
+  const double margin = o.path.min_clearance;
   if (margin > 0) {
     // The links grown by the margin must be collision-free: a proof that the clearance exceeds it.
     const Certificate grown = certify_path(inflated(s.robot, margin), s.world, p);
     c.at_least("continuous certificate with links grown by min_clearance", grown.collision_free() ? 1.0 : 0.0, 1.0,
                "certified clearance above " + std::to_string(margin) + " m: lower bound " +
                    std::to_string(grown.clearance_lower + margin) + " m");
-    if (r.clearance) c.at_least("claimed clearance is at least min_clearance", *r.clearance, margin);
+    if (r.certificates.clearance)
+      c.at_least("claimed clearance is at least min_clearance", *r.certificates.clearance, margin);
   }
-  if (r.clearance) {
+  if (const auto& claimed = r.certificates.clearance) {
     // The claim must be a lower bound of the true minimum, and within the tolerance of it.
-    c.at_most("claimed clearance is not above the measured", *r.clearance, sampled + kClaimTolerance);
-    c.at_least("claimed clearance is within 1e-6 m of the certified", *r.clearance,
+    c.at_most("claimed clearance is not above the measured", *claimed, sampled + kClaimTolerance);
+    c.at_least("claimed clearance is within 1e-6 m of the certified", *claimed,
                cert.clearance_lower - kClaimTolerance);
   }
 }
@@ -147,20 +149,19 @@ std::vector<double> torque_peaks(const Robot& robot, const JointPath& p, double 
 }
 
 // Eq. 11's denominator a T + (1 - a) S, S the mean torque-vector norm over the samples.
-double trajectory_cost(const Scene& s, const JointPath& p, double t) {
-  const int points = std::max(2, s.planner.samples);
+double trajectory_cost(const Robot& robot, const Options& o, const JointPath& p, double t) {
+  const int points = std::max(2, o.samples);
   double sum = 0.0;
-  for_each_torque(s.robot, p, t, points, [&](const std::vector<double>& tau) {
+  for_each_torque(robot, p, t, points, [&](const std::vector<double>& tau) {
     double squares = 0.0;
     for (double x : tau) squares += x * x;
     sum += std::sqrt(squares);
   });
-  const double a = s.planner.torque_weight;
+  const double a = o.duration.torque_weight;
   return a * t + (1.0 - a) * sum / points;
 }
 
-void check_limits(Checks& c, const Robot& robot, const JointPath& p, const ResultFile& r) {
-  const double t = *r.duration;
+void check_limits(Checks& c, const Robot& robot, const JointPath& p, double t, const std::optional<Peaks>& claim) {
   const std::vector<double> torque = torque_peaks(robot, p, t);
   for (int k = 0; k < p.dof(); ++k) {
     const Link& l = robot.links[static_cast<std::size_t>(k)];
@@ -172,8 +173,8 @@ void check_limits(Checks& c, const Robot& robot, const JointPath& p, const Resul
       c.at_most(joint(name[q], k), measured[q], limit[q] * (1.0 + kLimitTolerance),
                 q < 3 ? "exact peak over the motion"
                       : "peak over " + std::to_string(kTorqueGrid) + " points, refined to the local maximum");
-      if (r.peak) {
-        const std::vector<double>* claimed[4] = {&r.peak->velocity, &r.peak->acceleration, &r.peak->jerk, &r.peak->torque};
+      if (claim) {
+        const std::vector<double>* claimed[4] = {&claim->velocity, &claim->acceleration, &claim->jerk, &claim->torque};
         if (claimed[q]->size() == static_cast<std::size_t>(p.dof()))
           c.agrees("claimed peak " + joint(name[q], k), (*claimed[q])[i], measured[q]);
         else
@@ -190,13 +191,13 @@ void check_torque_everywhere(Checks& c, const Robot& robot, const JointPath& p, 
                  std::to_string(cert.intervals) + " intervals" + (cert.undecided ? " (undecided)" : ""));
 }
 
-void check_claims(Checks& c, const Scene& s, const JointPath& p, const ResultFile& r) {
-  const int intervals = simpson_intervals(s.planner.samples);
+void check_claims(Checks& c, const Trajectory& trajectory, const Result& r) {
+  const int intervals = simpson_intervals(r.options.samples);
   double total = 0.0;
-  for (const Coefficients& k : p.joints) total += travel_distance(k, intervals);
-  if (r.path_fitness) c.agrees("claimed path fitness", *r.path_fitness, 1.0 / total);
-  if (r.trajectory_fitness)
-    c.agrees("claimed trajectory fitness", *r.trajectory_fitness, 1.0 / trajectory_cost(s, p, *r.duration));
+  for (const Coefficients& k : trajectory.path().joints) total += travel_distance(k, intervals);
+  c.agrees("claimed path fitness", r.path.fitness, 1.0 / total);
+  c.agrees("claimed trajectory fitness", r.duration.fitness,
+           1.0 / trajectory_cost(trajectory.robot(), r.options, trajectory.path(), trajectory.duration()));
 }
 
 }  // namespace
@@ -205,21 +206,23 @@ bool Verification::passed() const {
   return !checks.empty() && std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.passed; });
 }
 
-Verification verify(const Scene& scene, const ResultFile& result) {
+Verification verify(const Problem& problem, const Result& result) {
   Checks c;
-  c.at_least("status is success", result.status == "success" ? 1.0 : 0.0, 1.0, "status: " + result.status);
-  if (result.status != "success") return c.take();
-  const auto rows = static_cast<double>(result.coefficients.size());
-  c.at_most("coefficient rows minus joints", std::abs(rows - scene.robot.dof()), 0.0,
+  c.at_least("status is success", result.success() ? 1.0 : 0.0, 1.0,
+             std::string("status: ") + to_string(result.status));
+  if (!result.success() || !result.trajectory) return c.take();
+  const Trajectory& trajectory = *result.trajectory;
+  const auto rows = static_cast<double>(trajectory.dof());
+  c.at_most("coefficient rows minus joints", std::abs(rows - problem.robot.dof()), 0.0,
             "one row of coefficients per joint");
-  if (static_cast<int>(result.coefficients.size()) != scene.robot.dof()) return c.take();
-  const JointPath path{result.coefficients};
-  check_boundaries(c, scene, path);
-  check_joint_ranges(c, scene.robot, path);
-  check_collisions(c, scene, path, result);
-  check_limits(c, scene.robot, path, result);
-  check_torque_everywhere(c, scene.robot, path, *result.duration);
-  check_claims(c, scene, path, result);
+  if (trajectory.dof() != problem.robot.dof()) return c.take();
+  const JointPath& path = trajectory.path();
+  check_boundaries(c, problem, path);
+  check_joint_ranges(c, problem.robot, path);
+  check_collisions(c, problem, path, result);
+  check_limits(c, problem.robot, path, trajectory.duration(), result.duration.peak);
+  check_torque_everywhere(c, problem.robot, path, trajectory.duration());
+  check_claims(c, trajectory, result);
   return c.take();
 }
 

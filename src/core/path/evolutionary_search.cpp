@@ -1,8 +1,8 @@
 // The path search by pagmo2's optimizers on the feasibility rules (feasibility.hpp). pagmo's
 // headers stay in this file: they are heavy to compile.
 //
-// The evaluation budget is shared by planner.lanes independent restart chains, each with its
-// own seeds (from planner.seed and the lane's index) and its own adaptive samples, run in
+// The evaluation budget is shared by options.path.lanes independent restart chains, each with its
+// own seeds (from options.seed and the lane's index) and its own adaptive samples, run in
 // parallel by TBB. Nothing a lane computes depends on another lane or on the thread count, so
 // the result is the same on any number of threads.
 #include "core/path/feasibility.hpp"
@@ -58,7 +58,8 @@ pagmo::algorithm make_algorithm(Optimizer kind, unsigned seed) {
 // The chromosome as a point of the unit box, so that step sizes are relative to the range.
 double gene(double x, double lo, double hi) { return lo + (hi - lo) * x; }
 
-struct Problem {
+// pagmo's user-defined problem: the ranking as one objective over the unit box.
+struct PagmoProblem {
   const PathEvaluator* evaluator = nullptr;
   double lo = 0.0, hi = 1.0;
   std::size_t dim = 1;
@@ -92,12 +93,12 @@ struct LaneResult {
 
 class Lane {
  public:
-  Lane(const Scene& scene, int index, long budget, const Deadline& deadline)
-      : scene_(scene), deadline_(deadline), evaluator_(scene), budget_(budget),
-        seed_(mix(scene.planner.seed ^ mix(static_cast<std::uint64_t>(index) + 1))),
-        kind_(scene.planner.optimizer),
-        size_(scene.planner.optimizer_population > 0 ? scene.planner.optimizer_population : default_population(kind_)),
-        udp_{&evaluator_, scene.planner.coefficient_min, scene.planner.coefficient_max, 2 * scene.start.size()} {}
+  Lane(const Problem& problem, const Options& options, int index, long budget, const Deadline& deadline)
+      : problem_(problem), options_(options), deadline_(deadline), evaluator_(problem, options), budget_(budget),
+        seed_(mix(options.seed ^ mix(static_cast<std::uint64_t>(index) + 1))),
+        kind_(options.path.optimizer),
+        size_(options.path.population > 0 ? options.path.population : default_population(kind_)),
+        udp_{&evaluator_, options.path.coefficients.min, options.path.coefficients.max, 2 * problem.start.size()} {}
   Lane(const Lane&) = delete;  // udp_ points at evaluator_
   Lane& operator=(const Lane&) = delete;
 
@@ -166,7 +167,7 @@ class Lane {
   void consider() {
     const Incumbent candidate = *std::exchange(pending_, std::nullopt);
     const CandidateCheck check =
-        certify_candidate(scene_, JointPath::from_genes(scene_.start, scene_.goal, candidate.genes), deadline_);
+        certify_candidate(problem_, options_, chromosome::decode(problem_, candidate.genes), deadline_);
     if (check.certified) {
       out_.best = candidate;
       if (!out_.first) out_.first = out_.best;
@@ -190,14 +191,15 @@ class Lane {
     return widest;
   }
 
-  const Scene& scene_;
+  const Problem& problem_;
+  const Options& options_;
   const Deadline& deadline_;
   PathEvaluator evaluator_;
   long budget_;
   std::uint64_t seed_, draws_ = 0;
   Optimizer kind_;
   int size_;
-  Problem udp_;
+  PagmoProblem udp_;
   pagmo::population population_;
   pagmo::algorithm algorithm_;
   long used_ = 0;
@@ -211,17 +213,16 @@ class Lane {
 
 }  // namespace
 
-PathSearchResult evolutionary_search(const Scene& scene, const Deadline& deadline) {
-  const PlannerOptions& o = scene.planner;
-  const int lanes = std::max(1, o.lanes);
-  const long total = o.evaluations > 0 ? o.evaluations : kDefaultEvaluations;
+PathSearchResult evolutionary_search(const Problem& problem, const Options& options, const Deadline& deadline) {
+  const int lanes = std::max(1, options.path.lanes);
+  const long total = options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations;
   const long budget = (total + lanes - 1) / lanes;
   std::vector<LaneResult> results(static_cast<std::size_t>(lanes));
-  tbb::parallel_for(0, lanes, [&](int i) { results[static_cast<std::size_t>(i)] = Lane(scene, i, budget, deadline).run(); });
+  tbb::parallel_for(0, lanes, [&](int i) { results[static_cast<std::size_t>(i)] = Lane(problem, options, i, budget, deadline).run(); });
 
   // Lanes in index order, so ties go to the lower index whatever finished first.
   PathSearchResult out;
-  out.optimizer = o.optimizer;
+  out.optimizer = options.path.optimizer;
   const LaneResult* winner = nullptr;
   double least = std::numeric_limits<double>::infinity();
   std::size_t generations = 0;
@@ -241,13 +242,13 @@ PathSearchResult evolutionary_search(const Scene& scene, const Deadline& deadlin
       if (!r.history.empty()) out.ga.history[g] = std::max(out.ga.history[g], r.history[std::min(g, r.history.size() - 1)]);
   for (const LaneResult& r : results)
     if (r.first && (!out.ga.escape || r.first->generation < out.ga.escape->generation))
-      out.ga.escape = GaIndividual{r.first->genes, 1.0 / r.first->distance, r.first->generation};
+      out.ga.escape = Individual{r.first->genes, 1.0 / r.first->distance, r.first->generation};
   if (!winner) return out;
 
   out.found = true;
   out.violation = 0.0;
-  out.ga.best = GaIndividual{winner->best->genes, 1.0 / winner->best->distance, winner->best->generation};
-  out.path = JointPath::from_genes(scene.start, scene.goal, winner->best->genes);
+  out.ga.best = Individual{winner->best->genes, 1.0 / winner->best->distance, winner->best->generation};
+  out.path = chromosome::decode(problem, winner->best->genes);
   out.fitness = out.ga.best.fitness;
   return out;
 }

@@ -1,5 +1,6 @@
 #include "core/path/feasibility.hpp"
 
+#include "core/path/chromosome.hpp"
 #include "core/path/path_search.hpp"
 #include "heptaplan/world.hpp"
 
@@ -18,16 +19,11 @@ bool better(const PathEvaluation& a, const PathEvaluation& b) {
 
 namespace {
 
-std::array<double, 3> basis_at(double r) {
-  const double b = r * r * r * (r - 1) * (r - 1) * (r - 1);
-  return {r * r * r * (10.0 + r * (-15.0 + 6.0 * r)), b, b * (r + 3.0)};
-}
-
 // An upper bound on f_1 + ... + f_N for genes within the coefficient range: Simpson's rule has
 // positive weights, so f_k <= max sqrt(1 + theta'^2) <= 1 + max |theta'|, and
 // |theta'| <= 3|a3| + 4|a4| + 5|a5| + 6|a6| + 7|a7| with a3..a5 from joint_polynomial.
-double distance_bound(const Scene& s) {
-  const double a = std::max(std::abs(s.planner.coefficient_min), std::abs(s.planner.coefficient_max));
+double distance_bound(const Problem& s, const Options& o) {
+  const double a = std::max(std::abs(o.path.coefficients.min), std::abs(o.path.coefficients.max));
   double total = 1.0;
   for (std::size_t k = 0; k < s.start.size(); ++k) {
     const double span = std::abs(s.goal[k] - s.start[k]);
@@ -38,7 +34,7 @@ double distance_bound(const Scene& s) {
 
 // An upper bound on the mean clearance deficit: a link's signed distance is at least minus its
 // radius and the obstacle's diameter (no point of the link lies deeper than that).
-double deficit_bound(const Scene& s) {
+double deficit_bound(const Problem& s, const Options& o) {
   double obstacles = 0.0;
   for (const Polygon& p : s.world.polygons) {
     const Box b = bounding_box(p);
@@ -47,43 +43,42 @@ double deficit_bound(const Scene& s) {
   for (const Circle& c : s.world.circles) obstacles += 2 * c.radius;
   const auto count = static_cast<double>(s.world.polygons.size() + s.world.circles.size());
   double total = 1.0;
-  for (const Link& link : s.robot.links) total += obstacles + count * (s.planner.min_clearance + link.radius);
+  for (const Link& link : s.robot.links) total += obstacles + count * (o.path.min_clearance + link.radius);
   return total;
 }
 
 }  // namespace
 
-PathEvaluator::PathEvaluator(const Scene& scene)
-    : scene_(scene), samples_(static_cast<std::size_t>(std::max(2, scene.planner.samples))), pieces_(convex_pieces(scene.world)), intervals_(simpson_intervals(scene.planner.samples)),
-      offset_(distance_bound(scene)), coarse_offset_(offset_ + deficit_bound(scene)),
-      out_of_range_offset_(coarse_offset_ + deficit_bound(scene)) {
-  const int n = std::max(2, scene.planner.samples);
+PathEvaluator::PathEvaluator(const Problem& problem, const Options& options)
+    : problem_(problem), options_(options), samples_(static_cast<std::size_t>(std::max(2, options.samples))),
+      pieces_(convex_pieces(problem.world)), intervals_(simpson_intervals(options.samples)),
+      offset_(distance_bound(problem, options)), coarse_offset_(offset_ + deficit_bound(problem, options)),
+      out_of_range_offset_(coarse_offset_ + deficit_bound(problem, options)) {
+  const int n = std::max(2, options.samples);
   for (int i = 0; i < n; ++i) {
     r_.push_back(static_cast<double>(i) / (n - 1));
-    basis_.push_back(basis_at(r_.back()));
+    basis_.push_back(chromosome::basis_at(r_.back()));
   }
 }
 
 bool PathEvaluator::add_sample(double r) {
   if (std::find(r_.begin(), r_.end(), r) != r_.end()) return false;
   r_.push_back(r);
-  basis_.push_back(basis_at(r));
+  basis_.push_back(chromosome::basis_at(r));
   return true;
 }
 
 PathEvaluation PathEvaluator::operator()(std::span<const double> genes) const {
-  const Robot& robot = scene_.robot;
+  const Robot& robot = problem_.robot;
   const auto n = static_cast<std::size_t>(robot.dof());
-  const double margin = scene_.planner.min_clearance;
+  const double margin = options_.path.min_clearance;
   thread_local std::vector<double> theta;  // the angles at every checked point, row by row
   theta.resize(n * basis_.size());
   PathEvaluation e;
   double excess = 0.0;
   for (std::size_t i = 0; i < basis_.size(); ++i) {
-    const auto [quintic, b6, b7] = basis_[i];
     for (std::size_t k = 0; k < n; ++k) {
-      const double q = scene_.start[k] + (scene_.goal[k] - scene_.start[k]) * quintic + genes[2 * k] * b6 +
-                       genes[2 * k + 1] * b7;
+      const double q = chromosome::angle(basis_[i], problem_, genes, k);
       const Link& link = robot.links[k];
       excess += std::max(0.0, link.joint_min - q) + std::max(0.0, q - link.joint_max);
       theta[i * n + k] = q;
@@ -103,13 +98,13 @@ PathEvaluation PathEvaluator::operator()(std::span<const double> genes) const {
   auto pass = [&](bool coarse) {
     for (std::size_t i = 0; i < basis_.size(); ++i) {
       if ((i % kCoarse == 0 && i < samples_) != coarse) continue;
-      const ArmDeficit d = arm_deficit(robot, scene_.world, pieces_, std::span<const double>(theta.data() + i * n, n), margin);
+      const ArmDeficit d = arm_deficit(robot, problem_.world, pieces_, std::span<const double>(theta.data() + i * n, n), margin);
       deficit += d.deficit;
       contact = contact || d.collides;
       ++counted;
     }
   };
-  if (!scene_.world.empty()) {
+  if (!problem_.world.empty()) {
     pass(true);
     e.fine = !contact && deficit == 0.0;
     if (e.fine) pass(false);
@@ -117,7 +112,7 @@ PathEvaluation PathEvaluator::operator()(std::span<const double> genes) const {
   e.violation = deficit / static_cast<double>(std::max<std::size_t>(counted, 1));
   e.feasible = deficit == 0.0 && !contact;
   if (e.feasible)
-    for (const Coefficients& c : JointPath::from_genes(scene_.start, scene_.goal, genes).joints)
+    for (const Coefficients& c : chromosome::decode(problem_, genes).joints)
       e.distance += travel_distance(c, intervals_);
   return e;
 }

@@ -10,7 +10,9 @@
 #pragma once
 
 #include "heptaplan/joint_path.hpp"
-#include "heptaplan/io/scene.hpp"
+#include "core/path/chromosome.hpp"
+#include "heptaplan/options.hpp"
+#include "heptaplan/problem.hpp"
 
 #include <array>
 #include <span>
@@ -34,8 +36,9 @@ bool better(const PathEvaluation& a, const PathEvaluation& b);
 
 class PathEvaluator {
  public:
-  // Checks planner.samples evenly spaced points of r with margin planner.min_clearance.
-  explicit PathEvaluator(const Scene& scene);
+  // Checks options.samples evenly spaced points of r with margin options.path.min_clearance.
+  // Keeps references to both.
+  PathEvaluator(const Problem& problem, const Options& options);
 
   // The clearance deficit of link k at r is the sum over obstacles of
   // max(0, margin - signed clearance), world.hpp's arm_deficit; the joint-limit excess of joint
@@ -61,12 +64,13 @@ class PathEvaluator {
 
  private:
   static constexpr std::size_t kCoarse = 4;
-  const Scene& scene_;
+  const Problem& problem_;
+  const Options& options_;
   std::size_t samples_;  // the evenly spaced points come first in r_; added ones after
   std::vector<std::vector<Polygon>> pieces_;
   std::vector<double> r_;
-  std::vector<std::array<double, 3>> basis_;  // as PathFitness: quintic, r^3 (r-1)^3, r^3 (r-1)^3 (r+3)
-  int intervals_;                              // Simpson intervals of Eq. 9, from planner.samples
+  std::vector<chromosome::Basis> basis_;  // at each checked point
+  int intervals_;                              // Simpson intervals of Eq. 9, from options.samples
   double offset_, coarse_offset_, out_of_range_offset_;
 };
 

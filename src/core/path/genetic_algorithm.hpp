@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/deadline.hpp"
+#include "heptaplan/result.hpp"  // Individual
 
 #include <cstdint>
 #include <functional>
@@ -23,15 +24,10 @@ struct GaOptions {
   const Deadline* deadline = nullptr;  // checked before each generation after the first
 };
 
-struct GaIndividual {
-  std::vector<double> genes;
-  double fitness = 0.0;
-  int generation = 0;  // 1-based generation in which it was first the best
-};
 
 struct GaResult {
-  GaIndividual best;                    // the best at the end (fitness 0 if none escaped)
-  std::optional<GaIndividual> escape;   // the first best with non-zero fitness
+  Individual best;                    // the best at the end (fitness 0 if none escaped)
+  std::optional<Individual> escape;   // the first best with non-zero fitness
   std::vector<double> history;          // best fitness of each generation
   long evaluations = 0;                 // fitness calls made
   long rejected = 0;                    // best candidates that failed `certify`

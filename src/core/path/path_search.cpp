@@ -26,40 +26,31 @@ double travel_distance(const Coefficients& c, int intervals) {
   return sum * h / 3.0;
 }
 
-PathFitness::PathFitness(const Scene& scene) : scene_(scene) {
-  const int n = std::max(2, scene.planner.samples);
-  for (int i = 0; i < n; ++i) {
-    const double r = static_cast<double>(i) / (n - 1), b = r * r * r * (r - 1) * (r - 1) * (r - 1);
-    basis_.push_back({r * r * r * (10.0 + r * (-15.0 + 6.0 * r)), b, b * (r + 3.0)});
-  }
-}
-
-JointPath PathFitness::path(std::span<const double> genes) const {
-  return JointPath::from_genes(scene_.start, scene_.goal, genes);
+PathFitness::PathFitness(const Problem& problem, const Options& options) : problem_(problem) {
+  const int n = std::max(2, options.samples);
+  for (int i = 0; i < n; ++i) basis_.push_back(chromosome::basis_at(static_cast<double>(i) / (n - 1)));
 }
 
 double PathFitness::operator()(std::span<const double> genes) const {
-  const Robot& robot = scene_.robot;
+  const Robot& robot = problem_.robot;
   const auto n = static_cast<std::size_t>(robot.dof());
   // Angles at every sample, row by row; kept for the collision pass.
   thread_local std::vector<double> theta;
   theta.resize(basis_.size() * n);
   // Joint ranges first: they are cheap and reject most random chromosomes.
   for (std::size_t i = 0; i < basis_.size(); ++i) {
-    const auto [quintic, b6, b7] = basis_[i];
     for (std::size_t k = 0; k < n; ++k) {
-      const double q = scene_.start[k] + (scene_.goal[k] - scene_.start[k]) * quintic + genes[2 * k] * b6 +
-                       genes[2 * k + 1] * b7;
+      const double q = chromosome::angle(basis_[i], problem_, genes, k);
       if (q < robot.links[k].joint_min || q > robot.links[k].joint_max) return 0.0;
       theta[i * n + k] = q;
     }
   }
-  if (!scene_.world.empty())
+  if (!problem_.world.empty())
     for (std::size_t i = 0; i < basis_.size(); ++i)
-      if (arm_collides(robot, scene_.world, std::span<const double>(theta.data() + i * n, n))) return 0.0;
+      if (arm_collides(robot, problem_.world, std::span<const double>(theta.data() + i * n, n))) return 0.0;
   const int intervals = simpson_intervals(static_cast<int>(basis_.size()));
   double total = 0.0;
-  for (const Coefficients& c : path(genes).joints) total += travel_distance(c, intervals);
+  for (const Coefficients& c : chromosome::decode(problem_, genes).joints) total += travel_distance(c, intervals);
   return 1.0 / total;
 }
 
@@ -85,12 +76,13 @@ bool within_joint_limits(const Robot& robot, const JointPath& path) {
   return true;
 }
 
-CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, const Deadline& deadline) {
+CandidateCheck certify_candidate(const Problem& problem, const Options& options, const JointPath& path,
+                                 const Deadline& deadline) {
   // Joint ranges: the worst excess sits at an end or at a real root of the joint's velocity.
   CandidateCheck out;
   double worst = 0.0;
   for (int k = 0; k < path.dof(); ++k) {
-    const Link& link = scene.robot.links[static_cast<std::size_t>(k)];
+    const Link& link = problem.robot.links[static_cast<std::size_t>(k)];
     const Coefficients& c = path.joints[static_cast<std::size_t>(k)];
     for (double r : real_roots(derivative(c), 0.0, 1.0)) {
       const double q = path.value(k, r), excess = std::max(link.joint_min - q, q - link.joint_max);
@@ -99,7 +91,7 @@ CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, cons
   }
   if (worst > 0) return out;
   const Certificate cert =
-      certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, path, proof_only(deadline));
+      certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, path, proof_only(deadline));
   out.certified = cert.collision_free();
   out.witness = cert.witness;
   return out;
@@ -107,23 +99,28 @@ CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, cons
 
 namespace {
 
-PathSearchResult paper_ga(const Scene& scene, const Deadline& deadline) {
-  const PlannerOptions& o = scene.planner;
-  const PathFitness fitness(scene);
-  const GaOptions ga{o.population,      o.path_generations, o.mutation_rate, o.selection_rate,
-                     o.coefficient_min, o.coefficient_max,  o.seed,           &deadline};
+PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadline& deadline) {
+  const PathFitness fitness(problem, o);
+  const GaOptions ga{.population = o.ga.population,
+                     .generations = o.path.generations,
+                     .mutation_rate = o.ga.mutation_rate,
+                     .selection_rate = o.ga.selection_rate,
+                     .gene_min = o.path.coefficients.min,
+                     .gene_max = o.path.coefficients.max,
+                     .seed = o.seed,
+                     .deadline = &deadline};
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
-  const Robot robot = inflated(scene.robot, o.min_clearance);
+  const Robot robot = inflated(problem.robot, o.path.min_clearance);
   const CertificateOptions certify_options = proof_only(deadline);
   const Certify certify = [&](std::span<const double> genes) {
-    const JointPath p = fitness.path(genes);
-    return within_joint_limits(scene.robot, p) && certify_path(robot, scene.world, p, certify_options).collision_free();
+    const JointPath p = chromosome::decode(problem, genes);
+    return within_joint_limits(problem.robot, p) && certify_path(robot, problem.world, p, certify_options).collision_free();
   };
 
   PathSearchResult out;
   out.optimizer = Optimizer::paper_ga;
-  out.ga = run_genetic_algorithm(2 * scene.robot.dof(), ga, evaluate, certify);
-  out.path = fitness.path(out.ga.best.genes);
+  out.ga = run_genetic_algorithm(2 * problem.robot.dof(), ga, evaluate, certify);
+  out.path = chromosome::decode(problem, out.ga.best.genes);
   out.found = out.ga.best.fitness > 0.0;
   if (out.found) out.fitness = out.ga.best.fitness;
   return out;
@@ -131,16 +128,16 @@ PathSearchResult paper_ga(const Scene& scene, const Deadline& deadline) {
 
 }  // namespace
 
-PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
-  PathSearchResult out = scene.planner.optimizer == Optimizer::paper_ga ? paper_ga(scene, deadline)
-                                                                         : evolutionary_search(scene, deadline);
+PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline) {
+  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga ? paper_ga(problem, options, deadline)
+                                                                        : evolutionary_search(problem, options, deadline);
   if (!out.found) return out;
-  const int intervals = simpson_intervals(scene.planner.samples);
+  const int intervals = simpson_intervals(options.samples);
   out.joint_distance.clear();
   for (const Coefficients& c : out.path.joints) out.joint_distance.push_back(travel_distance(c, intervals));
   CertificateOptions tight;
   tight.deadline = &deadline;
-  out.certificate = certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, out.path, tight);
+  out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, out.path, tight);
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
   // confirm the path then.

@@ -4,9 +4,11 @@
 
 #include "core/certify/certificate.hpp"
 #include "core/deadline.hpp"
+#include "core/path/chromosome.hpp"
 #include "core/path/genetic_algorithm.hpp"
 #include "heptaplan/joint_path.hpp"
-#include "heptaplan/io/scene.hpp"
+#include "heptaplan/options.hpp"
+#include "heptaplan/problem.hpp"
 
 #include <array>
 #include <vector>
@@ -25,15 +27,12 @@ int simpson_intervals(int samples);
 // death penalty), else 1 / (f_1 + ... + f_N).
 class PathFitness {
  public:
-  explicit PathFitness(const Scene& scene);
+  PathFitness(const Problem& problem, const Options& options);  // keeps a reference to problem
   double operator()(std::span<const double> genes) const;
-  JointPath path(std::span<const double> genes) const;
 
  private:
-  const Scene& scene_;
-  // At each checked point r: the quintic 10r^3 - 15r^4 + 6r^5 and the shapes r^3 (r-1)^3 and
-  // r^3 (r-1)^3 (r+3) that a6 and a7 multiply (joint_path.hpp), so an angle costs 3 products.
-  std::vector<std::array<double, 3>> basis_;
+  const Problem& problem_;
+  std::vector<chromosome::Basis> basis_;  // at each checked point
 };
 
 struct PathSearchResult {
@@ -49,18 +48,19 @@ struct PathSearchResult {
   double violation = 0.0;            // feasibility.hpp's measure of the best (0 when found)
 };
 
-// planner.optimizer selects the search:
+// options.path.optimizer selects the search:
 // paper_ga: the paper's GA with the death penalty. Every candidate that becomes the best is
 // certified continuously (certificate.hpp) and the joint ranges are checked exactly; one that
 // fails is marked infeasible and the search carries on.
 // Once `deadline` expires a search stops after the current generation (a certificate cut
 // short counts as failed).
-// cmaes, sade, de, pso: pagmo2's optimizers on feasibility.hpp's ranking, in planner.lanes
+// cmaes, sade, de, pso: pagmo2's optimizers on feasibility.hpp's ranking, in options.path.lanes
 // independent restart chains (evolutionary_search.cpp).
-PathSearchResult search_path(const Scene& scene, const Deadline& deadline = {});
+PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline = {});
 // The pagmo search alone, without the final tight certificate and Eq. 9 distances that
 // search_path adds to whatever either search found.
-PathSearchResult evolutionary_search(const Scene& scene, const Deadline& deadline = {});
+PathSearchResult evolutionary_search(const Problem& problem, const Options& options,
+                                     const Deadline& deadline = {});
 
 // Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
 // of the robot grown by min_clearance. On failure, `witness` is an r where it fails.
@@ -68,7 +68,8 @@ struct CandidateCheck {
   bool certified = false;
   double witness = 0.0;
 };
-CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, const Deadline& deadline = {});
+CandidateCheck certify_candidate(const Problem& problem, const Options& options, const JointPath& path,
+                                 const Deadline& deadline = {});
 
 // True when every joint of `path` stays within its limits for all r (exact extrema).
 bool within_joint_limits(const Robot& robot, const JointPath& path);

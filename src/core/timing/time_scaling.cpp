@@ -141,15 +141,15 @@ UInterval intersect(UInterval a, const UInterval& b) {
 
 // The interval of T that the kinematic limits, `torque` (an interval of u = 1/T^2) and
 // duration_range allow; found false when empty.
-DurationResult duration_interval(const KinematicBound& kin, UInterval u, const PlannerOptions& o) {
+DurationResult duration_interval(const KinematicBound& kin, UInterval u, const Options& o) {
   DurationResult out;
   auto cap = [&](double t, const std::string& why) {
     if (t > 0.0 && 1.0 / (t * t) <= u.hi) u.hi = 1.0 / (t * t), u.binding = why;
   };
   cap(kin.duration, kin.binding);
-  cap(o.duration_min, "duration_range");
+  cap(o.duration.range.min, "duration_range");
   if (std::isinf(u.hi)) cap(kShortestDuration, "nothing (the path does not move)");
-  u.lo = std::max(u.lo, 1.0 / (o.duration_max * o.duration_max));
+  u.lo = std::max(u.lo, 1.0 / (o.duration.range.max * o.duration.range.max));
   if (u.empty()) return out;
   out.found = true;
   out.feasible_min = 1.0 / std::sqrt(u.hi);
@@ -192,7 +192,7 @@ double torque_ratio(const Robot& robot, const DurationProfile& p, double duratio
 // Cutting planes: the interval from the check grid (plus the points added so far) is certified
 // for all r at both ends; as |A u + G| is convex in u, that certifies every T in between. A
 // violation at an end adds its local torque peak as a constraint, and the interval is redone.
-DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, const Options& o,
                                   const Deadline& deadline) {
   auto uncertified = [&] {
     DurationResult none;
@@ -228,14 +228,14 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   return uncertified();
 }
 
-DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const Options& o,
                               const Deadline& deadline) {
   DurationResult out = feasible_durations(robot, p, o, deadline);
   if (!out.found) return out;
   const double t_lo = out.feasible_min, t_hi = out.feasible_max;
 
   // Best-first branch and bound on [t_lo, t_hi]; a T + (1 - a) S(T) >= a t1 + (1 - a) min S.
-  const double a = o.torque_weight;
+  const double a = o.duration.torque_weight;
   auto cost = [&](double t) { return duration_cost(p, t, a); };
   auto bound = [&](double t1, double t2) {
     return a * t1 + (1.0 - a) * torque_term(p, 1.0 / (t2 * t2), 1.0 / (t1 * t1));
@@ -264,7 +264,7 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
   return out;
 }
 
-DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const PlannerOptions& o,
+DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const Options& o,
                            const Deadline& deadline) {
   // Eq. 10 at the samples: T meets the kinematic limits and the torque limits at the samples
   // exactly when T >= the kinematic bound and 1/T^2 lies in the samples' torque interval.
@@ -273,7 +273,7 @@ DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const P
   const Fitness fitness = [&](std::span<const double> genes) {
     const double t = genes[0], u = 1.0 / (t * t);
     if (!(t > 0.0) || t < kinematic || u < at_samples.lo || u > at_samples.hi) return 0.0;
-    return 1.0 / duration_cost(p, t, o.torque_weight);
+    return 1.0 / duration_cost(p, t, o.duration.torque_weight);
   };
   // The exact feasible interval is the yardstick reported beside the GA's answer, and the
   // check on the full torque grid: that check holds exactly where T lies in the interval.
@@ -282,9 +282,14 @@ DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const P
     return out.found && genes[0] >= out.feasible_min && genes[0] <= out.feasible_max;
   };
   // A stream of its own, so the duration search does not replay the path search's draws.
-  const GaOptions ga{o.population,   o.trajectory_generations, o.mutation_rate,
-                     o.selection_rate, o.duration_min,         o.duration_max,
-                     o.seed ^ 0x9E3779B97F4A7C15ull, &deadline};
+  const GaOptions ga{.population = o.ga.population,
+                     .generations = o.duration.generations,
+                     .mutation_rate = o.ga.mutation_rate,
+                     .selection_rate = o.ga.selection_rate,
+                     .gene_min = o.duration.range.min,
+                     .gene_max = o.duration.range.max,
+                     .seed = o.seed ^ 0x9E3779B97F4A7C15ull,
+                     .deadline = &deadline};
   out.ga = run_genetic_algorithm(1, ga, fitness, certify);
   out.found = out.ga->best.fitness > 0.0;
   out.duration = out.found ? out.ga->best.genes[0] : 0.0;

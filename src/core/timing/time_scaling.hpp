@@ -6,7 +6,8 @@
 #include "core/deadline.hpp"
 #include "core/path/genetic_algorithm.hpp"
 #include "heptaplan/joint_path.hpp"
-#include "heptaplan/io/scene.hpp"
+#include "heptaplan/options.hpp"
+#include "heptaplan/robot.hpp"
 
 #include <optional>
 #include <string>
@@ -57,16 +58,16 @@ struct DurationResult {
 // the interval is certified for all r (torque_certified). Every solver here gives up, or keeps
 // the best certified answer so far, once `deadline` expires.
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile,
-                                  const PlannerOptions& options, const Deadline& deadline = {});
+                                  const Options& options, const Deadline& deadline = {});
 
 // Global optimum of Eq. 11 over the exactly computed feasible interval of T: branch and bound
 // on T with a rigorous lower bound of the torque term on each sub-interval.
 DurationResult exact_duration(const Robot& robot, const DurationProfile& profile,
-                              const PlannerOptions& options, const Deadline& deadline = {});
+                              const Options& options, const Deadline& deadline = {});
 
 // The paper's GA over T in duration_range with Eq. 10's death penalty (kinematic limits
 // exact, torque at the samples); the best is re-checked on the full torque grid.
 DurationResult ga_duration(const Robot& robot, const DurationProfile& profile,
-                           const PlannerOptions& options, const Deadline& deadline = {});
+                           const Options& options, const Deadline& deadline = {});
 
 }  // namespace heptaplan

@@ -1,0 +1,57 @@
+// How to plan. Every default of the paper's settings is the paper's value; the rest are
+// heptaplan's own. `optimizer = paper_ga` with `duration.search = ga` is the paper's method.
+#pragma once
+
+#include <cstdint>
+
+namespace heptaplan {
+
+// The path search: the paper's death-penalty GA, or a pagmo2 optimizer ranking candidates by
+// feasibility rules.
+enum class Optimizer { paper_ga, cmaes, sade, de, pso };
+// The duration search: the paper's GA over T, or the exact optimum over the feasible set of T.
+enum class DurationSearch { ga, exact };
+
+const char* to_string(Optimizer optimizer);            // "paper-ga", "cmaes", ...
+const char* to_string(DurationSearch duration_search);  // "ga", "exact"
+
+struct Range {
+  double min = 0.0, max = 0.0;
+};
+
+// The paper's real-coded GA, shared by both steps of its method.
+struct GeneticOptions {
+  int population = 20;
+  double mutation_rate = 0.3;
+  double selection_rate = 0.5;  // fraction of the population kept each generation
+};
+
+// Step 1: the joint path.
+struct PathOptions {
+  Optimizer optimizer = Optimizer::sade;
+  int generations = 100;                  // of the paper's GA
+  Range coefficients{-100.0, 100.0};      // range of a6 and a7 of every joint
+  long evaluations = 0;                   // of a pagmo optimizer; 0 = its default budget
+  int population = 0;                     // of a pagmo optimizer; 0 = its default
+  int lanes = 1;                          // independent restart chains sharing the evaluations
+  double min_clearance = 0.0;             // m: the certified clearance a success must keep
+};
+
+// Step 2: the total time T.
+struct DurationOptions {
+  DurationSearch search = DurationSearch::exact;
+  int generations = 1000;                 // of the paper's GA
+  Range range{0.0, 100.0};                // s, searched for T (T itself must be > 0)
+  double torque_weight = 0.9;             // the weighting factor a of Eq. 11
+};
+
+struct Options {
+  std::uint64_t seed = 1;
+  int samples = 101;         // points of r checked along the path while searching (and Eq. 11's)
+  double time_limit = 10.0;  // s of wall time per plan
+  GeneticOptions ga;
+  PathOptions path;
+  DurationOptions duration;
+};
+
+}  // namespace heptaplan

@@ -1,0 +1,83 @@
+// What a plan returns: its status, the certified trajectory, and the record of both searches
+// and certificates. heptaplan/io/result.hpp reads and writes it as result.json.
+#pragma once
+
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/options.hpp"
+#include "heptaplan/trajectory.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace heptaplan {
+
+enum class Status { success, no_collision_free_path, no_feasible_duration };
+const char* to_string(Status status);
+
+// A GA's best individual and the generation (1-based) in which it first was the best.
+struct Individual {
+  std::vector<double> genes;
+  double fitness = 0.0;
+  int generation = 0;
+};
+
+// The largest |value| of each quantity over the whole motion, per joint.
+struct Peaks {
+  std::vector<double> velocity, acceleration, jerk, torque;
+};
+
+struct PathReport {                       // step 1
+  std::optional<JointPath> path;          // the certified path, when one was found
+  double fitness = 0.0;                   // Eq. 8: 1 / (f_1 + ... + f_N)
+  std::vector<double> joint_distance;     // f_k of Eq. 9
+  std::vector<double> history;            // best fitness of each generation
+  std::optional<Individual> escape;       // the first best with non-zero fitness
+  std::optional<Individual> evolved;      // the final best
+  long evaluations = 0;
+  long rejected = 0;                      // best candidates the continuous certificate refused
+  int restarts = 0;                       // pagmo optimizers: fresh populations after a stall
+  int samples_added = 0;                  // pagmo optimizers: points of r added where contact was found
+  std::optional<double> violation;        // pagmo optimizers: the best's constraint violation
+
+  // The first generation whose best fitness is non-zero.
+  std::optional<int> escape_generation() const {
+    return escape ? std::optional<int>(escape->generation) : std::nullopt;
+  }
+};
+
+struct DurationReport {                   // step 2
+  double fitness = 0.0;                   // F2 of Eq. 11
+  std::optional<Peaks> peak;              // of the trajectory, when there is one
+  Range feasible;                         // every T in it meets every limit (when a path was found)
+  std::string binding;                    // the limit that sets the shortest feasible T
+  int torque_points_added = 0;            // local torque peaks added to the check grid
+  std::vector<double> history;            // the paper's GA: best fitness of each generation
+  std::optional<Individual> escape, evolved;
+};
+
+struct Certificates {
+  std::optional<double> clearance;        // m, certified lower bound (within 1e-6); none without obstacles
+  long intervals = 0;                     // sub-intervals of r the collision certificate examined
+  bool torque = false;                    // torque proven within its limit for all r
+};
+
+struct Timings {
+  double path_seconds = 0.0, duration_seconds = 0.0, total_seconds = 0.0;
+};
+
+struct Result {
+  std::string problem;                    // the problem's name
+  Status status = Status::no_collision_free_path;
+  Options options;                        // as used
+  std::optional<Trajectory> trajectory;   // present exactly on success
+  PathReport path;
+  DurationReport duration;
+  Certificates certificates;
+  Timings timing;
+  bool time_limit_reached = false;        // options.time_limit cut a search short
+
+  bool success() const { return status == Status::success; }
+};
+
+}  // namespace heptaplan

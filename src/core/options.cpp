@@ -1,0 +1,20 @@
+#include "heptaplan/options.hpp"
+
+namespace heptaplan {
+
+const char* to_string(Optimizer optimizer) {
+  switch (optimizer) {
+    case Optimizer::paper_ga: return "paper-ga";
+    case Optimizer::cmaes: return "cmaes";
+    case Optimizer::sade: return "sade";
+    case Optimizer::de: return "de";
+    case Optimizer::pso: return "pso";
+  }
+  return "unknown";
+}
+
+const char* to_string(DurationSearch duration_search) {
+  return duration_search == DurationSearch::exact ? "exact" : "ga";
+}
+
+}  // namespace heptaplan

@@ -1,0 +1,93 @@
+#include "heptaplan/plan.hpp"
+
+#include "core/certify/torque_certificate.hpp"
+#include "core/deadline.hpp"
+#include "core/path/path_search.hpp"
+#include "core/timing/motion_peaks.hpp"
+#include "core/timing/time_scaling.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace heptaplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void check_problem(const Problem& problem) {
+  const auto n = static_cast<std::size_t>(problem.robot.dof());
+  if (problem.start.size() != n || problem.goal.size() != n)
+    throw std::invalid_argument("plan: the start and the goal need one angle per link");
+}
+
+void record_path_search(const PathSearchResult& step1, const Options& options, PathReport& out) {
+  out.history = step1.ga.history;
+  out.escape = step1.ga.escape;
+  if (step1.found) out.evolved = step1.ga.best;
+  out.evaluations = step1.ga.evaluations;
+  out.rejected = step1.ga.rejected;
+  out.restarts = step1.restarts;
+  out.samples_added = step1.samples_added;
+  if (options.path.optimizer != Optimizer::paper_ga) out.violation = step1.violation;
+  if (!step1.found) return;
+  out.path = step1.path;
+  out.fitness = step1.fitness;
+  out.joint_distance = step1.joint_distance;
+}
+
+void record_duration_search(const DurationResult& step2, DurationReport& out) {
+  if (step2.ga) {
+    out.history = step2.ga->history;
+    out.escape = step2.ga->escape;
+    if (step2.found) out.evolved = step2.ga->best;
+  }
+  out.feasible = {step2.feasible_min, step2.feasible_max};
+  out.binding = step2.binding;
+  out.torque_points_added = step2.torque_points_added;
+}
+
+}  // namespace
+
+Result plan(const Problem& problem, const Options& options) {
+  check_problem(problem);
+  const auto start = Clock::now();
+  const Deadline deadline(options.time_limit);
+  Result result;
+  result.problem = problem.name;
+  result.options = options;
+  auto finish = [&](Status status) {
+    result.status = status;
+    result.time_limit_reached = deadline.reached();
+    result.timing.total_seconds = seconds_since(start);
+    return result;
+  };
+
+  const PathSearchResult step1 = search_path(problem, options, deadline);
+  result.timing.path_seconds = seconds_since(start);
+  record_path_search(step1, options, result.path);
+  if (!step1.found) return finish(Status::no_collision_free_path);
+  // Certified with the links grown by min_clearance, so the arm's own clearance is that much more.
+  if (!problem.world.empty())
+    result.certificates.clearance = step1.certificate.clearance_lower + options.path.min_clearance;
+  result.certificates.intervals = step1.certificate.intervals;
+
+  const auto step2_start = Clock::now();
+  const DurationProfile profile = duration_profile(problem.robot, step1.path, options.samples);
+  const DurationResult step2 = options.duration.search == DurationSearch::exact
+                                   ? exact_duration(problem.robot, profile, options, deadline)
+                                   : ga_duration(problem.robot, profile, options, deadline);
+  result.timing.duration_seconds = seconds_since(step2_start);
+  record_duration_search(step2, result.duration);
+  result.certificates.torque = step2.torque_certified;
+  if (!step2.found) return finish(Status::no_feasible_duration);
+  result.duration.fitness = step2.fitness;
+  result.duration.peak = motion_peaks(problem.robot, profile, step2.duration);
+  result.trajectory.emplace(problem.robot, step1.path, step2.duration);
+  return finish(Status::success);
+}
+
+}  // namespace heptaplan

@@ -1,0 +1,44 @@
+#include "heptaplan/trajectory.hpp"
+
+#include "heptaplan/kinematics.hpp"
+#include "core/model/dynamics.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+namespace heptaplan {
+
+Trajectory::Trajectory(Robot robot, JointPath path, double duration)
+    : robot_(std::move(robot)), path_(std::move(path)), duration_(duration) {
+  if (path_.dof() != robot_.dof()) throw std::invalid_argument("Trajectory: the path needs one row per link");
+  if (!(duration_ > 0.0)) throw std::invalid_argument("Trajectory: the duration must be positive");
+}
+
+State Trajectory::state(double t) const {
+  State out;
+  state_at(std::clamp(t / duration_, 0.0, 1.0), out);
+  out.time = std::clamp(t, 0.0, duration_);
+  return out;
+}
+
+// Time derivatives are the r-derivatives divided by T, T^2, T^3 (t = r T).
+void Trajectory::state_at(double r, State& out) const {
+  const auto n = static_cast<std::size_t>(dof());
+  for (auto* v : {&out.angle, &out.velocity, &out.acceleration, &out.jerk, &out.torque}) v->resize(n);
+  path_.evaluate(r, 0, out.angle);
+  path_.evaluate(r, 1, out.velocity);
+  path_.evaluate(r, 2, out.acceleration);
+  path_.evaluate(r, 3, out.jerk);
+  const double t = duration_;
+  for (std::size_t k = 0; k < n; ++k) {
+    out.velocity[k] /= t;
+    out.acceleration[k] /= t * t;
+    out.jerk[k] /= t * t * t;
+  }
+  inverse_dynamics(robot_, out.angle, out.velocity, out.acceleration, robot_.gravity, out.torque);
+  out.time = r * t;
+  out.tip = joint_positions(robot_, out.angle).back();
+}
+
+}  // namespace heptaplan
