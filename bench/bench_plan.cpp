@@ -2,8 +2,10 @@
 // Run: make bench  (or build/bench/heptaplan_bench --benchmark_repetitions=10)
 #include "core/certify/certificate.hpp"
 #include "core/path/feasibility.hpp"
-#include "heptaplan/planner.hpp"
-#include "heptaplan/io/result.hpp"
+#include "core/path/path_search.hpp"
+#include "core/timing/time_scaling.hpp"
+#include "heptaplan/plan.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "core/certify/torque_certificate.hpp"
 #include "heptaplan/verify.hpp"
 
@@ -15,37 +17,38 @@ namespace {
 
 Scene paper_case(DurationSearch search = DurationSearch::ga, Optimizer optimizer = Optimizer::paper_ga) {
   Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
-  s.planner.duration_search = search;
-  s.planner.optimizer = optimizer;
+  s.options.duration.search = search;
+  s.options.path.optimizer = optimizer;
   return s;  // seed 7, as bundled: the path search escapes
 }
 
 const Result& solved() {
-  static const Result r = plan(paper_case(DurationSearch::exact));
+  static const Scene s = paper_case(DurationSearch::exact);
+  static const Result r = plan(s.problem, s.options);
   return r;
 }
 
 void WholePlanPaperMode(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(plan(s));
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
 }
 BENCHMARK(WholePlanPaperMode)->Unit(benchmark::kMillisecond);
 
 void WholePlanExactDuration(benchmark::State& state) {
   const Scene s = paper_case(DurationSearch::exact);
-  for (auto _ : state) benchmark::DoNotOptimize(plan(s));
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
 }
 BENCHMARK(WholePlanExactDuration)->Unit(benchmark::kMillisecond);
 
 void PathSearch(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(search_path(s));
+  for (auto _ : state) benchmark::DoNotOptimize(search_path(s.problem, s.options));
 }
 BENCHMARK(PathSearch)->Unit(benchmark::kMillisecond);
 
 void WholePlanDefault(benchmark::State& state) {  // sade + exact duration, one lane
-  const Scene s = paper_case(DurationSearch::exact, PlannerOptions{}.optimizer);
-  for (auto _ : state) benchmark::DoNotOptimize(plan(s));
+  const Scene s = paper_case(DurationSearch::exact, Options{}.path.optimizer);
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
 }
 BENCHMARK(WholePlanDefault)->Unit(benchmark::kMillisecond);
 
@@ -53,7 +56,7 @@ void PathSearchOptimizer(benchmark::State& state) {  // the feasibility-rule sea
   const auto optimizer = static_cast<Optimizer>(state.range(0));
   state.SetLabel(to_string(optimizer));
   const Scene s = paper_case(DurationSearch::exact, optimizer);
-  for (auto _ : state) benchmark::DoNotOptimize(search_path(s));
+  for (auto _ : state) benchmark::DoNotOptimize(search_path(s.problem, s.options));
 }
 BENCHMARK(PathSearchOptimizer)
     ->Arg(static_cast<int>(Optimizer::sade))->Arg(static_cast<int>(Optimizer::de))
@@ -62,58 +65,57 @@ BENCHMARK(PathSearchOptimizer)
 
 void PathEvaluationOneChromosome(benchmark::State& state) {  // violation and fitness of a feasible one
   const Scene s = paper_case();
-  const PathEvaluator evaluate(s);
+  const PathEvaluator evaluate(s.problem, s.options);
   std::vector<double> genes;
-  for (const Coefficients& c : solved().path->joints) genes.insert(genes.end(), {c[6], c[7]});
+  for (const Coefficients& c : solved().path.path->joints) genes.insert(genes.end(), {c[6], c[7]});
   for (auto _ : state) benchmark::DoNotOptimize(evaluate(genes));
 }
 BENCHMARK(PathEvaluationOneChromosome)->Unit(benchmark::kMicrosecond);
 
 void PathFitnessOneChromosome(benchmark::State& state) {
   const Scene s = paper_case();
-  const PathFitness fitness(s);
+  const PathFitness fitness(s.problem, s.options);
   std::vector<double> genes;
-  for (const Coefficients& c : solved().path->joints) genes.insert(genes.end(), {c[6], c[7]});
+  for (const Coefficients& c : solved().path.path->joints) genes.insert(genes.end(), {c[6], c[7]});
   for (auto _ : state) benchmark::DoNotOptimize(fitness(genes));  // a feasible one: all samples checked
 }
 BENCHMARK(PathFitnessOneChromosome)->Unit(benchmark::kMicrosecond);
 
 void ContinuousCertificate(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(certify_path(s.robot, s.world, *solved().path));
+  for (auto _ : state) benchmark::DoNotOptimize(certify_path(s.problem.robot, s.problem.world, *solved().path.path));
 }
 BENCHMARK(ContinuousCertificate)->Unit(benchmark::kMicrosecond);
 
 void DurationProfileOfPath(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(duration_profile(s.robot, *solved().path, s.planner.samples));
+  for (auto _ : state) benchmark::DoNotOptimize(duration_profile(s.problem.robot, *solved().path.path, s.options.samples));
 }
 BENCHMARK(DurationProfileOfPath)->Unit(benchmark::kMicrosecond);
 
 void DurationGa(benchmark::State& state) {
   const Scene s = paper_case();
-  const DurationProfile p = duration_profile(s.robot, *solved().path, s.planner.samples);
-  for (auto _ : state) benchmark::DoNotOptimize(ga_duration(s.robot, p, s.planner));
+  const DurationProfile p = duration_profile(s.problem.robot, *solved().path.path, s.options.samples);
+  for (auto _ : state) benchmark::DoNotOptimize(ga_duration(s.problem.robot, p, s.options));
 }
 BENCHMARK(DurationGa)->Unit(benchmark::kMillisecond);
 
 void DurationExact(benchmark::State& state) {
   const Scene s = paper_case();
-  const DurationProfile p = duration_profile(s.robot, *solved().path, s.planner.samples);
-  for (auto _ : state) benchmark::DoNotOptimize(exact_duration(s.robot, p, s.planner));
+  const DurationProfile p = duration_profile(s.problem.robot, *solved().path.path, s.options.samples);
+  for (auto _ : state) benchmark::DoNotOptimize(exact_duration(s.problem.robot, p, s.options));
 }
 BENCHMARK(DurationExact)->Unit(benchmark::kMicrosecond);
 
 void TorqueCertificateAtSolvedDuration(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(certify_torque(s.robot, *solved().path, *solved().duration, 0.0));
+  for (auto _ : state) benchmark::DoNotOptimize(certify_torque(s.problem.robot, *solved().path.path, solved().trajectory->duration(), 0.0));
 }
 BENCHMARK(TorqueCertificateAtSolvedDuration)->Unit(benchmark::kMicrosecond);
 
 void Verify(benchmark::State& state) {
   const Scene s = paper_case();
-  const ResultFile file = parse_result(result_json(solved()), "result.json");
-  for (auto _ : state) benchmark::DoNotOptimize(verify(s, file));
+  for (auto _ : state) benchmark::DoNotOptimize(verify(s.problem, solved()));
 }
 BENCHMARK(Verify)->Unit(benchmark::kMillisecond);
 

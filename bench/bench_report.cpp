@@ -1,5 +1,9 @@
 // Timings of the figures and the report of paper case 1 (what `heptaplan plan` adds to a plan).
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
 #include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -10,9 +14,10 @@ using namespace heptaplan;
 namespace {
 
 struct Saved {
-  Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
-  std::string json = result_json(plan(scene));
-  ResultFile result = parse_result(json, "result.json");
+  Scene file = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
+  const Problem& scene = file.problem;
+  std::string json = to_json(plan(file.problem, file.options));
+  Result result = from_json(json, scene);
 };
 const Saved& saved() {
   static const Saved s;
@@ -20,7 +25,7 @@ const Saved& saved() {
 }
 
 void ReadSavedResult(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(parse_result(saved().json, "result.json"));
+  for (auto _ : state) benchmark::DoNotOptimize(from_json(saved().json, saved().scene));
 }
 BENCHMARK(ReadSavedResult)->Unit(benchmark::kMicrosecond);
 

@@ -5,8 +5,9 @@
 //   build/bench/heptaplan_compare [--seeds 100] [--markdown docs/benchmarks.md]
 //
 // More rows (another planner) need only a Mode, or Run records from elsewhere fed to table().
-#include "heptaplan/planner.hpp"
-#include "heptaplan/study.hpp"  // median
+#include "heptaplan/plan.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "core/math/statistics.hpp"
 
 #include <tbb/global_control.h>
 
@@ -41,17 +42,17 @@ struct Run {
 
 struct Mode {
   std::string name;
-  std::function<void(PlannerOptions&)> set;
+  std::function<void(Options&)> set;
 };
 
 const std::vector<Mode>& modes() {
   static const std::vector<Mode> m = {
-      {"paper (paper-ga + ga)", [](PlannerOptions& o) { o.optimizer = Optimizer::paper_ga; o.duration_search = DurationSearch::ga; }},
-      {"paper-ga + exact", [](PlannerOptions& o) { o.optimizer = Optimizer::paper_ga; o.duration_search = DurationSearch::exact; }},
-      {"sade (default)", [](PlannerOptions& o) { o.optimizer = Optimizer::sade; }},
-      {"de", [](PlannerOptions& o) { o.optimizer = Optimizer::de; }},
-      {"cmaes", [](PlannerOptions& o) { o.optimizer = Optimizer::cmaes; }},
-      {"pso", [](PlannerOptions& o) { o.optimizer = Optimizer::pso; }},
+      {"paper (paper-ga + ga)", [](Options& o) { o.path.optimizer = Optimizer::paper_ga; o.duration.search = DurationSearch::ga; }},
+      {"paper-ga + exact", [](Options& o) { o.path.optimizer = Optimizer::paper_ga; o.duration.search = DurationSearch::exact; }},
+      {"sade (default)", [](Options& o) { o.path.optimizer = Optimizer::sade; }},
+      {"de", [](Options& o) { o.path.optimizer = Optimizer::de; }},
+      {"cmaes", [](Options& o) { o.path.optimizer = Optimizer::cmaes; }},
+      {"pso", [](Options& o) { o.path.optimizer = Optimizer::pso; }},
   };
   return m;
 }
@@ -60,17 +61,17 @@ const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "
 
 Run run_once(const Scene& base, const std::string& scene, const Mode& mode, std::uint64_t seed) {
   Scene s = base;
-  s.planner.seed = seed;
-  mode.set(s.planner);
+  s.options.seed = seed;
+  mode.set(s.options);
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu = std::clock();
-  const Result r = plan(s);
+  const Result r = plan(s.problem, s.options);
   Run out{scene, mode.name, seed};
   out.cpu_seconds = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.success = r.success();
-  out.evaluations = r.path_evaluations;
-  if (r.success()) out.path_fitness = r.path_fitness, out.duration = *r.duration;
+  out.evaluations = r.path.evaluations;
+  if (r.success()) out.path_fitness = r.path.fitness, out.duration = r.trajectory->duration();
   return out;
 }
 
@@ -105,9 +106,9 @@ std::string table(const std::vector<Run>& runs) {
     }
     const auto n = groups[key].size();
     std::snprintf(line, sizeof line, "| %s | %s | %d/%zu (%.0f%%) | %.1f ms | %.1f ms | %.1f ms | %s | %s | %.0f |\n",
-                  key.first.c_str(), key.second.c_str(), ok, n, 100.0 * ok / static_cast<double>(n), median(time),
-                  quantile(time, 0.9), median(cpu), ok ? std::to_string(median(fitness)).substr(0, 6).c_str() : "-",
-                  ok ? (std::to_string(median(duration)).substr(0, 5) + " s").c_str() : "-", median(evaluations));
+                  key.first.c_str(), key.second.c_str(), ok, n, 100.0 * ok / static_cast<double>(n), statistics::median(time),
+                  quantile(time, 0.9), statistics::median(cpu), ok ? std::to_string(statistics::median(fitness)).substr(0, 6).c_str() : "-",
+                  ok ? (std::to_string(statistics::median(duration)).substr(0, 5) + " s").c_str() : "-", statistics::median(evaluations));
     out << line;
   }
   return out.str();

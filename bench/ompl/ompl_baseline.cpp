@@ -40,14 +40,14 @@ Waypoints waypoints(const og::PathGeometric& path, int dof) {
 
 }  // namespace
 
-OmplRun plan_with_ompl(const Scene& scene, const OmplOptions& options) {
+OmplRun plan_with_ompl(const Problem& problem, const OmplOptions& options) {
   if (options.seed == 0) throw std::invalid_argument("OMPL's seed must be > 0");
   // setSeed after RNGs exist makes OMPL log an error, yet it does reseed the generator of the
   // per-instance seeds, so the objects built below draw the same numbers for the same seed.
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(options.seed);
 
-  const Robot& robot = scene.robot;
+  const Robot& robot = problem.robot;
   const int dof = robot.dof();
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
   ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
@@ -62,13 +62,13 @@ OmplRun plan_with_ompl(const Scene& scene, const OmplOptions& options) {
   setup.setStateValidityChecker([&](const ob::State* state) {
     ++checks;
     const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
-    return !arm_collides(robot, scene.world, std::span<const double>(s->values, static_cast<std::size_t>(dof)));
+    return !arm_collides(robot, problem.world, std::span<const double>(s->values, static_cast<std::size_t>(dof)));
   });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(options.resolution);
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
   for (int k = 0; k < dof; ++k) {
-    start[static_cast<unsigned>(k)] = scene.start[static_cast<std::size_t>(k)];
-    goal[static_cast<unsigned>(k)] = scene.goal[static_cast<std::size_t>(k)];
+    start[static_cast<unsigned>(k)] = problem.start[static_cast<std::size_t>(k)];
+    goal[static_cast<unsigned>(k)] = problem.goal[static_cast<std::size_t>(k)];
   }
   setup.setStartAndGoalStates(start, goal);
   auto planner = std::make_shared<og::RRTConnect>(setup.getSpaceInformation());

@@ -2,7 +2,7 @@
 // then OMPL's path simplifier. Plain structs in and out; OMPL stays inside ompl_baseline.cpp.
 #pragma once
 
-#include "heptaplan/io/scene.hpp"
+#include "heptaplan/problem.hpp"
 #include "retime.hpp"
 
 #include <cstdint>
@@ -36,7 +36,7 @@ struct OmplRun {
 // checks motions at options.resolution. Deterministic for a given seed: OMPL's seed is global
 // to the process, so every call re-seeds it and builds every OMPL object afresh.
 // Not thread-safe (OMPL's seed is global).
-OmplRun plan_with_ompl(const Scene& scene, const OmplOptions& options);
+OmplRun plan_with_ompl(const Problem& problem, const OmplOptions& options);
 
 // OMPL's planner status descriptions in enum order, as ompl::tools::Benchmark logs them.
 std::vector<std::string> planner_status_names();

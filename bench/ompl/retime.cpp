@@ -2,8 +2,9 @@
 
 #include "core/model/dynamics.hpp"
 #include "core/path/path_search.hpp"
-#include "heptaplan/planner.hpp"
+#include "heptaplan/plan.hpp"
 #include "core/math/polynomial.hpp"
+#include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 
 #include <algorithm>
@@ -52,8 +53,8 @@ bool moves(const std::vector<double>& a, const std::vector<double>& b) {
   return false;
 }
 
-Trajectory segments_of(Retiming retiming, const Waypoints& waypoints) {
-  Trajectory out;
+WaypointTrajectory segments_of(Retiming retiming, const Waypoints& waypoints) {
+  WaypointTrajectory out;
   out.retiming = retiming;
   for (std::size_t i = 1; i < waypoints.size(); ++i)
     if (moves(waypoints[i - 1], waypoints[i])) out.segments.push_back({waypoints[i - 1], waypoints[i], 0.0, 0.0});
@@ -62,14 +63,14 @@ Trajectory segments_of(Retiming retiming, const Waypoints& waypoints) {
 
 }  // namespace
 
-double Trajectory::duration() const {
+double WaypointTrajectory::duration() const {
   double t = 0.0;
   for (const TimedSegment& s : segments) t += s.duration;
   return t;
 }
 
-void Trajectory::state(double t, std::span<double> q, std::span<double> qd, std::span<double> qdd) const {
-  if (segments.empty()) throw std::logic_error("Trajectory::state: a trajectory without motion has no state");
+void WaypointTrajectory::state(double t, std::span<double> q, std::span<double> qd, std::span<double> qdd) const {
+  if (segments.empty()) throw std::logic_error("WaypointTrajectory::state: a trajectory without motion has no state");
   std::size_t i = 0;
   while (i + 1 < segments.size() && t >= segments[i].duration) t -= segments[i++].duration;
   const TimedSegment& seg = segments[i];
@@ -82,8 +83,8 @@ void Trajectory::state(double t, std::span<double> q, std::span<double> qd, std:
   }
 }
 
-Trajectory trapezoid_retime(const Robot& robot, const Waypoints& waypoints) {
-  Trajectory out = segments_of(Retiming::trapezoid, waypoints);
+WaypointTrajectory trapezoid_retime(const Robot& robot, const Waypoints& waypoints) {
+  WaypointTrajectory out = segments_of(Retiming::trapezoid, waypoints);
   const double keep = 1.0 - kLimitMargin;
   for (TimedSegment& seg : out.segments) {
     double v = kInf, a = kInf;  // bounds on s' and s''
@@ -122,9 +123,9 @@ JointPath straight_path(std::span<const double> from, std::span<const double> to
 SmoothRetime smooth_retime(const Robot& robot, const Waypoints& waypoints) {
   SmoothRetime out;
   out.trajectory = segments_of(Retiming::smooth7, waypoints);
-  PlannerOptions options;  // only the range of T is read: keep it out of the way
-  options.duration_min = 0.0;
-  options.duration_max = 1e6;
+  Options options;  // only the range of T is read: keep it out of the way
+  options.duration.range.min = 0.0;
+  options.duration.range.max = 1e6;
   for (TimedSegment& seg : out.trajectory.segments) {
     const DurationResult d =
         feasible_durations(robot, duration_profile(robot, smoothstep_path(seg.from, seg.to), options.samples), options);
@@ -138,7 +139,7 @@ SmoothRetime smooth_retime(const Robot& robot, const Waypoints& waypoints) {
   return out;
 }
 
-Measures measure(const Robot& robot, const Trajectory& tr) {
+Measures measure(const Robot& robot, const WaypointTrajectory& tr) {
   const auto n = static_cast<std::size_t>(robot.dof());
   Measures m;
   m.duration = tr.duration();

@@ -26,7 +26,7 @@ struct TimedSegment {
   double ramp = 0.0;      // trapezoid: length of each acceleration phase (duration / 2: triangular)
 };
 
-struct Trajectory {
+struct WaypointTrajectory {
   Retiming retiming = Retiming::trapezoid;
   std::vector<TimedSegment> segments;  // segments of zero length are left out
 
@@ -40,12 +40,12 @@ struct Trajectory {
 // Per segment the common path parameter s obeys |s'| <= min_k v_k / |d_k| and
 // |s''| <= min_k a_k / |d_k| (d the segment's joint displacement), so every joint meets its
 // limits; the least-time s under those bounds is a trapezoid (triangle when it never cruises).
-Trajectory trapezoid_retime(const Robot& robot, const Waypoints& waypoints);
+WaypointTrajectory trapezoid_retime(const Robot& robot, const Waypoints& waypoints);
 
 struct SmoothRetime {
   bool found = false;   // false when some segment has no feasible duration (e.g. gravity torque)
   std::string why;      // when not found
-  Trajectory trajectory;
+  WaypointTrajectory trajectory;
 };
 
 // Per segment s(u) = 35u^4 - 84u^5 + 70u^6 - 20u^7 with u = t / T, T the least duration meeting
@@ -67,7 +67,7 @@ struct Measures {
   std::vector<double> velocity, acceleration, jerk, torque;
 };
 
-Measures measure(const Robot& robot, const Trajectory& trajectory);
+Measures measure(const Robot& robot, const WaypointTrajectory& trajectory);
 
 // Total |angle| travelled by each joint of a heptaplan path, summed (exact, from the roots of
 // dtheta/dr), and Eq. 9 summed over the joints.

@@ -2,6 +2,8 @@
 // the same path whatever ran before it in the process.
 #include "ompl_baseline.hpp"
 
+#include "heptaplan/io/scene.hpp"
+
 #include "core/certify/certificate.hpp"
 #include "heptaplan/world.hpp"
 
@@ -14,15 +16,17 @@ using namespace heptaplan::bench;
 
 namespace {
 
-Scene scene(const char* name) { return load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml"); }
+Problem scene(const char* name) {
+  return load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml").problem;
+}
 
-OmplRun run(const Scene& s, std::uint32_t seed) {
+OmplRun run(const Problem& s, std::uint32_t seed) {
   OmplOptions o;
   o.seed = seed;
   return plan_with_ompl(s, o);
 }
 
-void expect_valid_path(const Scene& s, const OmplRun& r) {
+void expect_valid_path(const Problem& s, const OmplRun& r) {
   ASSERT_TRUE(r.solved);
   EXPECT_EQ(r.status, kOmplExactSolution);
   ASSERT_GE(r.path.size(), 2u);
@@ -43,7 +47,7 @@ void expect_valid_path(const Scene& s, const OmplRun& r) {
 }  // namespace
 
 TEST(OmplBaseline, FindsTheStraightLineInFreeSpace) {
-  const Scene s = scene("free_space");
+  const Problem s = scene("free_space");
   const OmplRun r = run(s, 1);
   expect_valid_path(s, r);
   double straight = 0.0;
@@ -53,13 +57,13 @@ TEST(OmplBaseline, FindsTheStraightLineInFreeSpace) {
 
 TEST(OmplBaseline, FindsPathsAmongObstacles) {
   for (const char* name : {"paper_case_1", "five_links"}) {
-    const Scene s = scene(name);
+    const Problem s = scene(name);
     expect_valid_path(s, run(s, 3));
   }
 }
 
 TEST(OmplBaseline, SameSeedSamePathWhateverRanBefore) {
-  const Scene s = scene("paper_case_2");
+  const Problem s = scene("paper_case_2");
   const OmplRun first = run(s, 5);
   run(s, 6);
   run(scene("five_links"), 1);
@@ -85,7 +89,7 @@ TEST(OmplBaseline, DiscreteMotionChecksCanLetAPathClipAnObstacle) {
   // paper_case_3 at OMPL's default resolution (1% of the joint box diagonal, about 0.11 rad):
   // some seed's simplified path passes OMPL's own check, yet heptaplan's continuous
   // certificate proves a collision on one of its segments, and the arm does collide there.
-  const Scene s = scene("paper_case_3");
+  const Problem s = scene("paper_case_3");
   for (std::uint32_t seed = 1; seed <= 10; ++seed) {
     const OmplRun r = run(s, seed);
     if (!r.solved || !r.simplified_valid) continue;

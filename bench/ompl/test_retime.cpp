@@ -16,11 +16,13 @@ using namespace heptaplan::bench;
 
 namespace {
 
-Scene scene(const char* name) { return load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml"); }
+Problem scene(const char* name) {
+  return load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml").problem;
+}
 
 // A zig-zag through the joint box with a repeated waypoint, long and short segments. Under
 // gravity the arm must be able to hold every pose, so there only the midpoint is added.
-Waypoints zigzag(const Scene& s) {
+Waypoints zigzag(const Problem& s) {
   Waypoints w = {s.start};
   if (s.robot.gravity.norm() > 0.0) {
     std::vector<double> mid = s.start;
@@ -37,7 +39,7 @@ Waypoints zigzag(const Scene& s) {
   return w;
 }
 
-std::vector<double> at(const Trajectory& tr, double t) {
+std::vector<double> at(const WaypointTrajectory& tr, double t) {
   const std::size_t n = tr.segments.front().from.size();
   std::vector<double> q(n), qd(n), qdd(n);
   tr.state(t, q, qd, qdd);
@@ -51,7 +53,7 @@ struct Sampled {
   std::vector<double> segment_peak_share;  // per segment: the largest share of any limit met
 };
 
-Sampled sample(const Robot& robot, const Trajectory& tr, int steps, bool with_jerk) {
+Sampled sample(const Robot& robot, const WaypointTrajectory& tr, int steps, bool with_jerk) {
   const auto n = static_cast<std::size_t>(robot.dof());
   Sampled s{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), {}};
   double begin = 0.0;
@@ -86,7 +88,7 @@ Sampled sample(const Robot& robot, const Trajectory& tr, int steps, bool with_je
   return s;
 }
 
-void expect_at_rest_at_every_waypoint(const Trajectory& tr) {
+void expect_at_rest_at_every_waypoint(const WaypointTrajectory& tr) {
   double t = 0.0;
   for (const TimedSegment& seg : tr.segments) {
     for (const double end : {t, t + seg.duration}) {
@@ -109,7 +111,7 @@ void expect_at_rest_at_every_waypoint(const Trajectory& tr) {
   }
 }
 
-void expect_on_straight_lines(const Trajectory& tr) {
+void expect_on_straight_lines(const WaypointTrajectory& tr) {
   double t = 0.0;
   for (const TimedSegment& seg : tr.segments) {
     double last = 0.0;
@@ -132,8 +134,8 @@ void expect_on_straight_lines(const Trajectory& tr) {
 }  // namespace
 
 TEST(Trapezoid, MeetsVelocityAndAccelerationLimitsAndOneOfThemBindsOnEverySegment) {
-  const Scene s = scene("paper_case_1");
-  const Trajectory tr = trapezoid_retime(s.robot, zigzag(s));
+  const Problem s = scene("paper_case_1");
+  const WaypointTrajectory tr = trapezoid_retime(s.robot, zigzag(s));
   ASSERT_EQ(tr.segments.size(), 3u);  // the repeated waypoint is left out
   const Sampled f = sample(s.robot, tr, 20000, false);
   for (std::size_t k = 0; k < f.velocity.size(); ++k) {
@@ -147,8 +149,8 @@ TEST(Trapezoid, MeetsVelocityAndAccelerationLimitsAndOneOfThemBindsOnEverySegmen
 }
 
 TEST(Trapezoid, NeverFasterThanEachJointAloneAtItsLimits) {
-  const Scene s = scene("five_links");
-  const Trajectory tr = trapezoid_retime(s.robot, zigzag(s));
+  const Problem s = scene("five_links");
+  const WaypointTrajectory tr = trapezoid_retime(s.robot, zigzag(s));
   for (const TimedSegment& seg : tr.segments) {
     for (std::size_t k = 0; k < seg.from.size(); ++k) {
       // One joint, rest to rest over d at v and a: sqrt(4 d / a) as a triangle, else d/v + v/a.
@@ -161,8 +163,8 @@ TEST(Trapezoid, NeverFasterThanEachJointAloneAtItsLimits) {
 }
 
 TEST(Trapezoid, JerkIsUnboundedAndTheMeasuresMatchSampling) {
-  const Scene s = scene("vertical_plane");
-  const Trajectory tr = trapezoid_retime(s.robot, zigzag(s));
+  const Problem s = scene("vertical_plane");
+  const WaypointTrajectory tr = trapezoid_retime(s.robot, zigzag(s));
   const Measures m = measure(s.robot, tr);
   const Sampled f = sample(s.robot, tr, 20000, false);
   for (std::size_t k = 0; k < m.jerk.size(); ++k) {
@@ -177,7 +179,7 @@ TEST(Trapezoid, JerkIsUnboundedAndTheMeasuresMatchSampling) {
 
 TEST(Smooth7, MeetsVelocityAccelerationJerkAndTorqueLimitsAndOneBindsOnEverySegment) {
   for (const char* name : {"paper_case_1", "vertical_plane", "five_links"}) {
-    const Scene s = scene(name);
+    const Problem s = scene(name);
     const SmoothRetime r = smooth_retime(s.robot, zigzag(s));
     ASSERT_TRUE(r.found) << name << ": " << r.why;
     const Sampled f = sample(s.robot, r.trajectory, 4000, true);
@@ -197,10 +199,10 @@ TEST(Smooth7, MeetsVelocityAccelerationJerkAndTorqueLimitsAndOneBindsOnEverySegm
 TEST(Smooth7, TorqueBindsUnderGravity) {
   // vertical_plane: a lift against gravity whose duration torque sets. 1% faster, the sampled
   // torque exceeds a limit; at the computed duration it does not (the test above).
-  const Scene s = scene("vertical_plane");
+  const Problem s = scene("vertical_plane");
   const SmoothRetime r = smooth_retime(s.robot, {s.start, s.goal});
   ASSERT_TRUE(r.found);
-  Trajectory faster = r.trajectory;
+  WaypointTrajectory faster = r.trajectory;
   faster.segments[0].duration *= 0.99;
   const Sampled f = sample(s.robot, faster, 4000, true);
   bool over = false;
@@ -227,7 +229,7 @@ TEST(Smooth7, SegmentIsASeventhDegreeRestToRestPathWithZeroJerkAtItsEnds) {
 }
 
 TEST(Measures, JointTravelAndEq9AgreeWithDenseSampling) {
-  const Scene s = scene("paper_case_1");
+  const Problem s = scene("paper_case_1");
   const SmoothRetime r = smooth_retime(s.robot, {s.start, s.goal});
   ASSERT_TRUE(r.found);
   const Measures m = measure(s.robot, r.trajectory);

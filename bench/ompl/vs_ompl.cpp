@@ -6,9 +6,10 @@
 #include "retime.hpp"
 
 #include "core/certify/certificate.hpp"
-#include "heptaplan/planner.hpp"
+#include "heptaplan/plan.hpp"
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"
+#include "io/atomic_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
@@ -102,7 +103,7 @@ std::vector<std::pair<std::string, std::string>> planner_keys(const fs::path& fi
 }
 
 // Certifies every piece: sets run.certified, and run.clips when some piece provably collides.
-void certify(const Scene& scene, const std::vector<JointPath>& pieces, Run& run) {
+void certify(const Problem& scene, const std::vector<JointPath>& pieces, Run& run) {
   CertificateOptions proof_only;  // a proof of positive clearance; its tightness is not needed
   proof_only.tolerance = kInf;
   run.certified = true;
@@ -123,31 +124,32 @@ Method run_heptaplan(const Scene& base, int runs, const std::string& name,
   Method method{name, std::move(settings), {}};
   for (int i = 1; i <= runs; ++i) {
     Scene scene = base;
-    scene.planner.seed = static_cast<std::uint64_t>(i);
+    scene.options.seed = static_cast<std::uint64_t>(i);
     Run run;
-    run.seed = scene.planner.seed;
+    run.seed = scene.options.seed;
     const auto start = std::chrono::steady_clock::now();
-    const Result r = plan(scene);
+    const Result r = plan(scene.problem, scene.options);
     run.seconds = seconds_since(start);
-    run.path_seconds = r.path_seconds;
-    run.retime_seconds = r.duration_seconds;
+    run.path_seconds = r.timing.path_seconds;
+    run.retime_seconds = r.timing.duration_seconds;
     run.status = static_cast<int>(r.status);
     run.solved = run.trajectory = r.success();
-    if (r.path) {
-      certify(scene, {*r.path}, run);
-      run.length = euclidean_length(*r.path);
-      run.m.joint_travel = joint_travel(*r.path);
-      run.m.eq9 = eq9_length(*r.path);
+    if (const auto& path = r.path.path) {
+      certify(scene.problem, {*path}, run);
+      run.length = euclidean_length(*path);
+      run.m.joint_travel = joint_travel(*path);
+      run.m.eq9 = eq9_length(*path);
       run.segments = 1;
     }
     if (r.success()) {
-      run.m.duration = *r.duration;
-      run.least = r.feasible_min;
-      run.m.velocity = r.peak->velocity;
-      run.m.acceleration = r.peak->acceleration;
-      run.m.jerk = r.peak->jerk;
-      run.m.torque = r.peak->torque;
-      shares(scene.robot, run);
+      const Peaks& peak = *r.duration.peak;
+      run.m.duration = r.trajectory->duration();
+      run.least = r.duration.feasible.min;
+      run.m.velocity = peak.velocity;
+      run.m.acceleration = peak.acceleration;
+      run.m.jerk = peak.jerk;
+      run.m.torque = peak.torque;
+      shares(scene.problem.robot, run);
     }
     method.runs.push_back(run);
   }
@@ -155,7 +157,7 @@ Method run_heptaplan(const Scene& base, int runs, const std::string& name,
 }
 
 // OMPL over the seeds, each path retimed both ways: two methods sharing the planning runs.
-std::pair<Method, Method> run_ompl(const Scene& scene, int runs, const OmplOptions& base) {
+std::pair<Method, Method> run_ompl(const Problem& scene, int runs, const OmplOptions& base) {
   const std::string planner = "geometric_RRTConnect+simplifyMax";
   std::vector<std::pair<std::string, std::string>> settings = {
       {"range", base.range > 0.0 ? log_real(base.range) : "OMPL default (0.2 x joint box diagonal)"},
@@ -187,7 +189,7 @@ std::pair<Method, Method> run_ompl(const Scene& scene, int runs, const OmplOptio
       r_trap = run, r_smooth = run;
 
       auto start = std::chrono::steady_clock::now();
-      const Trajectory t = trapezoid_retime(scene.robot, o.path);
+      const WaypointTrajectory t = trapezoid_retime(scene.robot, o.path);
       r_trap.retime_seconds = seconds_since(start);
       r_trap.trajectory = true;
       r_trap.m = measure(scene.robot, t);
@@ -447,7 +449,7 @@ LogPlanner log_planner(const Method& m, bool heptaplan, const Robot& robot) {
   return p;
 }
 
-void write_log(const fs::path& file, const Scene& scene, const std::vector<Method>& methods, const OmplOptions& o,
+void write_log(const fs::path& file, const Problem& scene, const std::vector<Method>& methods, const OmplOptions& o,
                int runs, double total_seconds, const std::string& date) {
   LogExperiment e;
   e.version = HEPTAPLAN_VERSION;
@@ -524,13 +526,13 @@ int main(int argc, char** argv) {
       const Scene scene = load_with(file, sets);
       const auto start = std::chrono::steady_clock::now();
       std::vector<Method> methods = {run_heptaplan(scene, runs, name, planner_keys(file, sets))};
-      auto [trapezoid, smooth] = run_ompl(scene, runs, ompl);
+      auto [trapezoid, smooth] = run_ompl(scene.problem, runs, ompl);
       methods.push_back(std::move(trapezoid));
       methods.push_back(std::move(smooth));
       const double total = seconds_since(start);
       const std::string stem = fs::path(file).stem().string();
       for (const Method& m : methods) rows.push_back(summarise(stem, m));
-      if (!log_dir.empty()) write_log(fs::path(log_dir) / (stem + ".log"), scene, methods, ompl, runs, total, date);
+      if (!log_dir.empty()) write_log(fs::path(log_dir) / (stem + ".log"), scene.problem, methods, ompl, runs, total, date);
       std::cerr << stem << ": " << total << " s\n";
     }
   } catch (const std::exception& e) {
