@@ -263,7 +263,9 @@ TEST_F(Cli, ReportRefusesMalformedResultsAndWritesNothing) {
       {[](auto& j) { j["trajectory"]["duration"] = -2; }, "trajectory.duration"},
       {[](auto& j) { j["trajectory"]["peak"]["torque"] = {1.0}; }, "trajectory.peak.torque"},
       {[](auto& j) { j["path"]["history"][4] = nullptr; }, "path.history[4]"},
-      {[](auto& j) { j["path"]["escape_generation"] = 1.5; }, "path.escape_generation"},
+      {[](auto& j) { j["path"]["escape"]["generation"] = 1.5; }, "path.escape.generation"},
+      // escape_generation is read only where the file has no path.escape (which names it too).
+      {[](auto& j) { j["path"].erase("escape"), j["path"]["escape_generation"] = 1.5; }, "path.escape_generation"},
       {[](auto& j) { j["trajectory"]["history"] = "flat"; }, "trajectory.history"},
   };
   for (const Bad& bad : cases) {

@@ -1,9 +1,10 @@
-// The deadline behind planner.time_limit: it expires when due and latches, the GA stops at a
+// The deadline behind options.time_limit: it expires when due and latches, the GA stops at a
 // generation boundary once it has, and a plan that ends before it is unchanged by it.
 #include "core/deadline.hpp"
 #include "core/path/genetic_algorithm.hpp"
-#include "heptaplan/planner.hpp"
 #include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -44,14 +45,14 @@ TEST(Deadline, PlanThatEndsInTimeIsTheSameWhateverTheLimit) {
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/paper_case_1.yaml");
   auto plain = [](const Result& r) {
     EXPECT_FALSE(r.time_limit_reached);
-    nlohmann::json j = nlohmann::json::parse(result_json(r));
+    nlohmann::json j = nlohmann::json::parse(to_json(r));
     j.erase("timing");
     j["settings"].erase("time_limit");
     return j.dump();
   };
-  const std::string usual = plain(plan(s));
-  s.planner.time_limit = 1e6;
-  EXPECT_EQ(plain(plan(s)), usual);
+  const std::string usual = plain(plan(s.problem, s.options));
+  s.options.time_limit = 1e6;
+  EXPECT_EQ(plain(plan(s.problem, s.options)), usual);
 }
 
 }  // namespace

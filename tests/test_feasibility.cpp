@@ -3,6 +3,7 @@
 #include "core/path/feasibility.hpp"
 
 #include "core/path/path_search.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>
@@ -36,23 +37,23 @@ std::vector<std::vector<double>> chromosomes(int dof, int count, std::uint64_t s
 // The mean clearance deficit at the evenly spaced points, from forward kinematics written out
 // and the geometry's signed distances (no pruning, no world.cpp).
 double plain_deficit(const Scene& s, std::span<const double> genes, int every) {
-  const JointPath p = JointPath::from_genes(s.start, s.goal, genes);
+  const JointPath p = JointPath::from_genes(s.problem.start, s.problem.goal, genes);
   std::vector<std::vector<Polygon>> pieces;
-  for (const Polygon& poly : s.world.polygons) pieces.push_back(triangulate(poly));
+  for (const Polygon& poly : s.problem.world.polygons) pieces.push_back(triangulate(poly));
   double sum = 0.0;
   int points = 0;
-  for (int i = 0; i < s.planner.samples; i += every, ++points) {
-    const double r = static_cast<double>(i) / (s.planner.samples - 1);
-    Vec2 a = s.robot.base;
+  for (int i = 0; i < s.options.samples; i += every, ++points) {
+    const double r = static_cast<double>(i) / (s.options.samples - 1);
+    Vec2 a = s.problem.robot.base;
     double phi = 0.0;
-    for (int k = 0; k < s.robot.dof(); ++k) {
+    for (int k = 0; k < s.problem.robot.dof(); ++k) {
       phi += p.value(k, r);
-      const Link& link = s.robot.links[static_cast<std::size_t>(k)];
+      const Link& link = s.problem.robot.links[static_cast<std::size_t>(k)];
       const Segment seg{a, a + link.length * Vec2(std::cos(phi), std::sin(phi))};
       for (const auto& piece : pieces)
-        sum += std::max(0.0, s.planner.min_clearance - (signed_distance(seg, piece) - link.radius));
-      for (const Circle& c : s.world.circles)
-        sum += std::max(0.0, s.planner.min_clearance - (signed_distance(seg, c) - link.radius));
+        sum += std::max(0.0, s.options.path.min_clearance - (signed_distance(seg, piece) - link.radius));
+      for (const Circle& c : s.problem.world.circles)
+        sum += std::max(0.0, s.options.path.min_clearance - (signed_distance(seg, c) - link.radius));
       a = seg.b;
     }
   }
@@ -75,9 +76,9 @@ TEST(FeasibilityRules, FeasibleBeatsInfeasibleThenLessViolationThenShorter) {
 TEST(FeasibilityRules, TheObjectiveRanksAsTheRules) {
   for (const char* name : {"paper_case_1", "five_links"}) {
     const Scene s = bundled(name);
-    const PathEvaluator evaluate(s);
+    const PathEvaluator evaluate(s.problem, s.options);
     std::vector<PathEvaluation> e;
-    for (const auto& g : chromosomes(s.robot.dof(), 3000, 3)) e.push_back(evaluate(g));
+    for (const auto& g : chromosomes(s.problem.robot.dof(), 3000, 3)) e.push_back(evaluate(g));
     int classes[4] = {};
     for (const PathEvaluation& x : e) ++classes[x.feasible ? 0 : x.fine ? 1 : x.in_range ? 2 : 3];
     for (int c : classes) EXPECT_GT(c, 0) << name << ": " << classes[0] << " feasible, " << classes[1] << " fine, " << classes[2] << " coarse, " << classes[3] << " out of range";
@@ -90,10 +91,10 @@ TEST(FeasibilityRules, TheObjectiveRanksAsTheRules) {
 TEST(PathEvaluator, AgreesWithTheDeathPenaltyAndAPlainDeficit) {
   for (const char* name : {"paper_case_1", "paper_case_3", "five_links", "vertical_plane"}) {
     const Scene s = bundled(name);
-    const PathEvaluator evaluate(s);
-    const PathFitness paper(s);
+    const PathEvaluator evaluate(s.problem, s.options);
+    const PathFitness paper(s.problem, s.options);
     int feasible = 0, measured = 0;
-    for (const auto& g : chromosomes(s.robot.dof(), 2000, 5)) {
+    for (const auto& g : chromosomes(s.problem.robot.dof(), 2000, 5)) {
       const PathEvaluation e = evaluate(g);
       // Feasible exactly when the paper's death penalty spares it, with the same fitness.
       EXPECT_EQ(e.fitness(), paper(g)) << name;
@@ -112,21 +113,21 @@ TEST(PathEvaluator, AgreesWithTheDeathPenaltyAndAPlainDeficit) {
 
 TEST(PathEvaluator, TheMarginKeepsFeasiblePathsThatFarAway) {
   Scene s = bundled("paper_case_3");
-  s.planner.min_clearance = 0.02;
-  const PathEvaluator evaluate(s);
+  s.options.path.min_clearance = 0.02;
+  const PathEvaluator evaluate(s.problem, s.options);
   Scene no_margin = s;
-  no_margin.planner.min_clearance = 0.0;
-  const PathEvaluator loose(no_margin);
+  no_margin.options.path.min_clearance = 0.0;
+  const PathEvaluator loose(no_margin.problem, no_margin.options);
   int kept = 0, dropped = 0;
   for (const auto& g : chromosomes(3, 2000, 7)) {
     const PathEvaluation e = evaluate(g);
     if (loose(g).feasible) (e.feasible ? kept : dropped)++;
     if (!e.feasible) continue;
-    const JointPath p = JointPath::from_genes(s.start, s.goal, g);
+    const JointPath p = JointPath::from_genes(s.problem.start, s.problem.goal, g);
     std::vector<double> q(3);
-    for (int i = 0; i < s.planner.samples; ++i) {
-      p.evaluate(static_cast<double>(i) / (s.planner.samples - 1), 0, q);
-      EXPECT_GE(arm_clearance(s.robot, s.world, q), 0.02);
+    for (int i = 0; i < s.options.samples; ++i) {
+      p.evaluate(static_cast<double>(i) / (s.options.samples - 1), 0, q);
+      EXPECT_GE(arm_clearance(s.problem.robot, s.problem.world, q), 0.02);
     }
   }
   EXPECT_GT(kept, 0);
@@ -137,13 +138,14 @@ TEST(PathEvaluator, AnAddedSampleCatchesAPathThatSlipsBetweenSamples) {
   // A path that passes the 101 samples but fails the continuous certificate, found by search.
   const Scene s = bundled("paper_case_1");
   for (const auto& g : chromosomes(3, 20000, 11)) {
-    PathEvaluator evaluate(s);
+    PathEvaluator evaluate(s.problem, s.options);
     if (!evaluate(g).feasible) continue;
-    const CandidateCheck check = certify_candidate(s, JointPath::from_genes(s.start, s.goal, g));
+    const JointPath path = JointPath::from_genes(s.problem.start, s.problem.goal, g);
+    const CandidateCheck check = certify_candidate(s.problem, s.options, path);
     if (check.certified) continue;
     EXPECT_TRUE(evaluate.add_sample(check.witness));
     EXPECT_FALSE(evaluate.add_sample(check.witness));
-    EXPECT_EQ(evaluate.checked_points(), s.planner.samples + 1);
+    EXPECT_EQ(evaluate.checked_points(), s.options.samples + 1);
     EXPECT_FALSE(evaluate(g).feasible);
     return;
   }

@@ -1,8 +1,12 @@
 // The figures: nice ticks, both backends, and each figure checked against what it must show —
 // the curves read back through the figure's own tick labels agree with an independent
 // derivation (finite differences of the plotted angle; the trajectory's rows).
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "heptaplan/kinematics.hpp"
+#include "heptaplan/plan.hpp"
 #include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include <cairo.h>
 #include <nlohmann/json.hpp>
@@ -24,18 +28,18 @@ namespace {
 
 struct Saved {
   Scene scene;
-  Result result;
-  ResultFile file;
+  Result result;  // as planned
+  Result file;    // read back from its result.json, as `heptaplan report` draws it
 };
 
 Saved saved(const std::string& name, std::optional<std::uint64_t> seed = std::nullopt) {
   Saved s{load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml"), {}, {}};
-  if (seed) s.scene.planner.seed = *seed;
+  if (seed) s.scene.options.seed = *seed;
   // The paper's mode: both searches are GAs with histories (Fig. 4), and seed 1 fails.
-  s.scene.planner.optimizer = Optimizer::paper_ga;
-  s.scene.planner.duration_search = DurationSearch::ga;
-  s.result = plan(s.scene);
-  s.file = parse_result(result_json(s.result), "result.json");
+  s.scene.options.path.optimizer = Optimizer::paper_ga;
+  s.scene.options.duration.search = DurationSearch::ga;
+  s.result = plan(s.scene.problem, s.scene.options);
+  s.file = from_json(to_json(s.result), s.scene.problem);
   return s;
 }
 
@@ -212,7 +216,7 @@ TEST(Png, DrawsTheMarksAtTheRequestedScale) {
 }
 
 TEST(Png, TheJointsFigureIsNotBlank) {
-  const Figure f = joints_figure(case1().scene, case1().file);
+  const Figure f = joints_figure(case1().scene.problem, case1().file);
   const Image img = decode_png(to_png(f, 1.0));
   ASSERT_EQ(img.width, static_cast<int>(std::lround(f.width)));
   ASSERT_EQ(img.height, static_cast<int>(std::lround(f.height)));
@@ -224,7 +228,7 @@ TEST(Png, TheJointsFigureIsNotBlank) {
 }
 
 TEST(JointsFigure, OneCurvePerJointAndTwoLimitsPerJointInEveryPanel) {
-  const Figure f = joints_figure(case1().scene, case1().file);
+  const Figure f = joints_figure(case1().scene.problem, case1().file);
   expect_finite_inside(f);
   for (const char* q : {"angle", "velocity", "acceleration", "jerk", "torque"}) {
     const Group& g = group(f, std::string("joints-") + q);
@@ -244,8 +248,8 @@ TEST(JointsFigure, OneCurvePerJointAndTwoLimitsPerJointInEveryPanel) {
 }
 
 TEST(JointsFigure, LimitLinesSitAtTheLimitsReadThroughTheTickLabels) {
-  const Figure f = joints_figure(case1().scene, case1().file);
-  const Robot& robot = case1().scene.robot;
+  const Figure f = joints_figure(case1().scene.problem, case1().file);
+  const Robot& robot = case1().scene.problem.robot;
   for (const auto& [q, limit] : {std::pair{"velocity", &Link::max_velocity}, std::pair{"jerk", &Link::max_jerk},
                                  std::pair{"torque", &Link::max_torque}}) {
     const Group& g = group(f, std::string("joints-") + q);
@@ -261,8 +265,8 @@ TEST(JointsFigure, LimitLinesSitAtTheLimitsReadThroughTheTickLabels) {
 TEST(JointsFigure, EachCurveIsTheTimeDerivativeOfTheOneAbove) {
   // Read every curve back through its panel's tick labels, differentiate the plotted angle
   // numerically, and compare with the plotted velocity, and so on down to jerk.
-  const Figure f = joints_figure(case1().scene, case1().file);
-  const double T = *case1().file.duration;
+  const Figure f = joints_figure(case1().scene.problem, case1().file);
+  const double T = case1().file.trajectory->duration();
   const char* order[] = {"angle", "velocity", "acceleration", "jerk"};
   for (int d = 0; d + 1 < 4; ++d) {
     const Group& upper = group(f, std::string("joints-") + order[d]);
@@ -288,13 +292,13 @@ TEST(JointsFigure, EachCurveIsTheTimeDerivativeOfTheOneAbove) {
 }
 
 TEST(JointsFigure, TorqueCurvesAgreeWithTheTrajectoryRows) {
-  const Figure f = joints_figure(case1().scene, case1().file);
+  const Figure f = joints_figure(case1().scene.problem, case1().file);
   const Group& g = group(f, "joints-torque");
   const auto [a, b] = y_axis_from_labels(g);
   const auto curves = marks<PathMark>(g, "curve");
-  const double T = *case1().file.duration;
+  const double T = case1().file.trajectory->duration();
   const int rows = static_cast<int>(curves[0]->points.size());
-  std::istringstream csv(trajectory_csv(case1().scene.robot, *case1().result.path, T, rows));
+  std::istringstream csv(trajectory_csv(*case1().result.trajectory, rows));
   std::string line;
   std::getline(csv, line);
   for (int i = 0; std::getline(csv, line); ++i) {
@@ -307,12 +311,12 @@ TEST(JointsFigure, TorqueCurvesAgreeWithTheTrajectoryRows) {
 }
 
 TEST(LimitShares, AreThePlannersPeaksAgainstTheLinksLimits) {
-  const auto shares = limit_shares(case1().scene, case1().file);
+  const auto shares = limit_shares(case1().scene.problem, case1().file);
   ASSERT_EQ(shares.size(), 12u);
-  const Peaks& p = *case1().result.peak;
+  const Peaks& p = *case1().result.duration.peak;
   for (const LimitShare& s : shares) {
     const auto k = static_cast<std::size_t>(s.joint - 1);
-    const Link& link = case1().scene.robot.links[k];
+    const Link& link = case1().scene.problem.robot.links[k];
     const auto [claimed, limit] = s.quantity == "velocity"       ? std::pair{p.velocity[k], link.max_velocity}
                                   : s.quantity == "acceleration" ? std::pair{p.acceleration[k], link.max_acceleration}
                                   : s.quantity == "jerk"         ? std::pair{p.jerk[k], link.max_jerk}
@@ -324,7 +328,7 @@ TEST(LimitShares, AreThePlannersPeaksAgainstTheLinksLimits) {
 }
 
 TEST(MotionFigure, EqualAspectTenInstantsAndTheEndPoints) {
-  const Figure f = motion_figure(case1().scene, case1().file);
+  const Figure f = motion_figure(case1().scene.problem, case1().file);
   expect_finite_inside(f);
   const Group& axes = group(f, "motion-axes");
   const auto xt = marks<TextMark>(axes, "xtick"), yt = marks<TextMark>(axes, "ytick");
@@ -340,23 +344,23 @@ TEST(MotionFigure, EqualAspectTenInstantsAndTheEndPoints) {
   ASSERT_EQ(marks<PathMark>(trace, "ee-trace").size(), 1u);
   EXPECT_EQ(marks<TextMark>(trace, "endpoint-label").size(), 2u);
   // The trace ends at B: the goal's tip, through the same pixel map as the ticks.
-  const Vec2 tip = joint_positions(case1().scene.robot, case1().scene.goal).back();
+  const Vec2 tip = joint_positions(case1().scene.problem.robot, case1().scene.problem.goal).back();
   const Point end = marks<PathMark>(trace, "ee-trace").front()->points.back();
   const double x0 = xt[0]->at.x - px_per_m_x * parse_label(xt[0]->text);
   EXPECT_NEAR(end.x, x0 + px_per_m_x * tip.x(), 0.1);
   const auto obstacles = group(f, "motion-obstacles").marks.size();
-  EXPECT_EQ(obstacles, case1().scene.world.polygons.size() + case1().scene.world.circles.size());
+  EXPECT_EQ(obstacles, case1().scene.problem.world.polygons.size() + case1().scene.problem.world.circles.size());
   EXPECT_EQ(marks<TextMark>(group(f, "motion-scale-bar"), "scale-label").front()->text, "0.2 m");
 }
 
 TEST(MotionFigure, AFailedSearchShowsTheStartAndTheGoal) {
   const Saved failed = saved("paper_case_1", 1);
-  ASSERT_EQ(failed.file.status, "no_collision_free_path");
-  const Figure f = motion_figure(failed.scene, failed.file);
+  ASSERT_EQ(failed.file.status, Status::no_collision_free_path);
+  const Figure f = motion_figure(failed.scene.problem, failed.file);
   expect_finite_inside(f);
   EXPECT_EQ(marks<PathMark>(group(f, "motion-arm"), "arm-end").size(), 2u * 3u);
   EXPECT_TRUE(marks<PathMark>(group(f, "motion-trace"), "ee-trace").empty());
-  EXPECT_THROW(joints_figure(failed.scene, failed.file), std::invalid_argument);
+  EXPECT_THROW(joints_figure(failed.scene.problem, failed.file), std::invalid_argument);
   const Figure s = search_figure(failed.file);
   EXPECT_EQ(marks<TextMark>(group(s, "path-search"), "note").front()->text, "never escaped zero fitness");
   EXPECT_TRUE(marks<PathMark>(group(s, "path-search"), "escape").empty());
@@ -370,7 +374,7 @@ TEST(SearchFigure, HistoriesAsStepsWithTheEscapeMarked) {
   ASSERT_EQ(history.size(), 1u);
   const auto escape = marks<PathMark>(g, "escape");
   ASSERT_EQ(escape.size(), 1u);
-  const int generation = *case1().file.escape_generation;
+  const int generation = *case1().file.path.escape_generation();
   EXPECT_EQ(marks<TextMark>(g, "escape-label").front()->text, "escape: generation " + std::to_string(generation));
   // The curve leaves zero exactly at the escape line.
   const auto& pts = history.front()->points;
@@ -383,9 +387,9 @@ TEST(SearchFigure, HistoriesAsStepsWithTheEscapeMarked) {
 
 TEST(SearchFigure, TheDefaultModeShowsItsPathHistoryAndTheExactSolversNote) {
   Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");  // sade + exact T
-  const Result result = plan(scene);
+  const Result result = plan(scene.problem, scene.options);
   ASSERT_TRUE(result.success());
-  const Figure f = search_figure(parse_result(result_json(result), "result.json"));
+  const Figure f = search_figure(from_json(to_json(result), scene.problem));
   expect_finite_inside(f);
   EXPECT_EQ(marks<PathMark>(group(f, "path-search"), "history").size(), 1u);
   const Group& duration = group(f, "duration-search");
@@ -395,12 +399,12 @@ TEST(SearchFigure, TheDefaultModeShowsItsPathHistoryAndTheExactSolversNote) {
 
 TEST(StudyFigure, OneMarkerPerRun) {
   const Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
-  const auto runs = run_study(scene, 8, 1);
+  const auto runs = run_study(scene.problem, scene.options, 8, 1);
   const Figure f = study_figure(runs);
   expect_finite_inside(f);
   const Group& escape = group(f, "study-escape");
   int escaped = 0, successes = 0;
-  for (const StudyRun& r : runs) escaped += r.result.escape_generation().has_value(), successes += r.result.success();
+  for (const StudyRun& r : runs) escaped += r.result.path.escape_generation().has_value(), successes += r.result.success();
   EXPECT_EQ(marks<DotMark>(escape, "run").size(), static_cast<std::size_t>(escaped));
   EXPECT_EQ(marks<PathMark>(escape, "run-failed").size(), runs.size() - static_cast<std::size_t>(escaped));
   EXPECT_EQ(marks<PathMark>(group(f, "study-fitness"), "trajectory-fitness").size(), static_cast<std::size_t>(successes));
@@ -408,7 +412,7 @@ TEST(StudyFigure, OneMarkerPerRun) {
 }
 
 TEST(ReportHtml, IsSelfContained) {
-  const std::string page = report_html(case1().scene, case1().file);
+  const std::string page = report_html(case1().scene.problem, case1().file);
   EXPECT_EQ(page.rfind("<!doctype html>", 0), 0u);
   for (const char* external : {"<link", " src=", "url(", "@import", "https:", "//cdn", "fetch(", "XMLHttpRequest"})
     EXPECT_EQ(page.find(external), std::string::npos) << external;
@@ -420,56 +424,76 @@ TEST(ReportHtml, IsSelfContained) {
     EXPECT_NE(page.find(part), std::string::npos) << part;
 }
 
-TEST(ResultFileExtras, AbsentKeysStayEmpty) {
-  nlohmann::json j = nlohmann::json::parse(result_json(case1().result));
+// A result file of an older or leaner writer: every key beyond the status, the path and T is
+// optional, and an absent one reads as the default (no history, no escape, Options{}).
+TEST(ResultReadBack, AbsentKeysTakeTheirDefaults) {
+  nlohmann::json j = nlohmann::json::parse(to_json(case1().result));
   j.erase("seed"), j.erase("settings"), j.erase("timing"), j.erase("scene");
-  j["path"].erase("history"), j["path"].erase("escape_generation");
-  j["trajectory"].erase("history"), j["trajectory"].erase("escape"), j["trajectory"].erase("binding");
+  for (const char* key : {"history", "escape_generation", "escape", "evolved"}) j["path"].erase(key);
+  for (const char* key : {"history", "escape", "evolved", "binding"}) j["trajectory"].erase(key);
   j["extra_key_from_a_newer_version"] = {{"optimizer", "cmaes"}};
-  const ResultFile r = parse_result(j.dump(), "result.json");
-  EXPECT_FALSE(r.seed);
-  EXPECT_TRUE(r.path_history.empty() && r.duration_history.empty() && r.settings.empty());
-  EXPECT_FALSE(r.escape_generation || r.duration_escape_generation || r.total_seconds);
+  const Result r = from_json(j.dump(), case1().scene.problem);
+  EXPECT_EQ(r.problem, "");
+  EXPECT_EQ(settings_text(r.options), settings_text(Options{}));
+  EXPECT_TRUE(r.path.history.empty() && r.duration.history.empty());
+  EXPECT_FALSE(r.path.escape || r.path.evolved || r.duration.escape || r.duration.evolved);
+  EXPECT_FALSE(r.path.escape_generation());
+  EXPECT_EQ(r.duration.binding, "");
+  EXPECT_EQ(r.timing.total_seconds, 0.0);
+  ASSERT_TRUE(r.trajectory);  // what a checker needs is all there
+  EXPECT_EQ(r.trajectory->duration(), case1().result.trajectory->duration());
   EXPECT_NO_THROW(search_figure(r));
-  EXPECT_NO_THROW(report_html(case1().scene, r));
+  EXPECT_NO_THROW(report_html(case1().scene.problem, r));
 }
 
-TEST(ResultFileExtras, ReadsWhatThePlannerWrote) {
-  const ResultFile& r = case1().file;
-  EXPECT_EQ(r.scene, "paper-case-1");
-  EXPECT_EQ(r.seed, 7u);
-  EXPECT_EQ(r.escape_generation, case1().result.escape_generation());
-  EXPECT_EQ(r.path_history, case1().result.path_history);
-  EXPECT_EQ(r.duration_history, case1().result.duration_history);
-  EXPECT_EQ(r.duration_escape_generation, case1().result.duration_escape->generation);
-  EXPECT_EQ(r.duration_search, "ga");
-  EXPECT_EQ(r.binding, case1().result.binding);
-  EXPECT_EQ(r.torque_certified, true);
-  ASSERT_TRUE(r.feasible_duration);
-  EXPECT_EQ(r.feasible_duration->first, case1().result.feasible_min);
-  EXPECT_FALSE(r.settings.empty());
+TEST(ResultReadBack, ReadsWhatThePlannerWrote) {
+  const Result& r = case1().file;
+  const Result& planned = case1().result;
+  EXPECT_EQ(r.problem, "paper-case-1");
+  EXPECT_EQ(r.options.seed, 7u);
+  EXPECT_EQ(r.path.escape_generation(), planned.path.escape_generation());
+  EXPECT_EQ(r.path.history, planned.path.history);
+  EXPECT_EQ(r.duration.history, planned.duration.history);
+  ASSERT_TRUE(r.duration.escape && planned.duration.escape);
+  EXPECT_EQ(r.duration.escape->generation, planned.duration.escape->generation);
+  EXPECT_EQ(r.options.duration.search, DurationSearch::ga);
+  EXPECT_EQ(r.duration.binding, planned.duration.binding);
+  EXPECT_TRUE(r.certificates.torque);
+  EXPECT_EQ(r.duration.feasible.min, planned.duration.feasible.min);
+  EXPECT_EQ(r.duration.feasible.max, planned.duration.feasible.max);
+  EXPECT_EQ(settings_text(r.options), settings_text(planned.options));
+  EXPECT_EQ(to_json(r), to_json(planned));  // and everything else
 }
 
-TEST(ResultFileExtras, MalformedKeysAreNamed) {
-  const std::string good = result_json(case1().result);
+TEST(ResultReadBack, MalformedKeysAreNamed) {
+  const std::string good = to_json(case1().result);
   const std::vector<std::pair<std::string, std::function<void(nlohmann::json&)>>> cases = {
       {"seed", [](auto& j) { j["seed"] = -3; }},
       {"scene", [](auto& j) { j["scene"] = 12; }},
       {"path.history[2]", [](auto& j) { j["path"]["history"][2] = "x"; }},
       {"path.history", [](auto& j) { j["path"]["history"] = 0.5; }},
-      {"path.escape_generation", [](auto& j) { j["path"]["escape_generation"] = 0; }},
+      // escape_generation is read only where the file has no path.escape, which names it too.
+      {"path.escape_generation", [](auto& j) { j["path"].erase("escape"), j["path"]["escape_generation"] = 0; }},
+      {"path.escape.generation", [](auto& j) { j["path"]["escape"]["generation"] = 0; }},
+      {"path.evolved.genes", [](auto& j) { j["path"]["evolved"]["genes"] = "x"; }},
+      {"path.evaluations", [](auto& j) { j["path"]["evaluations"] = -1; }},
       {"trajectory.history", [](auto& j) { j["trajectory"]["history"] = {{"a", 1}}; }},
       {"trajectory.escape.generation", [](auto& j) { j["trajectory"]["escape"].erase("generation"); }},
       {"trajectory.feasible_duration", [](auto& j) { j["trajectory"]["feasible_duration"] = {1.0}; }},
       {"trajectory.torque_certified", [](auto& j) { j["trajectory"]["torque_certified"] = "yes"; }},
       {"settings", [](auto& j) { j["settings"] = 3; }},
+      {"settings.samples", [](auto& j) { j["settings"]["samples"] = "many"; }},
+      {"settings.optimizer", [](auto& j) { j["settings"]["optimizer"] = "ga"; }},
+      {"settings.duration_range", [](auto& j) { j["settings"]["duration_range"] = {0.0}; }},
+      {"certificate.intervals", [](auto& j) { j["certificate"]["intervals"] = 1.5; }},
+      {"time_limit_reached", [](auto& j) { j["time_limit_reached"] = "no"; }},
       {"timing.total_seconds", [](auto& j) { j["timing"]["total_seconds"] = "fast"; }},
   };
   for (const auto& [key, spoil] : cases) {
     nlohmann::json j = nlohmann::json::parse(good);
     spoil(j);
     try {
-      parse_result(j.dump(), "some/result.json");
+      from_json(j.dump(), case1().scene.problem, "some/result.json");
       ADD_FAILURE() << key << " was accepted";
     } catch (const ResultError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("some/result.json: " + key + ": ", 0), 0u) << e.what();
@@ -481,16 +505,19 @@ TEST(WriteReport, RefusesAResultOfAnotherArmAndWritesNothing) {
   const Scene five = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/five_links.yaml");
   const fs::path dir = fs::temp_directory_path() / ("heptaplan_figures_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  EXPECT_THROW(write_report(dir, five, case1().file), ResultError);
+  // A result file of the 3-link arm is refused when read for the 5-link one ...
+  EXPECT_THROW(from_json(to_json(case1().result), five.problem), ResultError);
+  // ... and a Result of it is not drawn for it: the trajectory does not fit, nothing is written.
+  EXPECT_THROW(write_report(dir, five.problem, case1().file), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir));
-  const auto written = write_report(dir, case1().scene, case1().file, true);
+  const auto written = write_report(dir, case1().scene.problem, case1().file, true);
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
   EXPECT_EQ(names, (std::set<std::string>{"motion.svg", "joints.svg", "search.svg", "report.html", "motion.png",
                                           "joints.png", "search.png"}));
   EXPECT_EQ(written.size(), names.size());
   const Saved failed = saved("paper_case_1", 1);  // no trajectory: the stale joints figures go
-  write_report(dir, failed.scene, failed.file, true);
+  write_report(dir, failed.scene.problem, failed.file, true);
   EXPECT_FALSE(fs::exists(dir / "joints.svg"));
   EXPECT_FALSE(fs::exists(dir / "joints.png"));
   EXPECT_TRUE(fs::exists(dir / "report.html"));
@@ -499,13 +526,15 @@ TEST(WriteReport, RefusesAResultOfAnotherArmAndWritesNothing) {
 
 TEST(ReportHtml, ATamperedResultIsShownOverItsLimits) {
   // The page recomputes every peak from the coefficients and T; it does not take the file's word.
-  ResultFile fast = case1().file;
-  *fast.duration *= 0.8;  // jerk scales as 1/T^3: 96.3% becomes 188%
-  const std::string page = report_html(case1().scene, fast);
+  nlohmann::json j = nlohmann::json::parse(to_json(case1().result));
+  // Jerk scales as 1/T^3: 96.3% of its limit becomes 188%.
+  j["trajectory"]["duration"] = 0.8 * j["trajectory"]["duration"].get<double>();
+  const Result fast = from_json(j.dump(), case1().scene.problem);
+  const std::string page = report_html(case1().scene.problem, fast);
   EXPECT_NE(page.find("A limit is exceeded"), std::string::npos);
   EXPECT_EQ(page.find("Every limit holds"), std::string::npos);
   EXPECT_NE(page.find("class=\"over\""), std::string::npos);
-  const Figure joints = joints_figure(case1().scene, fast);  // kept alive: marks() points into it
+  const Figure joints = joints_figure(case1().scene.problem, fast);  // kept alive: marks() points into it
   const auto notes = marks<TextMark>(group(joints, "joints-jerk"), "panel-peak");
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes.front()->text.find(": OVER"), std::string::npos) << notes.front()->text;

@@ -55,7 +55,7 @@ TEST(FuzzCorpus, EveryResultInputIsReadOrRefusedWithAResultErrorAndVerifies) {
   int verified = 0;
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
-    EXPECT_NO_THROW(verified += fuzz::result_input(read(file), fuzz::result_scene()));
+    EXPECT_NO_THROW(verified += fuzz::result_input(read(file), fuzz::result_problem()));
   }
   EXPECT_GE(verified, 1) << "paper case 1's own result must verify against paper case 1";
 }

@@ -3,9 +3,11 @@
 // change of the code's shape cannot change what users get. Each output is pinned by a 64-bit
 // FNV-1a hash of its bytes. Regenerate (only on purpose, and say why in the commit) with
 // HEPTAPLAN_WRITE_GOLDEN=1 build/tests/test_golden_outputs.
-#include "heptaplan/planner.hpp"
-#include "heptaplan/report/report.hpp"
 #include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
+#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
@@ -70,14 +72,13 @@ std::vector<Case> cases() {
 // "RESULT_HASH\tCSV_HASH" of one plan; the CSV hash is "-" without a trajectory.
 std::string outputs(const Case& c) {
   Scene scene = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + c.scene + ".yaml");
-  scene.planner.seed = c.seed;
-  scene.planner.optimizer = c.optimizer;
-  scene.planner.duration_search = c.duration;
-  const Result result = plan(scene);
-  nlohmann::json j = nlohmann::json::parse(result_json(result));
+  scene.options.seed = c.seed;
+  scene.options.path.optimizer = c.optimizer;
+  scene.options.duration.search = c.duration;
+  const Result result = plan(scene.problem, scene.options);
+  nlohmann::json j = nlohmann::json::parse(to_json(result));
   j.erase("timing");
-  const std::string csv =
-      result.success() ? fnv1a(trajectory_csv(scene.robot, *result.path, *result.duration)) : std::string("-");
+  const std::string csv = result.trajectory ? fnv1a(trajectory_csv(*result.trajectory)) : std::string("-");
   return fnv1a(j.dump(2)) + "\t" + csv;
 }
 
@@ -94,6 +95,31 @@ std::map<std::string, std::string> read_golden() {
     golden[line.substr(0, tab)] = line.substr(tab + 1);
   }
   return golden;
+}
+
+// What is drawn of a plan: the figures and report.html, in report.tsv's column order.
+struct Drawn {
+  std::string motion, search, report, joints;  // joints: "" without a trajectory
+};
+
+Drawn draw(const Problem& problem, const Result& result) {
+  return {to_svg(motion_figure(problem, result)), to_svg(search_figure(result)), report_html(problem, result),
+          result.trajectory ? to_svg(joints_figure(problem, result)) : std::string()};
+}
+
+// Each bundled scene with its own settings, and a scene where no path exists.
+std::vector<std::string> report_scenes() {
+  std::vector<std::string> files;
+  for (const char* name : kScenes) files.push_back(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
+  files.push_back(std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/scenes/blocked.yaml");
+  return files;
+}
+
+// The plan of a scene file with its timings zeroed, so that its figures do not depend on the clock.
+Result planned(const Scene& scene) {
+  Result r = plan(scene.problem, scene.options);
+  r.timing = {};
+  return r;
 }
 
 }  // namespace
@@ -119,23 +145,17 @@ TEST(GoldenOutputs, ByteIdenticalToTheRecordedOutputs) {
   }
 }
 
-// The figures and report.html of each bundled scene with its own settings (timings zeroed),
-// and of a scene where no path exists: pinned the same way in tests/golden/report.tsv.
+// The figures and report.html of each of report_scenes(), drawn from the Result itself
+// (timings zeroed): pinned the same way in tests/golden/report.tsv.
 TEST(GoldenOutputs, FiguresAndReportByteIdentical) {
   const std::string golden_file = std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/golden/report.tsv";
-  std::vector<std::string> files;
-  for (const char* name : kScenes) files.push_back(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
-  files.push_back(std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/scenes/blocked.yaml");
+  const std::vector<std::string> files = report_scenes();
   std::vector<std::string> lines(files.size());
   tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
     const Scene scene = load_scene(files[i]);
-    nlohmann::json j = nlohmann::json::parse(result_json(plan(scene)));
-    for (auto& [key, value] : j["timing"].items()) value = 0.0;
-    const ResultFile result = parse_result(j.dump(2), "result.json");
-    std::string line = scene.name + "\t" + fnv1a(to_svg(motion_figure(scene, result))) + "\t" +
-                       fnv1a(to_svg(search_figure(result))) + "\t" + fnv1a(report_html(scene, result));
-    line += "\t" + (result.duration ? fnv1a(to_svg(joints_figure(scene, result))) : std::string("-"));
-    lines[i] = line;
+    const Drawn d = draw(scene.problem, planned(scene));
+    lines[i] = scene.problem.name + "\t" + fnv1a(d.motion) + "\t" + fnv1a(d.search) + "\t" + fnv1a(d.report) + "\t" +
+               (d.joints.empty() ? std::string("-") : fnv1a(d.joints));
   });
   if (std::getenv("HEPTAPLAN_WRITE_GOLDEN")) {
     std::ofstream out(golden_file);
@@ -150,4 +170,23 @@ TEST(GoldenOutputs, FiguresAndReportByteIdentical) {
     if (!line.empty() && line[0] != '#') golden.push_back(line);
   ASSERT_EQ(golden.size(), lines.size());
   for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_EQ(lines[i], golden[i]) << files[i];
+}
+
+// What `heptaplan report` relies on: a Result read back from its result.json draws exactly what
+// the Result itself drew, for every scene of the figure golden test.
+TEST(GoldenOutputs, AResultReadBackDrawsByteIdenticalFiguresAndReport) {
+  const std::vector<std::string> files = report_scenes();
+  std::vector<std::pair<Drawn, Drawn>> drawn(files.size());  // from the Result, from its result.json
+  tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
+    const Scene scene = load_scene(files[i]);
+    const Result r = planned(scene);
+    drawn[i] = {draw(scene.problem, r), draw(scene.problem, from_json(to_json(r), scene.problem))};
+  });
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto& [original, again] = drawn[i];
+    EXPECT_EQ(again.motion, original.motion) << files[i] << ": motion.svg differs";
+    EXPECT_EQ(again.search, original.search) << files[i] << ": search.svg differs";
+    EXPECT_EQ(again.report, original.report) << files[i] << ": report.html differs";
+    EXPECT_EQ(again.joints, original.joints) << files[i] << ": joints.svg differs";
+  }
 }

@@ -78,8 +78,8 @@ TEST(HostileScene, MoreThanAHundredLinksAreRefused) {
 }
 
 TEST(TimeLimit, DefaultsToTenSecondsAndMustBePositive) {
-  EXPECT_EQ(parse_scene(kScene, "test.yaml").planner.time_limit, 10.0);
-  EXPECT_EQ(parse_scene(kScene + "planner: {time_limit: 0.25}\n", "test.yaml").planner.time_limit, 0.25);
+  EXPECT_EQ(parse_scene(kScene, "test.yaml").options.time_limit, 10.0);
+  EXPECT_EQ(parse_scene(kScene + "planner: {time_limit: 0.25}\n", "test.yaml").options.time_limit, 0.25);
   EXPECT_EQ(message(kScene + "planner:\n  time_limit: 0\n"), "test.yaml:7: planner.time_limit: must be positive, got 0");
   EXPECT_EQ(message(kScene + "planner:\n  time_limit: .inf\n"),
             "test.yaml:7: planner.time_limit: must be a finite number, got .inf");

@@ -2,8 +2,9 @@
 // gave before the feasibility-rule optimizers were added: every number that defines or
 // describes the motion must stay bit-identical. Regenerate (only on purpose) with
 // HEPTAPLAN_WRITE_GOLDEN=1 build/tests/test_paper_golden.
-#include "heptaplan/planner.hpp"
 #include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
@@ -32,16 +33,16 @@ const Case kCases[] = {{"paper_case_1", 1}, {"paper_case_1", 7}, {"paper_case_2"
 
 Scene paper_mode(const Case& c) {
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + c.scene + ".yaml");
-  s.planner.seed = c.seed;
-  s.planner.optimizer = Optimizer::paper_ga;
-  s.planner.duration_search = c.duration;
+  s.options.seed = c.seed;
+  s.options.path.optimizer = Optimizer::paper_ga;
+  s.options.duration.search = c.duration;
   return s;
 }
 
 // What the paper's mode decides: the motion, its claims and both searches' records (the duration
 // GA's 1000-entry history is left out for size; its escape and evolved individuals pin it).
 json pinned(const Result& r) {
-  json j = json::parse(result_json(r));
+  json j = json::parse(to_json(r));
   json out = {{"status", j["status"]}, {"clearance", j["clearance"]}};
   for (const char* key : {"intervals", "tolerance"}) out["certificate"][key] = j["certificate"][key];
   for (const char* key : {"coefficients", "fitness", "joint_distance", "escape_generation", "history", "escape",
@@ -54,12 +55,17 @@ json pinned(const Result& r) {
 
 std::string key(const Case& c) { return std::string(c.scene) + "/" + std::to_string(c.seed); }
 
+json pinned(const Case& c) {
+  const Scene s = paper_mode(c);
+  return pinned(plan(s.problem, s.options));
+}
+
 }  // namespace
 
 TEST(PaperModeGolden, BitIdenticalToThePinnedResults) {
   if (std::getenv("HEPTAPLAN_WRITE_GOLDEN")) {
     json all;
-    for (const Case& c : kCases) all[key(c)] = pinned(plan(paper_mode(c)));
+    for (const Case& c : kCases) all[key(c)] = pinned(c);
     std::ofstream(kGolden) << all.dump(1) << "\n";
     GTEST_SKIP() << "wrote " << kGolden;
   }
@@ -68,6 +74,6 @@ TEST(PaperModeGolden, BitIdenticalToThePinnedResults) {
   const json golden = json::parse(in);
   for (const Case& c : kCases) {
     ASSERT_TRUE(golden.contains(key(c))) << key(c);
-    EXPECT_EQ(pinned(plan(paper_mode(c))), golden[key(c)]) << key(c);
+    EXPECT_EQ(pinned(c), golden[key(c)]) << key(c);
   }
 }

@@ -13,8 +13,8 @@ using namespace heptaplan;
 
 namespace {
 
-Scene three_links(std::vector<Circle> circles = {}) {
-  Scene s;
+Problem three_links(std::vector<Circle> circles = {}) {
+  Problem s;
   s.name = "test";
   for (double length : {0.3, 0.3, 0.2}) {
     Link l;
@@ -41,11 +41,11 @@ double fine_distance(const JointPath& p, int k) {
 }
 
 // Eq. 8 written out plainly from the joint path and the world.
-double plain_fitness(const Scene& s, std::span<const double> genes) {
+double plain_fitness(const Problem& s, const Options& o, std::span<const double> genes) {
   const JointPath p = JointPath::from_genes(s.start, s.goal, genes);
   std::vector<double> q(3);
-  for (int i = 0; i < s.planner.samples; ++i) {
-    p.evaluate(static_cast<double>(i) / (s.planner.samples - 1), 0, q);
+  for (int i = 0; i < o.samples; ++i) {
+    p.evaluate(static_cast<double>(i) / (o.samples - 1), 0, q);
     for (int k = 0; k < 3; ++k)
       if (q[k] < s.robot.links[k].joint_min || q[k] > s.robot.links[k].joint_max) return 0.0;
     if (arm_collides(s.robot, s.world, q)) return 0.0;
@@ -79,15 +79,16 @@ TEST(TravelDistance, SimpsonIntervalsAreEven) {
 }
 
 TEST(PathFitness, AgreesWithAPlainImplementationOfEq8) {
-  const Scene s = three_links({{Vec2(0.05, 0.62), 0.06}});
-  const PathFitness fitness(s);
+  const Problem s = three_links({{Vec2(0.05, 0.62), 0.06}});
+  const Options o;
+  const PathFitness fitness(s, o);
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> gene(-100.0, 100.0);
   int feasible = 0, infeasible = 0;
   for (int trial = 0; trial < 3000 && feasible < 5; ++trial) {
     std::vector<double> genes(6);
     for (double& g : genes) g = gene(rng) / (trial % 2 ? 1.0 : 20.0);
-    const double expected = plain_fitness(s, genes);
+    const double expected = plain_fitness(s, o, genes);
     (expected > 0 ? feasible : infeasible)++;
     EXPECT_NEAR(fitness(genes), expected, 1e-4 * expected) << "trial " << trial;
   }
@@ -97,32 +98,35 @@ TEST(PathFitness, AgreesWithAPlainImplementationOfEq8) {
 
 TEST(PathFitness, DeathPenaltyForCollisionAndForLeavingTheJointRange) {
   const std::vector<double> quintic(6, 0.0);
-  EXPECT_GT(PathFitness(three_links())(quintic), 0.0);
+  const Options o;
+  const Problem unobstructed = three_links();
+  EXPECT_GT(PathFitness(unobstructed, o)(quintic), 0.0);
   // A disc on the quintic path's tip trace half-way: touching it is fatal.
-  Scene s = three_links();
+  Problem s = three_links();
   const JointPath p = JointPath::from_genes(s.start, s.goal, quintic);
   std::vector<double> mid(3);
   p.evaluate(0.5, 0, mid);
   s.world.circles.push_back({joint_positions(s.robot, mid).back(), 0.01});
-  EXPECT_EQ(PathFitness(s)(quintic), 0.0);
+  EXPECT_EQ(PathFitness(s, o)(quintic), 0.0);
   // Narrow joint 2's range below its path's peak.
-  Scene narrow = three_links();
+  Problem narrow = three_links();
   narrow.robot.links[1].joint_max = 1.1;
   narrow.goal[1] = 1.05;
   narrow.start[1] = 1.0;
-  EXPECT_GT(PathFitness(narrow)(quintic), 0.0);
-  EXPECT_EQ(PathFitness(narrow)(std::vector<double>{0, 0, 0, -100, 0, 0}), 0.0);
+  EXPECT_GT(PathFitness(narrow, o)(quintic), 0.0);
+  EXPECT_EQ(PathFitness(narrow, o)(std::vector<double>{0, 0, 0, -100, 0, 0}), 0.0);
 }
 
 TEST(PathSearch, ReturnsOnlyCertifiedPathsEvenWithCoarseSamples) {
   // With 5 samples most paths the samples call free are not; the search must notice.
-  Scene s = three_links({{Vec2(0.05, 0.62), 0.06}});
-  s.planner.samples = 5;
+  const Problem s = three_links({{Vec2(0.05, 0.62), 0.06}});
+  Options o;
+  o.samples = 5;
   long rejected = 0;
   int found = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    s.planner.seed = seed;
-    const PathSearchResult r = search_path(s);
+    o.seed = seed;
+    const PathSearchResult r = search_path(s, o);
     rejected += r.ga.rejected;
     if (!r.found) continue;
     ++found;
@@ -138,7 +142,8 @@ TEST(PathSearch, ReturnsOnlyCertifiedPathsEvenWithCoarseSamples) {
 TEST(PathSearch, ExactJointRangeCheckCatchesWhatSamplesMiss) {
   // Put joint 3's lower limit between its exact minimum and its smallest sampled value: the
   // samples pass, the exact check must not.
-  Scene s = three_links();
+  Problem s = three_links();
+  const Options o;
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> gene(-5.0, 5.0);
   std::vector<double> genes;
@@ -148,12 +153,12 @@ TEST(PathSearch, ExactJointRangeCheckCatchesWhatSamplesMiss) {
     genes = {0, 0, 0, 0, gene(rng), gene(rng)};
     p = JointPath::from_genes(s.start, s.goal, genes);
     sampled = INFINITY;
-    for (int i = 0; i < s.planner.samples; ++i) sampled = std::min(sampled, p.value(2, i / 100.0));
+    for (int i = 0; i < o.samples; ++i) sampled = std::min(sampled, p.value(2, i / 100.0));
     exact = p.range(2).first;
   }
   ASSERT_LT(exact, sampled - 1e-9) << "no genes whose minimum falls between samples";
   s.robot.links[2].joint_min = 0.5 * (exact + sampled);
   s.start[2] = std::max(s.start[2], s.robot.links[2].joint_min);
-  EXPECT_GT(PathFitness(s)(genes), 0.0);
+  EXPECT_GT(PathFitness(s, o)(genes), 0.0);
   EXPECT_FALSE(within_joint_limits(s.robot, p));
 }

@@ -6,8 +6,9 @@
 // Then the edge cases: start == goal, no obstacles, an obstacle touching the base, a goal on
 // an obstacle's boundary, one link, 100 m and 1 mm arms.
 #include "heptaplan/kinematics.hpp"
-#include "heptaplan/planner.hpp"
 #include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
 #include "heptaplan/world.hpp"
 
@@ -61,11 +62,11 @@ std::vector<double> random_joints(Random& rng, const Robot& robot) {
 Scene random_scene(std::uint64_t seed) {
   Random rng(seed);
   Scene s;
-  s.name = "random-" + std::to_string(seed);
+  s.problem.name = "random-" + std::to_string(seed);
   const double scale = rng.coin(0.8) ? 1.0 : std::pow(10.0, rng.uniform(-3, 2));
   const int links = rng.integer(1, 7);
   const bool gravity = rng.coin();
-  if (gravity) s.robot.gravity = Vec2(0, -9.81);
+  if (gravity) s.problem.robot.gravity = Vec2(0, -9.81);
   double reach = 0;
   for (int k = 0; k < links; ++k) {
     Link l;
@@ -78,38 +79,39 @@ Scene random_scene(std::uint64_t seed) {
     l.max_jerk = rng.uniform(5, 50);
     if (rng.coin()) l.joint_min = rng.uniform(-kPi, 0), l.joint_max = l.joint_min + rng.uniform(kPi, 2 * kPi);
     if (rng.coin(0.3)) l.radius = scale * rng.uniform(0, 0.02);
-    s.robot.links.push_back(l);
+    s.problem.robot.links.push_back(l);
     reach += l.length;
   }
   // Torque limits a random multiple of what holding the arm out straight takes (or of the
   // inertial scale without gravity).
   for (int k = 0; k < links; ++k) {
     double hold = 0;
-    for (int j = k; j < links; ++j) hold += s.robot.links[static_cast<std::size_t>(j)].mass * 9.81 * reach;
-    s.robot.links[static_cast<std::size_t>(k)].max_torque = hold * rng.uniform(0.3, 4);
+    for (int j = k; j < links; ++j) hold += s.problem.robot.links[static_cast<std::size_t>(j)].mass * 9.81 * reach;
+    s.problem.robot.links[static_cast<std::size_t>(k)].max_torque = hold * rng.uniform(0.3, 4);
   }
   const int obstacles = rng.integer(0, 4);
   for (int i = 0; i < obstacles; ++i) {
     const double angle = rng.uniform(0, 2 * kPi), distance = reach * rng.uniform(0.3, 1.2);
     const Vec2 center = distance * Vec2(std::cos(angle), std::sin(angle));
     const double size = reach * rng.uniform(0.03, 0.15);
-    if (rng.coin(0.4)) s.world.circles.push_back({center, size});
-    else s.world.polygons.push_back(random_polygon(rng, center, size, rng.coin()));
+    if (rng.coin(0.4)) s.problem.world.circles.push_back({center, size});
+    else s.problem.world.polygons.push_back(random_polygon(rng, center, size, rng.coin()));
   }
   for (int attempt = 0;; ++attempt) {
-    if (attempt == 200) s.world = World{}, attempt = 0;
-    s.start = random_joints(rng, s.robot);
-    s.goal = random_joints(rng, s.robot);
-    if (!arm_collides(s.robot, s.world, s.start) && !arm_collides(s.robot, s.world, s.goal)) break;
+    if (attempt == 200) s.problem.world = World{}, attempt = 0;
+    s.problem.start = random_joints(rng, s.problem.robot);
+    s.problem.goal = random_joints(rng, s.problem.robot);
+    const Problem& p = s.problem;
+    if (!arm_collides(p.robot, p.world, p.start) && !arm_collides(p.robot, p.world, p.goal)) break;
   }
-  PlannerOptions& o = s.planner;
+  Options& o = s.options;
   o.seed = seed;
-  o.population = rng.integer(4, 16);
-  o.path_generations = rng.integer(5, 30);
-  o.trajectory_generations = rng.integer(10, 60);
+  o.ga.population = rng.integer(4, 16);
+  o.path.generations = rng.integer(5, 30);
+  o.duration.generations = rng.integer(10, 60);
   o.samples = rng.integer(11, 61);
-  o.duration_search = rng.coin() ? DurationSearch::ga : DurationSearch::exact;
-  o.duration_min = 0, o.duration_max = rng.coin(0.8) ? 100.0 : rng.uniform(0.5, 10);
+  o.duration.search = rng.coin() ? DurationSearch::ga : DurationSearch::exact;
+  o.duration.range.min = 0, o.duration.range.max = rng.coin(0.8) ? 100.0 : rng.uniform(0.5, 10);
   o.time_limit = 2.0;
   return s;
 }
@@ -123,28 +125,29 @@ std::string non_finite(const Result& r) {
   auto check_all = [&](const std::vector<double>& xs, const char* what) {
     for (double x : xs) check(x, what);
   };
-  check(r.path_fitness, "path fitness");
-  check_all(r.joint_distance, "joint distance");
-  check_all(r.path_history, "path history");
-  check_all(r.duration_history, "duration history");
-  for (const auto* i : {&r.path_escape, &r.path_evolved, &r.duration_escape, &r.duration_evolved})
+  check(r.path.fitness, "path fitness");
+  check_all(r.path.joint_distance, "joint distance");
+  check_all(r.path.history, "path history");
+  check_all(r.duration.history, "duration history");
+  for (const auto* i : {&r.path.escape, &r.path.evolved, &r.duration.escape, &r.duration.evolved})
     if (*i) check((*i)->fitness, "GA fitness"), check_all((*i)->genes, "GA genes");
-  if (r.path)
-    for (const Coefficients& c : r.path->joints)
+  if (r.path.path)
+    for (const Coefficients& c : r.path.path->joints)
       for (double x : c) check(x, "coefficient");
-  if (r.duration) check(*r.duration, "duration");
-  check(r.trajectory_fitness, "trajectory fitness");
-  if (r.peak)
-    for (const auto* v : {&r.peak->velocity, &r.peak->acceleration, &r.peak->jerk, &r.peak->torque})
+  if (r.trajectory) check(r.trajectory->duration(), "duration");
+  check(r.duration.fitness, "trajectory fitness");
+  if (r.duration.peak)
+    for (const auto* v : {&r.duration.peak->velocity, &r.duration.peak->acceleration, &r.duration.peak->jerk,
+                          &r.duration.peak->torque})
       check_all(*v, "peak");
-  check(r.feasible_min, "feasible min");
-  if (r.success()) check(r.feasible_max, "feasible max");
-  if (r.clearance) check(*r.clearance, "clearance");
+  check(r.duration.feasible.min, "feasible min");
+  if (r.success()) check(r.duration.feasible.max, "feasible max");
+  if (r.certificates.clearance) check(*r.certificates.clearance, "clearance");
   return where;
 }
 
 std::string without_timing(const Result& r) {
-  nlohmann::json j = nlohmann::json::parse(result_json(r));
+  nlohmann::json j = nlohmann::json::parse(to_json(r));
   j.erase("timing");
   return j.dump();
 }
@@ -152,18 +155,18 @@ std::string without_timing(const Result& r) {
 // Every property of one planned scene; returns whether it succeeded.
 bool check_properties(const Scene& s, const std::string& label) {
   Result r;
-  EXPECT_NO_THROW(r = plan(s)) << label;
+  EXPECT_NO_THROW(r = plan(s.problem, s.options)) << label;
   EXPECT_EQ(non_finite(r), "") << label;
   if (std::getenv("HEPTAPLAN_PROPERTY_VERBOSE"))
     std::printf("%s: %s in %.3f s (path %.3f s, duration %.3f s, %ld certificate intervals, binding %s)%s\n",
-                label.c_str(), to_string(r.status), r.total_seconds, r.path_seconds, r.duration_seconds,
-                r.certificate_intervals, r.binding.c_str(), r.time_limit_reached ? " (time limit reached)" : "");
-  EXPECT_LE(r.total_seconds, s.planner.time_limit + 1.0) << label;
+                label.c_str(), to_string(r.status), r.timing.total_seconds, r.timing.path_seconds,
+                r.timing.duration_seconds, r.certificates.intervals, r.duration.binding.c_str(), r.time_limit_reached ? " (time limit reached)" : "");
+  EXPECT_LE(r.timing.total_seconds, s.options.time_limit + 1.0) << label;
   if (r.success()) {
-    const Verification v = verify(s, parse_result(result_json(r), label));
+    const Verification v = verify(s.problem, from_json(to_json(r), s.problem, label));
     for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << label << ": " << c.name << " " << c.detail;
   }
-  if (!r.time_limit_reached) EXPECT_EQ(without_timing(plan(s)), without_timing(r)) << label << " is not reproduced";
+  if (!r.time_limit_reached) EXPECT_EQ(without_timing(plan(s.problem, s.options)), without_timing(r)) << label << " is not reproduced";
   return r.success();
 }
 
@@ -193,20 +196,20 @@ class TimeLimit : public ::testing::TestWithParam<Optimizer> {};
 
 TEST_P(TimeLimit, PlanEndsWithinItAndSaysSo) {
   Scene s = random_scene(3);
-  s.planner.optimizer = GetParam();
-  s.planner.duration_search = DurationSearch::ga;
-  s.planner.path_generations = 100'000'000;
-  s.planner.trajectory_generations = 100'000'000;
-  s.planner.evaluations = 1'000'000'000'000;
-  s.planner.time_limit = 0.2;
-  const Result r = plan(s);
+  s.options.path.optimizer = GetParam();
+  s.options.duration.search = DurationSearch::ga;
+  s.options.path.generations = 100'000'000;
+  s.options.duration.generations = 100'000'000;
+  s.options.path.evaluations = 1'000'000'000'000;
+  s.options.time_limit = 0.2;
+  const Result r = plan(s.problem, s.options);
   EXPECT_TRUE(r.time_limit_reached);
-  EXPECT_LT(r.total_seconds, 0.2 + 0.5);
+  EXPECT_LT(r.timing.total_seconds, 0.2 + 0.5);
   EXPECT_EQ(non_finite(r), "");
-  const auto json = nlohmann::json::parse(result_json(r));
+  const auto json = nlohmann::json::parse(to_json(r));
   EXPECT_EQ(json["time_limit_reached"], true);
   EXPECT_EQ(json["settings"]["time_limit"], 0.2);
-  if (r.success()) EXPECT_TRUE(verify(s, parse_result(result_json(r), "limited")).passed());
+  if (r.success()) EXPECT_TRUE(verify(s.problem, from_json(to_json(r), s.problem, "limited")).passed());
 }
 
 INSTANTIATE_TEST_SUITE_P(Properties, TimeLimit, ::testing::Values(Optimizer::paper_ga, Optimizer::sade));
@@ -222,46 +225,46 @@ Link paper_link() {
 
 Scene three_links() {
   Scene s;
-  s.name = "edge";
-  for (int k = 0; k < 3; ++k) s.robot.links.push_back(paper_link());
-  s.start = {0.3, 1.2, 0.8};
-  s.goal = {2.1, 0.6, 1.5};
-  s.planner.population = 10, s.planner.path_generations = 20, s.planner.trajectory_generations = 50;
+  s.problem.name = "edge";
+  for (int k = 0; k < 3; ++k) s.problem.robot.links.push_back(paper_link());
+  s.problem.start = {0.3, 1.2, 0.8};
+  s.problem.goal = {2.1, 0.6, 1.5};
+  s.options.ga.population = 10, s.options.path.generations = 20, s.options.duration.generations = 50;
   return s;
 }
 
 TEST(EdgeCase, StartEqualsGoal) {
   Scene s = three_links();
-  s.goal = s.start;
+  s.problem.goal = s.problem.start;
   EXPECT_TRUE(check_properties(s, "start == goal"));
-  s.world.circles.push_back({Vec2(0.5, 0.5), 0.05});
+  s.problem.world.circles.push_back({Vec2(0.5, 0.5), 0.05});
   EXPECT_TRUE(check_properties(s, "start == goal among obstacles"));
 }
 
 TEST(EdgeCase, NoObstaclesAndOneLink) {
   EXPECT_TRUE(check_properties(three_links(), "no obstacles"));
   Scene one = three_links();
-  one.robot.links.resize(1);
-  one.start = {0.5}, one.goal = {2.5};
+  one.problem.robot.links.resize(1);
+  one.problem.start = {0.5}, one.problem.goal = {2.5};
   EXPECT_TRUE(check_properties(one, "one link"));
-  one.world.polygons.push_back(random_polygon(*std::make_unique<Random>(1), Vec2(0, -0.2), 0.05, false));
-  one.robot.gravity = Vec2(0, -9.81);
+  one.problem.world.polygons.push_back(random_polygon(*std::make_unique<Random>(1), Vec2(0, -0.2), 0.05, false));
+  one.problem.robot.gravity = Vec2(0, -9.81);
   EXPECT_TRUE(check_properties(one, "one link, gravity, an obstacle"));
 }
 
 TEST(EdgeCase, HundredMetreAndMillimetreArms) {
   for (const double scale : {100.0 / 0.3, 0.001 / 0.3}) {
     Scene s = three_links();
-    for (Link& l : s.robot.links) {
+    for (Link& l : s.problem.robot.links) {
       l.length *= scale;
       l.inertia = l.mass * l.length * l.length / 12;
       l.max_torque *= scale * scale;
       l.radius = 0.01 * l.length;
     }
-    s.world.circles.push_back({Vec2(-0.5, -0.5) * scale, 0.1 * scale});
-    s.world.polygons.push_back(random_polygon(*std::make_unique<Random>(2), Vec2(0.6, -0.6) * scale, 0.1 * scale, false));
-    s.robot.gravity = Vec2(0, -9.81);
-    for (Link& l : s.robot.links) l.max_torque *= 2e3 * std::max(1.0, scale);
+    s.problem.world.circles.push_back({Vec2(-0.5, -0.5) * scale, 0.1 * scale});
+    s.problem.world.polygons.push_back(random_polygon(*std::make_unique<Random>(2), Vec2(0.6, -0.6) * scale, 0.1 * scale, false));
+    s.problem.robot.gravity = Vec2(0, -9.81);
+    for (Link& l : s.problem.robot.links) l.max_torque *= 2e3 * std::max(1.0, scale);
     check_properties(s, "scale " + std::to_string(scale));
   }
 }

@@ -122,11 +122,11 @@ planner:
   duration_search: exact
 )",
                               "dir/ignored.yaml");
-  EXPECT_EQ(s.name, "full-scene");
-  EXPECT_EQ(s.robot.base, Vec2(0.1, -0.2));
-  EXPECT_EQ(s.robot.gravity, Vec2(0.0, -9.81));
-  ASSERT_EQ(s.robot.dof(), 3);
-  const Link& a = s.robot.links[0];
+  EXPECT_EQ(s.problem.name, "full-scene");
+  EXPECT_EQ(s.problem.robot.base, Vec2(0.1, -0.2));
+  EXPECT_EQ(s.problem.robot.gravity, Vec2(0.0, -9.81));
+  ASSERT_EQ(s.problem.robot.dof(), 3);
+  const Link& a = s.problem.robot.links[0];
   EXPECT_EQ(a.length, 0.30);
   EXPECT_EQ(a.mass, 3.0);
   EXPECT_EQ(a.max_velocity, 3.0);
@@ -138,7 +138,7 @@ planner:
   EXPECT_EQ(a.joint_min, -3.0);
   EXPECT_EQ(a.joint_max, 3.0);
   EXPECT_EQ(a.radius, 0.01);
-  const Link& b = s.robot.links[1];
+  const Link& b = s.problem.robot.links[1];
   EXPECT_EQ(b.length, 0.25);
   EXPECT_EQ(b.mass, 2.0);
   EXPECT_EQ(b.max_velocity, 3.5);
@@ -150,73 +150,73 @@ planner:
   EXPECT_EQ(b.joint_min, -2.5);
   EXPECT_EQ(b.joint_max, 2.5);
   EXPECT_EQ(b.radius, 0.02);
-  EXPECT_EQ(s.robot.links[2].length, 0.2);
-  EXPECT_EQ(s.robot.links[2].max_torque, 10.0);
-  ASSERT_EQ(s.world.polygons.size(), 1u);
-  ASSERT_EQ(s.world.polygons[0].vertices.size(), 4u);
-  EXPECT_EQ(s.world.polygons[0].vertices[1], Vec2(-0.5, -0.6));
-  ASSERT_EQ(s.world.circles.size(), 1u);
-  EXPECT_EQ(s.world.circles[0].center, Vec2(0.10, 0.45));
-  EXPECT_EQ(s.world.circles[0].radius, 0.05);
-  EXPECT_EQ(s.start, (std::vector<double>{0.3, 1.2, 0.8}));
-  EXPECT_EQ(s.goal, (std::vector<double>{2.1, 0.6, 1.5}));
-  const PlannerOptions& p = s.planner;
+  EXPECT_EQ(s.problem.robot.links[2].length, 0.2);
+  EXPECT_EQ(s.problem.robot.links[2].max_torque, 10.0);
+  ASSERT_EQ(s.problem.world.polygons.size(), 1u);
+  ASSERT_EQ(s.problem.world.polygons[0].vertices.size(), 4u);
+  EXPECT_EQ(s.problem.world.polygons[0].vertices[1], Vec2(-0.5, -0.6));
+  ASSERT_EQ(s.problem.world.circles.size(), 1u);
+  EXPECT_EQ(s.problem.world.circles[0].center, Vec2(0.10, 0.45));
+  EXPECT_EQ(s.problem.world.circles[0].radius, 0.05);
+  EXPECT_EQ(s.problem.start, (std::vector<double>{0.3, 1.2, 0.8}));
+  EXPECT_EQ(s.problem.goal, (std::vector<double>{2.1, 0.6, 1.5}));
+  const Options& p = s.options;
   EXPECT_EQ(p.seed, 7u);
-  EXPECT_EQ(p.population, 30);
-  EXPECT_EQ(p.path_generations, 50);
-  EXPECT_EQ(p.trajectory_generations, 500);
-  EXPECT_EQ(p.mutation_rate, 0.2);
-  EXPECT_EQ(p.selection_rate, 0.4);
-  EXPECT_EQ(p.coefficient_min, -50.0);
-  EXPECT_EQ(p.coefficient_max, 60.0);
-  EXPECT_EQ(p.duration_min, 0.5);
-  EXPECT_EQ(p.duration_max, 20.0);
-  EXPECT_EQ(p.torque_weight, 0.7);
+  EXPECT_EQ(p.ga.population, 30);
+  EXPECT_EQ(p.path.generations, 50);
+  EXPECT_EQ(p.duration.generations, 500);
+  EXPECT_EQ(p.ga.mutation_rate, 0.2);
+  EXPECT_EQ(p.ga.selection_rate, 0.4);
+  EXPECT_EQ(p.path.coefficients.min, -50.0);
+  EXPECT_EQ(p.path.coefficients.max, 60.0);
+  EXPECT_EQ(p.duration.range.min, 0.5);
+  EXPECT_EQ(p.duration.range.max, 20.0);
+  EXPECT_EQ(p.duration.torque_weight, 0.7);
   EXPECT_EQ(p.samples, 201);
-  EXPECT_EQ(p.duration_search, DurationSearch::exact);
+  EXPECT_EQ(p.duration.search, DurationSearch::exact);
 }
 
 TEST(Scene, DefaultsApplied) {
   const Scene s = parse_scene(kMinimal, "scenes/test.yaml");
-  EXPECT_EQ(s.name, "test");  // the file's stem
-  EXPECT_EQ(s.robot.base, Vec2::Zero());
-  EXPECT_EQ(s.robot.gravity, Vec2::Zero());
-  ASSERT_EQ(s.robot.dof(), 1);
-  const Link& link = s.robot.links[0];
+  EXPECT_EQ(s.problem.name, "test");  // the file's stem
+  EXPECT_EQ(s.problem.robot.base, Vec2::Zero());
+  EXPECT_EQ(s.problem.robot.gravity, Vec2::Zero());
+  ASSERT_EQ(s.problem.robot.dof(), 1);
+  const Link& link = s.problem.robot.links[0];
   EXPECT_EQ(link.com, 0.5);
   EXPECT_DOUBLE_EQ(link.inertia, 3.0 * 0.3 * 0.3 / 12.0);  // a uniform rod
   EXPECT_EQ(link.joint_min, 0.0);
   EXPECT_EQ(link.joint_max, kTwoPi);
   EXPECT_EQ(link.radius, 0.0);
-  EXPECT_TRUE(s.world.empty());
-  const PlannerOptions d;
-  const PlannerOptions& p = s.planner;
+  EXPECT_TRUE(s.problem.world.empty());
+  const Options d;
+  const Options& p = s.options;
   EXPECT_EQ(p.seed, 1u);
-  EXPECT_EQ(p.population, 20);
-  EXPECT_EQ(p.path_generations, 100);
-  EXPECT_EQ(p.trajectory_generations, 1000);
-  EXPECT_EQ(p.mutation_rate, 0.3);
-  EXPECT_EQ(p.selection_rate, 0.5);
-  EXPECT_EQ(p.coefficient_min, -100.0);
-  EXPECT_EQ(p.coefficient_max, 100.0);
-  EXPECT_EQ(p.duration_min, 0.0);
-  EXPECT_EQ(p.duration_max, 100.0);
-  EXPECT_EQ(p.torque_weight, 0.9);
+  EXPECT_EQ(p.ga.population, 20);
+  EXPECT_EQ(p.path.generations, 100);
+  EXPECT_EQ(p.duration.generations, 1000);
+  EXPECT_EQ(p.ga.mutation_rate, 0.3);
+  EXPECT_EQ(p.ga.selection_rate, 0.5);
+  EXPECT_EQ(p.path.coefficients.min, -100.0);
+  EXPECT_EQ(p.path.coefficients.max, 100.0);
+  EXPECT_EQ(p.duration.range.min, 0.0);
+  EXPECT_EQ(p.duration.range.max, 100.0);
+  EXPECT_EQ(p.duration.torque_weight, 0.9);
   EXPECT_EQ(p.samples, 101);
   // heptaplan's own keys: the exact duration and a feasibility-rule optimizer by default.
-  EXPECT_EQ(p.duration_search, DurationSearch::exact);
-  EXPECT_EQ(p.optimizer, Optimizer::sade);
-  EXPECT_EQ(p.evaluations, 0);
-  EXPECT_EQ(p.optimizer_population, 0);
-  EXPECT_EQ(p.lanes, 1);
-  EXPECT_EQ(p.min_clearance, 0.0);
-  EXPECT_EQ(p.population, d.population);
+  EXPECT_EQ(p.duration.search, DurationSearch::exact);
+  EXPECT_EQ(p.path.optimizer, Optimizer::sade);
+  EXPECT_EQ(p.path.evaluations, 0);
+  EXPECT_EQ(p.path.population, 0);
+  EXPECT_EQ(p.path.lanes, 1);
+  EXPECT_EQ(p.path.min_clearance, 0.0);
+  EXPECT_EQ(p.ga.population, d.ga.population);
 }
 
 TEST(Scene, EmptyPlannerAndObstacleMapsTakeDefaults) {
   const Scene s = parse_scene(std::string(kMinimal) + "planner: {}\nobstacles: []\n", "x.yaml");
-  EXPECT_EQ(s.planner.population, 20);
-  EXPECT_TRUE(s.world.empty());
+  EXPECT_EQ(s.options.ga.population, 20);
+  EXPECT_TRUE(s.problem.world.empty());
 }
 
 TEST(Scene, JsonFormAccepted) {
@@ -233,13 +233,13 @@ TEST(Scene, JsonFormAccepted) {
   "planner": {"seed": 3, "duration_search": "exact"}
 })",
                               "scene.json");
-  EXPECT_EQ(s.name, "from-json");
-  EXPECT_EQ(s.robot.gravity, Vec2(0, -9.81));
-  EXPECT_EQ(s.robot.links[0].joint_min, -3.14);
-  EXPECT_EQ(s.world.circles.size(), 1u);
-  EXPECT_EQ(s.goal, std::vector<double>{-1.0});
-  EXPECT_EQ(s.planner.seed, 3u);
-  EXPECT_EQ(s.planner.duration_search, DurationSearch::exact);
+  EXPECT_EQ(s.problem.name, "from-json");
+  EXPECT_EQ(s.problem.robot.gravity, Vec2(0, -9.81));
+  EXPECT_EQ(s.problem.robot.links[0].joint_min, -3.14);
+  EXPECT_EQ(s.problem.world.circles.size(), 1u);
+  EXPECT_EQ(s.problem.goal, std::vector<double>{-1.0});
+  EXPECT_EQ(s.options.seed, 3u);
+  EXPECT_EQ(s.options.duration.search, DurationSearch::exact);
 }
 
 TEST(Scene, NumbersInAnyStandardNotation) {
@@ -249,36 +249,36 @@ TEST(Scene, NumbersInAnyStandardNotation) {
   text = with(text, "max_acceleration: 8", "max_acceleration: .8e1");
   text = with(text, "max_jerk: 10", "max_jerk: 10.");
   text = with(text, "max_torque: 30", "max_torque: 0.03e3");
-  const Link link = parse_scene(text, "t.yaml").robot.links[0];
+  const Link link = parse_scene(text, "t.yaml").problem.robot.links[0];
   EXPECT_EQ(link.length, 0.3);
   EXPECT_EQ(link.mass, 3.0);
   EXPECT_EQ(link.max_velocity, 3.0);
   EXPECT_EQ(link.max_acceleration, 8.0);
   EXPECT_EQ(link.max_jerk, 10.0);
   EXPECT_EQ(link.max_torque, 30.0);
-  EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {population: 1e2}", "t.yaml").planner.population, 100);
+  EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {population: 1e2}", "t.yaml").options.ga.population, 100);
 }
 
 TEST(Scene, LargeSeedReadExactly) {
   const Scene s = parse_scene(std::string(kMinimal) + "planner: {seed: 18446744073709551615}", "t.yaml");
-  EXPECT_EQ(s.planner.seed, 18446744073709551615u);
+  EXPECT_EQ(s.options.seed, 18446744073709551615u);
 }
 
 TEST(Scene, PoseSolvedByInverseKinematics) {
-  const Robot robot = parse_scene(kThreeLinks, "t.yaml").robot;
+  const Robot robot = parse_scene(kThreeLinks, "t.yaml").problem.robot;
   const std::vector<double> theta = {0.3, 1.2, 0.8};  // sin(theta_2) > 0: elbow down
   const Scene down = parse_scene(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}",
                                       pose_goal(robot, theta, "down")), "t.yaml");
-  ASSERT_EQ(down.goal.size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(down.goal[k], theta[k], 1e-9);
+  ASSERT_EQ(down.problem.goal.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(down.problem.goal[k], theta[k], 1e-9);
 
   const Scene up = parse_scene(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}",
                                     pose_goal(robot, theta, "up")), "t.yaml");
-  ASSERT_EQ(up.goal.size(), 3u);
-  EXPECT_LT(std::sin(up.goal[1]), 0.0);
+  ASSERT_EQ(up.problem.goal.size(), 3u);
+  EXPECT_LT(std::sin(up.problem.goal[1]), 0.0);
   const Vec2 tip = joint_positions(robot, theta).back();
-  EXPECT_NEAR((joint_positions(robot, up.goal).back() - tip).norm(), 0.0, 1e-9);
-  EXPECT_NEAR(std::remainder(up.goal[0] + up.goal[1] + up.goal[2] - 2.3, kTwoPi), 0.0, 1e-9);
+  EXPECT_NEAR((joint_positions(robot, up.problem.goal).back() - tip).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(up.problem.goal[0] + up.problem.goal[1] + up.problem.goal[2] - 2.3, kTwoPi), 0.0, 1e-9);
 }
 
 TEST(Scene, LoadSceneReadsAFileAndNamesItByItsStem) {
@@ -286,8 +286,8 @@ TEST(Scene, LoadSceneReadsAFileAndNamesItByItsStem) {
   std::ofstream(file) << kMinimal;
   const Scene s = load_scene(file);
   std::filesystem::remove(file);
-  EXPECT_EQ(s.name, "heptaplan-test-scene-load");
-  EXPECT_EQ(s.goal, std::vector<double>{1.5});
+  EXPECT_EQ(s.problem.name, "heptaplan-test-scene-load");
+  EXPECT_EQ(s.problem.goal, std::vector<double>{1.5});
 }
 
 // --- refusals: the document
@@ -556,7 +556,7 @@ TEST(SceneRefused, UnreachablePose) {
 }
 
 TEST(SceneRefused, PoseReachableOnlyOutsideJointLimits) {
-  const Robot robot = parse_scene(kThreeLinks, "t.yaml").robot;
+  const Robot robot = parse_scene(kThreeLinks, "t.yaml").problem.robot;
   std::string text = with(kThreeLinks, "max_torque: 30}", "max_torque: 30, joint_limits: [0, 0.1]}");
   text = with(text, "start: {joints: [0.3,", "start: {joints: [0.05,");
   text = with(text, "goal: {joints: [2.1, 0.6, 1.5]}", pose_goal(robot, {0.3, 1.2, 0.8}, "down"));
@@ -676,13 +676,13 @@ TEST(Scene, OptimizerSettingsRead) {
                                   "planner: {optimizer: paper-ga, evaluations: 500, optimizer_population: 12, "
                                   "lanes: 3, min_clearance: 0.02}\n",
                               "x.yaml");
-  EXPECT_EQ(s.planner.optimizer, Optimizer::paper_ga);
-  EXPECT_EQ(s.planner.evaluations, 500);
-  EXPECT_EQ(s.planner.optimizer_population, 12);
-  EXPECT_EQ(s.planner.lanes, 3);
-  EXPECT_EQ(s.planner.min_clearance, 0.02);
+  EXPECT_EQ(s.options.path.optimizer, Optimizer::paper_ga);
+  EXPECT_EQ(s.options.path.evaluations, 500);
+  EXPECT_EQ(s.options.path.population, 12);
+  EXPECT_EQ(s.options.path.lanes, 3);
+  EXPECT_EQ(s.options.path.min_clearance, 0.02);
   for (Optimizer k : {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
-    EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml").planner.optimizer, k);
+    EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml").options.path.optimizer, k);
 }
 
 }  // namespace

@@ -95,8 +95,8 @@ TEST(TimeScaling, ShortestTIsTheBisectionOptimumForTimeOnlyWeight) {
   for (const Vec2 g : {Vec2(0, 0), Vec2(0, -9.81)}) {
     Robot robot = paper_robot(g);
     for (Link& l : robot.links) l.max_torque *= 3;  // statically feasible in a vertical plane
-    PlannerOptions o;
-    o.torque_weight = 1.0;
+    Options o;
+    o.duration.torque_weight = 1.0;
     for (int trial = 0; trial < 5; ++trial) {
       const JointPath p = random_path(rng);
       const DurationResult d = exact_duration(robot, duration_profile(robot, p, 101), o);
@@ -115,9 +115,9 @@ TEST(TimeScaling, MatchesTheClosedFormWithoutGravity) {
   std::mt19937_64 rng(3);
   Robot robot = paper_robot();
   for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = l.max_torque = 1e6;
-  PlannerOptions o;
+  Options o;
   for (double a : {0.05, 0.3, 0.9}) {
-    o.torque_weight = a;
+    o.duration.torque_weight = a;
     const JointPath p = random_path(rng);
     const DurationProfile prof = duration_profile(robot, p, 101);
     double c = 0.0;
@@ -140,7 +140,7 @@ TEST(TimeScaling, ExactIsNeverWorseThanThePapersGa) {
     for (int trial = 0; trial < 4; ++trial) {
       const JointPath p = random_path(rng);
       const DurationProfile prof = duration_profile(robot, p, 101);
-      PlannerOptions o;
+      Options o;
       o.seed = static_cast<std::uint64_t>(trial + 1);
       const DurationResult exact = exact_duration(robot, prof, o);
       const DurationResult ga = ga_duration(robot, prof, o);
@@ -165,8 +165,8 @@ TEST(TimeScaling, TorqueCanSetTheShortestDuration) {
   for (std::size_t j = 0; j < prof.check_gravity.size(); ++j)
     static_peak[j % 3] = std::max(static_peak[j % 3], std::abs(prof.check_gravity[j]));
   for (int k = 0; k < 3; ++k) robot.links[k].max_torque = 1.2 * static_peak[k] + 0.5;
-  PlannerOptions o;
-  o.torque_weight = 1.0;
+  Options o;
+  o.duration.torque_weight = 1.0;
   const DurationResult d = exact_duration(robot, prof, o);
   ASSERT_TRUE(d.found);
   EXPECT_EQ(d.binding.rfind("torque", 0), 0u) << d.binding;
@@ -185,8 +185,8 @@ TEST(TimeScaling, EveryReturnedDurationIsTorqueCertifiedBetweenGridPoints) {
     if (trial % 2) for (Link& l : robot.links) l.max_torque *= 3;
     const JointPath p = random_path(rng);
     const DurationProfile prof = duration_profile(robot, p, 101);
-    PlannerOptions o;
-    o.torque_weight = 1.0;
+    Options o;
+    o.duration.torque_weight = 1.0;
     const DurationResult d = exact_duration(robot, prof, o);
     ASSERT_TRUE(d.found);
     EXPECT_TRUE(d.torque_certified);
@@ -204,8 +204,8 @@ TEST(TimeScaling, NoDurationWhenGravityAloneExceedsATorqueLimit) {
   robot.links[0].max_torque = 1.0;
   const JointPath p = random_path(rng);
   const DurationProfile prof = duration_profile(robot, p, 101);
-  EXPECT_FALSE(exact_duration(robot, prof, PlannerOptions{}).found);
-  EXPECT_FALSE(ga_duration(robot, prof, PlannerOptions{}).found);
+  EXPECT_FALSE(exact_duration(robot, prof, Options{}).found);
+  EXPECT_FALSE(ga_duration(robot, prof, Options{}).found);
 }
 
 TEST(TimeScaling, DurationRangeIsRespected) {
@@ -213,15 +213,15 @@ TEST(TimeScaling, DurationRangeIsRespected) {
   const Robot robot = paper_robot();
   const JointPath p = random_path(rng);
   const DurationProfile prof = duration_profile(robot, p, 101);
-  PlannerOptions o;
-  o.torque_weight = 1.0;
+  Options o;
+  o.duration.torque_weight = 1.0;
   const double shortest = exact_duration(robot, prof, o).duration;
-  o.duration_min = shortest * 1.5;
-  o.duration_max = shortest * 2.0;
+  o.duration.range.min = shortest * 1.5;
+  o.duration.range.max = shortest * 2.0;
   const DurationResult d = exact_duration(robot, prof, o);
   ASSERT_TRUE(d.found);
-  EXPECT_NEAR(d.duration, o.duration_min, 1e-9 * shortest);
-  o.duration_min = 0.0;
-  o.duration_max = shortest * 0.9;
+  EXPECT_NEAR(d.duration, o.duration.range.min, 1e-9 * shortest);
+  o.duration.range.min = 0.0;
+  o.duration.range.max = shortest * 0.9;
   EXPECT_FALSE(exact_duration(robot, prof, o).found);
 }

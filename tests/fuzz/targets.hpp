@@ -22,22 +22,23 @@ inline bool scene_input(std::string_view text) {
   }
 }
 
-// The result reader, then verify() of a readable result against `scene`: a ResultError or a
-// verification (passed or not), nothing else.
-inline bool result_input(std::string_view text, const Scene& scene) {
-  ResultFile result;
+// The result reader for `problem`, then verify() of a readable result against it: a
+// ResultError or a verification (passed or not), nothing else.
+inline bool result_input(std::string_view text, const Problem& problem) {
+  Result result;
   try {
-    result = parse_result(std::string(text), "fuzz.json");
+    result = from_json(text, problem, "fuzz.json");
   } catch (const ResultError&) {
     return false;
   }
-  return verify(scene, result).passed();
+  return verify(problem, result).passed();
 }
 
-// The fixed scene the results are verified against: paper case 1 (3 links, 5 obstacles).
-inline const Scene& result_scene() {
-  static const Scene scene = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
-  return scene;
+// The fixed problem the results are read for and verified against: paper case 1 (3 links,
+// 5 obstacles).
+inline const Problem& result_problem() {
+  static const Problem problem = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml").problem;
+  return problem;
 }
 
 }  // namespace heptaplan::fuzz
