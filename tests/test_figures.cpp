@@ -434,7 +434,11 @@ TEST(ResultReadBack, AbsentKeysTakeTheirDefaults) {
   j["extra_key_from_a_newer_version"] = {{"optimizer", "cmaes"}};
   const Result r = from_json(j.dump(), case1().scene.problem);
   EXPECT_EQ(r.problem, "");
-  EXPECT_EQ(settings_text(r.options), settings_text(Options{}));
+  // Without "settings", the searches are named by path.optimizer and trajectory.search.
+  Options named;
+  named.path.optimizer = case1().result.options.path.optimizer;
+  named.duration.search = case1().result.options.duration.search;
+  EXPECT_EQ(settings_text(r.options), settings_text(named));
   EXPECT_TRUE(r.path.history.empty() && r.duration.history.empty());
   EXPECT_FALSE(r.path.escape || r.path.evolved || r.duration.escape || r.duration.evolved);
   EXPECT_FALSE(r.path.escape_generation());

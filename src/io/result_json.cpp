@@ -146,6 +146,14 @@ class JsonReader {
   const std::string& source_;
 };
 
+// The enum value named by `text`, for messages under `key`.
+template <class Enum>
+Enum enum_named(const JsonReader& in, const std::string& text, const std::string& key) {
+  for (Enum e : option_keys::values_of(Enum{}))
+    if (text == to_string(e)) return e;
+  in.fail(key, "unknown value '" + text + "'");
+}
+
 // One "settings" value into its Options field; only the type is checked (verify and the
 // report read them, neither plans with them).
 struct SettingReader {
@@ -159,18 +167,14 @@ struct SettingReader {
     const std::string key = std::string("settings.") + name;
     if constexpr (std::is_same_v<Field, std::uint64_t>) field = in.seed(*v, key);
     else if constexpr (std::is_same_v<Field, int> || std::is_same_v<Field, long>)
-      field = in.integer<Field>(*v, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+      field = in.integer<Field>(*v, key, std::numeric_limits<Field>::min(), std::numeric_limits<Field>::max());
     else if constexpr (std::is_same_v<Field, double>) field = in.number(*v, key);
     else if constexpr (std::is_same_v<Field, Range>) {
       const std::vector<double> ends = in.numbers(*v, key);
       if (ends.size() != 2) in.fail(key, "expected [min, max]");
       field = {ends[0], ends[1]};
     } else {
-      const std::string name_text = in.text(*v, key);
-      bool known = false;
-      for (auto e : option_keys::values_of(field))
-        if (name_text == to_string(e)) field = e, known = true;
-      if (!known) in.fail(key, "unknown value '" + name_text + "'");
+      field = enum_named<Field>(in, in.text(*v, key), key);
     }
   }
 };
@@ -217,8 +221,11 @@ void read_path(const JsonReader& in, const json& j, const Problem& problem, Path
   if (const json* v = in.find(path, "joint_distance")) p.joint_distance = per_joint(in, *v, "path.joint_distance", problem);
   if (const json* v = in.find(path, "history")) p.history = in.numbers(*v, "path.history");
   if (const json* v = in.find(path, "escape")) p.escape = in.individual(*v, "path.escape");
-  else if (const json* g = in.find(path, "escape_generation"))
-    p.escape = Individual{{}, 0.0, in.generation(*g, "path.escape_generation")};
+  if (const json* g = in.find(path, "escape_generation")) {  // the contract's key; escape has the details
+    const int generation = in.generation(*g, "path.escape_generation");
+    if (!p.escape) p.escape = Individual{{}, 0.0, generation};
+    if (p.escape->generation != generation) in.fail("path.escape_generation", "disagrees with path.escape.generation");
+  }
   if (const json* v = in.find(path, "evolved")) p.evolved = in.individual(*v, "path.evolved");
   constexpr long long kMax = std::numeric_limits<long>::max();
   if (const json* v = in.find(path, "evaluations")) p.evaluations = in.integer<long>(*v, "path.evaluations", 0, kMax);
@@ -265,6 +272,13 @@ std::optional<double> read_duration(const JsonReader& in, const json& j, const P
 }
 
 void read_rest(const JsonReader& in, const json& j, Result& r) {
+  // The searches' names stand beside their records too; "settings", when given, has the last word.
+  if (const json* p = in.find(j, "path"))
+    if (const json* v = in.find(*p, "optimizer"))
+      r.options.path.optimizer = enum_named<Optimizer>(in, in.text(*v, "path.optimizer"), "path.optimizer");
+  if (const json* t = in.find(j, "trajectory"))
+    if (const json* v = in.find(*t, "search"))
+      r.options.duration.search = enum_named<DurationSearch>(in, in.text(*v, "trajectory.search"), "trajectory.search");
   if (const json* v = in.find(j, "settings")) {
     if (!v->is_object()) in.fail("settings", "expected an object");
     option_keys::for_each(r.options, SettingReader{in, *v});
