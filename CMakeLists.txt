@@ -67,6 +67,15 @@ add_library(heptaplan
   src/report/report.cpp
   src/report/report_html.cpp
 )
+# report.html's style and script, edited as files and compiled in (src/report/assets.hpp).
+set(heptaplan_report_assets src/report/assets/report.css src/report/assets/report.js)
+set(heptaplan_report_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
+add_custom_command(OUTPUT ${heptaplan_report_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${heptaplan_report_assets_cpp} "-DINPUTS=$<JOIN:${heptaplan_report_assets},|>"
+    -DNAMESPACE=heptaplan::report::assets -DHEADER=report/assets.hpp -P cmake/embed_assets.cmake
+  DEPENDS ${heptaplan_report_assets} cmake/embed_assets.cmake
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} VERBATIM)
+target_sources(heptaplan PRIVATE ${heptaplan_report_assets_cpp})
 add_library(heptaplan::heptaplan ALIAS heptaplan)
 target_include_directories(heptaplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
