@@ -66,9 +66,10 @@ add_library(heptaplan
   src/report/figure_study.cpp
   src/report/report.cpp
   src/report/report_html.cpp
+  src/report/placeholders.cpp
 )
-# report.html's style and script, edited as files and compiled in (src/report/assets.hpp).
-set(heptaplan_report_assets src/report/assets/report.css src/report/assets/report.js)
+# report.html's template, style and script, edited as files and compiled in (src/report/assets.hpp).
+set(heptaplan_report_assets src/report/assets/report.html src/report/assets/report.css src/report/assets/report.js)
 set(heptaplan_report_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
 add_custom_command(OUTPUT ${heptaplan_report_assets_cpp}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${heptaplan_report_assets_cpp} "-DINPUTS=$<JOIN:${heptaplan_report_assets},|>"

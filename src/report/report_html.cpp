@@ -1,10 +1,12 @@
 // report.html: one self-contained page (inline CSS, script, SVG and frame data; nothing is
-// fetched) with the arm animated on a canvas, the figures and the numbers.
+// fetched) with the arm animated on a canvas, the figures and the numbers. The page itself is
+// src/report/assets/report.html; this file builds the texts its placeholders stand for.
 #include "heptaplan/kinematics.hpp"
 #include "heptaplan/report/report.hpp"
 
 #include "report/assets.hpp"
 #include "report/markup.hpp"
+#include "report/placeholders.hpp"
 #include "report/report_detail.hpp"
 
 #include <nlohmann/json.hpp>
@@ -154,6 +156,19 @@ std::string settings_table(const ResultFile& r) {
   return out + "</tbody></table></details>\n";
 }
 
+// The frame data, safe inside <script>: no "</" can end the element early.
+std::string motion_data(const Scene& s, const ResultFile& r) {
+  std::string data = frames_json(s, r).dump();
+  for (std::size_t i = 0; (i = data.find("</", i)) != std::string::npos; i += 3) data.replace(i, 2, "<\\/");
+  return data;
+}
+
+std::string joints_section(const std::string& joints_svg) {
+  if (joints_svg.empty()) return "";
+  return "<section class=\"card\" aria-labelledby=\"h-joints\"><h2 id=\"h-joints\">Joints against time</h2>\n"
+         "<figure id=\"joints-figure\">" + joints_svg + "</figure></section>\n";
+}
+
 }  // namespace
 
 namespace detail {
@@ -161,43 +176,24 @@ namespace detail {
 std::string report_page(const Scene& s, const ResultFile& r, const std::string& motion_svg,
                         const std::string& joints_svg, const std::string& search_svg) {
   const std::vector<LimitShare> shares = limit_shares(s, r);
-  std::string data = frames_json(s, r).dump();
-  for (std::size_t i = 0; (i = data.find("</", i)) != std::string::npos; i += 3) data.replace(i, 2, "<\\/");
-  const std::string name = html(s.name);
-  std::string out;
-  out.reserve(joints_svg.size() + motion_svg.size() + search_svg.size() + data.size() + 20000);
-  out += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-         "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; "
-         "script-src 'unsafe-inline'; img-src data:\">\n<title>heptaplan: " + name + "</title>\n<style>\n" + std::string(report::assets::report_css) +
-         "</style>\n</head>\n<body data-ready=\"false\" data-errors=\"0\" data-frames-played=\"0\" data-status=\"" +
-         html(r.status) + "\">\n<header>\n<h1>" + name + "</h1>\n<p class=\"sub\">" + std::to_string(s.robot.dof()) +
-         " links, " + std::to_string(s.world.polygons.size() + s.world.circles.size()) + " obstacles" +
-         (r.duration ? format(", a %.3f s motion", *r.duration) : std::string()) + ". Planned by heptaplan.</p>\n" +
-         verdict(s, r, shares) + "</header>\n<main>\n<div class=\"grid\">\n<section class=\"card\" aria-labelledby=\"h-motion\">\n"
-         "<h2 id=\"h-motion\">The motion</h2>\n"
-         "<canvas id=\"stage\" width=\"720\" height=\"480\" role=\"img\" aria-label=\"The arm moving from A to B among the obstacles\"></canvas>\n"
-         "<div class=\"controls\">\n<button id=\"play\" type=\"button\" aria-pressed=\"false\" aria-controls=\"stage\">Play</button>\n"
-         "<input id=\"time\" type=\"range\" min=\"0\" max=\"1000\" step=\"1\" value=\"0\" aria-label=\"time\">\n"
-         "<label>speed <select id=\"speed\"><option value=\"0.25\">0.25\u00d7</option><option value=\"0.5\">0.5\u00d7</option>"
-         "<option value=\"1\" selected>1\u00d7</option><option value=\"2\">2\u00d7</option></select></label>\n"
-         "<output id=\"clock\" for=\"time\" aria-live=\"off\"></output>\n</div>\n"
-         "<p class=\"keys\"><kbd>Space</kbd> play or pause \u00b7 <kbd>\u2190</kbd> <kbd>\u2192</kbd> step 1% "
-         "(<kbd>Shift</kbd>: 10%) \u00b7 <kbd>Home</kbd> <kbd>End</kbd> start, end \u00b7 <kbd>Tab</kbd> moves between controls</p>\n"
-         "</section>\n<section class=\"card\" aria-labelledby=\"h-numbers\">\n<h2 id=\"h-numbers\">The numbers</h2>\n" +
-         limits_table(s, r, shares) + summary_table(s, r) + settings_table(r) + "</section>\n</div>\n";
-  out += "<div class=\"grid\">\n";
-  if (!joints_svg.empty())
-    out += "<section class=\"card\" aria-labelledby=\"h-joints\"><h2 id=\"h-joints\">Joints against time</h2>\n"
-           "<figure id=\"joints-figure\">" + joints_svg + "</figure></section>\n";
-  out += "<section class=\"card\" aria-labelledby=\"h-still\"><h2 id=\"h-still\">The motion at ten instants</h2>\n"
-         "<figure id=\"motion-figure\">" + motion_svg + "</figure></section>\n</div>\n"
-         "<section class=\"card\" aria-labelledby=\"h-search\"><h2 id=\"h-search\">The searches</h2>\n"
-         "<figure id=\"search-figure\">" + search_svg + "</figure></section>\n"
-         "<pre id=\"errors\" hidden></pre>\n</main>\n"
-         "<script id=\"motion-data\" type=\"application/json\">" + data + "</script>\n<script>\n" + std::string(report::assets::report_js) +
-         "</script>\n</body>\n</html>\n";
-  return out;
+  // The texts built here live until the end of the statement, so until the page is filled.
+  return report::fill_placeholders(
+      report::assets::report_html,
+      {{"scene_name", html(s.name)},
+       {"style", report::assets::report_css},
+       {"status", html(r.status)},
+       {"links", std::to_string(s.robot.dof())},
+       {"obstacles", std::to_string(s.world.polygons.size() + s.world.circles.size())},
+       {"motion_length", r.duration ? format(", a %.3f s motion", *r.duration) : std::string()},
+       {"verdict", verdict(s, r, shares)},
+       {"limits_table", limits_table(s, r, shares)},
+       {"summary_table", summary_table(s, r)},
+       {"settings_table", settings_table(r)},
+       {"joints_section", joints_section(joints_svg)},
+       {"motion_svg", motion_svg},
+       {"search_svg", search_svg},
+       {"motion_data", motion_data(s, r)},
+       {"script", report::assets::report_js}});
 }
 
 }  // namespace detail
