@@ -138,3 +138,12 @@ endif()
     message(STATUS "chromium not found: the browser test of report.html is not added (tools/install-deps.sh installs it)")
   endif()
 endif()
+
+# report.js must parse. Without node the test is still listed, as disabled (not run).
+find_program(HEPTAPLAN_NODE node)
+add_test(NAME lint_report_js COMMAND ${HEPTAPLAN_NODE} --check ${PROJECT_SOURCE_DIR}/src/report/assets/report.js)
+set_tests_properties(lint_report_js PROPERTIES LABELS lint TIMEOUT 60)
+if(NOT HEPTAPLAN_NODE)
+  set_tests_properties(lint_report_js PROPERTIES DISABLED TRUE)
+  message(STATUS "node not found: report.js is not syntax-checked (lint_report_js is disabled)")
+endif()
