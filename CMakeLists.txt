@@ -38,6 +38,7 @@ find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evo
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 
 add_library(heptaplan
+  src/core/math/interval.cpp
   src/core/math/polynomial.cpp
   src/core/model/geometry.cpp
   src/core/model/world.cpp
@@ -50,6 +51,7 @@ add_library(heptaplan
   src/core/path/path_search.cpp
   src/core/timing/time_scaling.cpp
   src/core/certify/certificate.cpp
+  src/core/certify/torque_enclosure.cpp
   src/core/certify/torque_certificate.cpp
   src/core/certify/verify.cpp
   src/core/planner.cpp

@@ -2,9 +2,12 @@
 // Newton-Euler against inverse_dynamics, its dual-interval derivative against finite
 // differences, and certify_torque against dense sampling, closed forms and constructed cases.
 #include "core/certify/torque_certificate.hpp"
-#include "core/certify/torque_detail.hpp"
+#include "core/certify/torque_enclosure.hpp"
 
+#include "core/math/dual.hpp"
+#include "core/math/interval.hpp"
 #include "core/model/dynamics.hpp"
+#include "core/model/newton_euler.hpp"
 #include "core/timing/time_scaling.hpp"
 
 #include <gtest/gtest.h>
@@ -15,8 +18,8 @@
 #include <vector>
 
 using namespace heptaplan;
-using torque_detail::Dual;
-using torque_detail::Interval;
+using dual::Dual;
+using interval::Interval;
 
 namespace {
 
@@ -135,6 +138,16 @@ void expect_real_violation(const Robot& robot, const JointPath& path, double t, 
   EXPECT_GT(std::abs(tau), robot.links[c.joint].max_torque * (1 - margin)) << "witness r = " << c.witness;
 }
 
+// The generic Newton-Euler on scalar S, with scratch of its own.
+template <class S>
+std::vector<S> torques(const Robot& robot, const std::vector<S>& q, const std::vector<S>& qd,
+                       const std::vector<S>& qdd) {
+  std::vector<S> tau(q.size());
+  std::vector<NewtonEulerLink<S>> links(q.size());
+  newton_euler<S>(robot, q, qd, qdd, robot.gravity, tau, links);
+  return tau;
+}
+
 }  // namespace
 
 // ---- interval arithmetic ----
@@ -174,7 +187,7 @@ TEST(Interval, ArithmeticEnclosesPointEvaluations) {
     EXPECT_LE(xy.hi - *std::max_element(ends, ends + 4), 1e-15 * xy.mag() + 1e-300);
     EXPECT_GE(sqr(x).lo, 0.0);
   }
-  EXPECT_EQ(sqr(Interval(-2, 1)).hi, torque_detail::up(4.0));
+  EXPECT_EQ(sqr(Interval(-2, 1)).hi, interval::up(4.0));
   EXPECT_LT(sqr(Interval(-2, 1)).lo, 1e-300);
 }
 
@@ -214,19 +227,19 @@ TEST(GenericNewtonEuler, MatchesInverseDynamicsAtPoints) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
   for (int trial = 0; trial < 300; ++trial) {
-    const std::size_t n = trial % 50 == 49 ? 20 : 1 + trial % 6;  // 20 takes the heap path
+    const std::size_t n = trial % 50 == 49 ? 20 : 1 + trial % 6;
     Robot robot;
     robot.gravity = trial % 2 ? Vec2(0, -9.81) : Vec2(3 * u(rng) - 1.5, 2 * u(rng) - 1);
     for (std::size_t k = 0; k < n; ++k)
       robot.links.push_back(Link{.length = 0.1 + u(rng), .mass = 0.5 + 3 * u(rng), .com = u(rng),
                                  .inertia = 0.1 * u(rng)});
-    std::vector<double> q(n), qd(n), qdd(n), tau(n), mine(n);
+    std::vector<double> q(n), qd(n), qdd(n), tau(n);
     for (std::size_t k = 0; k < n; ++k) q[k] = 12 * u(rng) - 6, qd[k] = 6 * u(rng) - 3, qdd[k] = 20 * u(rng) - 10;
     inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
-    torque_detail::newton_euler<double>(robot, q, qd, qdd, robot.gravity, mine);
-    std::vector<Interval> iq(n), iqd(n), iqdd(n), itau(n);
+    const std::vector<double> mine = torques(robot, q, qd, qdd);
+    std::vector<Interval> iq(n), iqd(n), iqdd(n);
     for (std::size_t k = 0; k < n; ++k) iq[k] = Interval(q[k]), iqd[k] = Interval(qd[k]), iqdd[k] = Interval(qdd[k]);
-    torque_detail::newton_euler<Interval>(robot, iq, iqd, iqdd, robot.gravity, itau);
+    const std::vector<Interval> itau = torques(robot, iq, iqd, iqdd);
     double scale = 1.0;
     for (double x : tau) scale = std::max(scale, std::abs(x));
     for (std::size_t k = 0; k < n; ++k) {
@@ -245,7 +258,7 @@ TEST(EncloseTorque, RateAtADegenerateIntervalMatchesFiniteDifferences) {
     const JointPath path = random_path(rng);
     const double t = 0.5 + 3 * u(rng), r = 0.01 + 0.98 * u(rng), d = 1e-3;
     std::vector<Interval> mid(3), rate(3), value(3);
-    torque_detail::enclose_torque(robot, path, t, r, r, mid, rate, value);
+    TorqueEncloser(robot, path, t).enclose(r, r, mid, rate, value);
     const auto f2 = torque(robot, path, t, r + 2 * d), f1 = torque(robot, path, t, r + d),
                b1 = torque(robot, path, t, r - d), b2 = torque(robot, path, t, r - 2 * d),
                f0 = torque(robot, path, t, r);
@@ -269,7 +282,7 @@ TEST(EncloseTorque, ContainsTorqueAndRateSamplesOverAnInterval) {
     const double t = 0.5 + 3 * u(rng), width = std::pow(10.0, -1 - 5 * u(rng));
     const double a = (1 - width) * u(rng), b = a + width, m = 0.5 * (a + b);
     std::vector<Interval> mid(3), rate(3), value(3);
-    torque_detail::enclose_torque(robot, path, t, a, b, mid, rate, value);
+    TorqueEncloser(robot, path, t).enclose(a, b, mid, rate, value);
     const Interval s(a - m, b - m);
     for (int i = 0; i <= 50; ++i) {
       const double r = a + (b - a) * i / 50, d = 1e-4;

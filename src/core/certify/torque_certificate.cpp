@@ -1,146 +1,19 @@
 #include "core/certify/torque_certificate.hpp"
 
+#include "core/certify/torque_enclosure.hpp"
 #include "core/model/dynamics.hpp"
-#include "core/certify/torque_detail.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <stdexcept>
+#include <limits>
 #include <vector>
 
 namespace heptaplan {
-namespace torque_detail {
 namespace {
 
-constexpr double pi = std::numbers::pi;
-
-// Whether [lo, hi] contains x0 + 2 pi k for some integer k. Near-misses at the ends are
-// harmless: there sin or cos is within (1e-15)^2 of its extreme, far below the widening.
-bool contains_periodic(double lo, double hi, double x0) {
-  const double k = std::ceil((lo - x0) / (2.0 * pi));
-  return x0 + 2.0 * pi * k <= hi;
-}
-
-// sin(x + shift) over x in [lo, hi], shift 0 (sin) or pi/2 (cos): the extremes of sin lie at
-// pi/2 and -pi/2 modulo 2 pi, those of cos at 0 and pi.
-Interval periodic(Interval x, double (*f)(double), double at_max, double at_min) {
-  if (!(x.hi - x.lo < 2.0 * pi)) return {-1.0, 1.0};  // also NaN
-  const double a = f(x.lo), b = f(x.hi);
-  double lo = std::min(a, b), hi = std::max(a, b);
-  if (contains_periodic(x.lo, x.hi, at_max)) hi = 1.0;
-  if (contains_periodic(x.lo, x.hi, at_min)) lo = -1.0;
-  // libm's sin and cos are within 1 ulp: widen by two.
-  return {std::max(-1.0, down(down(lo))), std::min(1.0, up(up(hi)))};
-}
-
-}  // namespace
-
-Interval sin(Interval x) {
-  return periodic(x, [](double v) { return std::sin(v); }, pi / 2, -pi / 2);
-}
-Interval cos(Interval x) {
-  return periodic(x, [](double v) { return std::cos(v); }, 0.0, pi);
-}
-
-namespace {
-
-// Encloses the torques of one path at one duration; buffers are allocated once.
-class Encloser {
- public:
-  Encloser(const Robot& robot, const JointPath& path, double duration)
-      : robot_(robot), path_(path), n_(static_cast<std::size_t>(robot.dof())),
-        inv_t_(Interval(1.0) / duration), inv_t2_(sqr(inv_t_)),
-        q_(n_), qd_(n_), qdd_(n_), dq_(n_), dqd_(n_), dqdd_(n_), dtau_(n_) {
-    if (path.dof() != robot.dof())
-      throw std::invalid_argument("certify_torque: the path and the robot differ in joints");
-    if (!(duration > 0.0) || !std::isfinite(duration))
-      throw std::invalid_argument("certify_torque: the duration must be positive and finite");
-  }
-
-  // mid: tau(m) for m the midpoint of [a, b]; rate, value: dtau/dr and tau over [a, b].
-  void enclose(double a, double b, std::span<Interval> mid, std::span<Interval> rate,
-               std::span<Interval> value) {
-    const double m = 0.5 * (a + b);
-    const std::array<Interval, 8> s = powers(Interval(down(a - m), up(b - m)));
-    for (std::size_t k = 0; k < n_; ++k) {
-      const std::array<Interval, 8> c = taylor(path_.joints[k], m);
-      q_[k] = c[0];
-      qd_[k] = c[1] * inv_t_;
-      qdd_[k] = (2.0 * c[2]) * inv_t2_;
-      std::array<Interval, 4> over;  // theta, theta_r, theta_rr, theta_rrr over [a, b]
-      for (int d = 0; d < 4; ++d) over[d] = derivative_over(c, s, d);
-      dq_[k] = {over[0], over[1]};
-      dqd_[k] = {over[1] * inv_t_, over[2] * inv_t_};
-      dqdd_[k] = {over[2] * inv_t2_, over[3] * inv_t2_};
-    }
-    newton_euler<Interval>(robot_, q_, qd_, qdd_, robot_.gravity, mid);
-    newton_euler<Dual<Interval>>(robot_, dq_, dqd_, dqdd_, robot_.gravity, dtau_);
-    for (std::size_t k = 0; k < n_; ++k) {
-      rate[k] = dtau_[k].d;
-      value[k] = dtau_[k].v;
-    }
-  }
-
- private:
-  // Taylor coefficients of the joint polynomial at m, p^(j)(m) / j!, by repeated Horner
-  // steps; m is an exact double, so only the rounding needs enclosing.
-  static std::array<Interval, 8> taylor(const Coefficients& coefficients, double m) {
-    std::array<Interval, 8> p;
-    for (std::size_t i = 0; i < 8; ++i) p[i] = Interval(coefficients[i]);
-    for (std::size_t j = 0; j < 7; ++j)
-      for (std::size_t i = 7; i-- > j;) p[i] = p[i] + m * p[i + 1];
-    return p;
-  }
-
-  // s^i over s in [lo, hi], lo <= 0 <= hi, exactly up to rounding: even powers are >= 0.
-  static std::array<Interval, 8> powers(Interval s) {
-    std::array<Interval, 8> out;
-    double neg = 1.0, pos = 1.0;  // (-lo)^i and hi^i, rounded up
-    out[0] = Interval(1.0);
-    for (std::size_t i = 1; i < 8; ++i) {
-      neg = up(neg * -s.lo);
-      pos = up(pos * s.hi);
-      out[i] = i % 2 ? Interval(-neg, pos) : Interval(0.0, std::max(neg, pos));
-    }
-    return out;
-  }
-
-  // The d-th derivative over m + s: sum_j j!/(j-d)! c_j s^(j-d), in power form (tighter than
-  // Horner on an interval around 0).
-  static Interval derivative_over(const std::array<Interval, 8>& c, const std::array<Interval, 8>& s, int d) {
-    Interval sum(0.0);
-    for (int j = d; j < 8; ++j) {
-      double falling = 1.0;  // exact small integer
-      for (int i = 0; i < d; ++i) falling *= j - i;
-      sum = sum + (falling * c[static_cast<std::size_t>(j)]) * s[static_cast<std::size_t>(j - d)];
-    }
-    return sum;
-  }
-
-  const Robot& robot_;
-  const JointPath& path_;
-  std::size_t n_;
-  Interval inv_t_, inv_t2_;
-  std::vector<Interval> q_, qd_, qdd_;
-  std::vector<Dual<Interval>> dq_, dqd_, dqdd_, dtau_;
-};
-
-}  // namespace
-
-void enclose_torque(const Robot& robot, const JointPath& path, double duration, double a,
-                    double b, std::span<Interval> mid, std::span<Interval> rate,
-                    std::span<Interval> value) {
-  Encloser(robot, path, duration).enclose(a, b, mid, rate, value);
-}
-
-}  // namespace torque_detail
-
-namespace {
-
-using torque_detail::down;
-using torque_detail::Interval;
-using torque_detail::up;
+using interval::down;
+using interval::Interval;
+using interval::up;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -200,7 +73,7 @@ class Certifier {
  private:
   static constexpr double kAboveOne = 1.0 + 0x1p-52;
   const Robot& robot_;
-  torque_detail::Encloser encloser_;
+  TorqueEncloser encloser_;
   std::size_t n_;
   std::vector<double> limit_;
   std::vector<Interval> mid_, rate_, value_;
