@@ -1,6 +1,7 @@
-// The torque certificate: interval arithmetic against point evaluations, the generic
-// Newton-Euler against inverse_dynamics, its dual-interval derivative against finite
-// differences, and certify_torque against dense sampling, closed forms and constructed cases.
+// The torque certificate: interval arithmetic against point evaluations, the interval
+// Newton-Euler against the double one, the torque enclosure of a path (its dual-interval
+// derivative against finite differences), and certify_torque against dense sampling, closed
+// forms and constructed cases.
 #include "core/certify/torque_certificate.hpp"
 #include "core/certify/torque_enclosure.hpp"
 
@@ -138,6 +139,16 @@ void expect_real_violation(const Robot& robot, const JointPath& path, double t, 
   EXPECT_GT(std::abs(tau), robot.links[c.joint].max_torque * (1 - margin)) << "witness r = " << c.witness;
 }
 
+Robot random_robot(std::mt19937_64& rng, std::size_t n) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Robot robot;
+  robot.gravity = u(rng) < 0.5 ? Vec2(0, -9.81) : Vec2(3 * u(rng) - 1.5, 2 * u(rng) - 1);
+  for (std::size_t k = 0; k < n; ++k)
+    robot.links.push_back(Link{.length = 0.1 + u(rng), .mass = 0.5 + 3 * u(rng), .com = u(rng),
+                               .inertia = 0.1 * u(rng)});
+  return robot;
+}
+
 // The generic Newton-Euler on scalar S, with scratch of its own.
 template <class S>
 std::vector<S> torques(const Robot& robot, const std::vector<S>& q, const std::vector<S>& qd,
@@ -223,27 +234,21 @@ TEST(Interval, SinAndCosHaveTheExactRangeAcrossMultiplesOfHalfPi) {
 
 // ---- the generic Newton-Euler ----
 
-TEST(GenericNewtonEuler, MatchesInverseDynamicsAtPoints) {
+TEST(GenericNewtonEuler, PointIntervalsEncloseInverseDynamicsTightly) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
   for (int trial = 0; trial < 300; ++trial) {
     const std::size_t n = trial % 50 == 49 ? 20 : 1 + trial % 6;
-    Robot robot;
-    robot.gravity = trial % 2 ? Vec2(0, -9.81) : Vec2(3 * u(rng) - 1.5, 2 * u(rng) - 1);
-    for (std::size_t k = 0; k < n; ++k)
-      robot.links.push_back(Link{.length = 0.1 + u(rng), .mass = 0.5 + 3 * u(rng), .com = u(rng),
-                                 .inertia = 0.1 * u(rng)});
+    const Robot robot = random_robot(rng, n);
     std::vector<double> q(n), qd(n), qdd(n), tau(n);
     for (std::size_t k = 0; k < n; ++k) q[k] = 12 * u(rng) - 6, qd[k] = 6 * u(rng) - 3, qdd[k] = 20 * u(rng) - 10;
     inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
-    const std::vector<double> mine = torques(robot, q, qd, qdd);
     std::vector<Interval> iq(n), iqd(n), iqdd(n);
     for (std::size_t k = 0; k < n; ++k) iq[k] = Interval(q[k]), iqd[k] = Interval(qd[k]), iqdd[k] = Interval(qdd[k]);
     const std::vector<Interval> itau = torques(robot, iq, iqd, iqdd);
     double scale = 1.0;
     for (double x : tau) scale = std::max(scale, std::abs(x));
     for (std::size_t k = 0; k < n; ++k) {
-      EXPECT_NEAR(mine[k], tau[k], 1e-12 * scale) << "trial " << trial << " joint " << k;
       EXPECT_TRUE(Interval(itau[k].lo - 1e-12 * scale, itau[k].hi + 1e-12 * scale).contains(tau[k]));
       EXPECT_LT(itau[k].hi - itau[k].lo, 1e-12 * scale * double(n));  // rounding grows with n
     }

@@ -1,6 +1,6 @@
-// The recursive Newton-Euler inverse dynamics of the planar arm, generic over the scalar S
-// (anything with +, -, *, sin and cos): intervals and dual numbers over them for the torque
-// certificate.
+// The recursive Newton-Euler inverse dynamics of the planar arm, written once for any scalar
+// S with +, -, *, sin and cos: double for the planner (inverse_dynamics), intervals and dual
+// numbers over them for the torque certificate.
 #pragma once
 
 #include "heptaplan/robot.hpp"
@@ -32,8 +32,10 @@ S square(const S& x) {
 }  // namespace newton_euler_detail
 
 // Joint torques tau for joint angles q, rates qd and accelerations qdd under `gravity`; every
-// span has robot.dof() elements, `links` is the caller's scratch. The physics of
-// src/core/model/dynamics.cpp, regrouped so that intervals stay narrow.
+// span has robot.dof() elements, `links` is the caller's scratch. Every planned torque, and
+// so every plan, depends on the double results to the bit: keep the order of operations
+// (written as the Eigen Vec2 code it replaced evaluated it), even where another grouping of
+// the same sums would give narrower intervals.
 template <class S>
 void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> qd,
                   std::span<const S> qdd, const Vec2& gravity, std::span<S> tau,
@@ -41,28 +43,33 @@ void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> q
   using std::cos, std::sin;
   const std::size_t n = robot.links.size();
 
-  S phi{}, omega{}, alpha{}, ax{}, ay{};  // ax, ay: acceleration of p_{k-1}
+  // Forward: absolute angles, rates and accelerations accumulate from the base.
+  S phi{}, omega{}, alpha{};
+  S ax{}, ay{};  // acceleration of p_{k-1}; the base is fixed
   for (std::size_t k = 0; k < n; ++k) {
     const Link& link = robot.links[k];
     phi = phi + q[k];
     omega = omega + qd[k];
     alpha = alpha + qdd[k];
     const S rx = link.length * cos(phi), ry = link.length * sin(phi);
+    const S rcx = link.com * rx, rcy = link.com * ry;
     const S w2 = newton_euler_detail::square(omega);
-    // Acceleration of p_k relative to p_{k-1}: alpha x r - omega^2 r; the centre of mass
-    // moves by the fraction com of it.
-    const S ex = (-1.0 * (alpha * ry)) - w2 * rx, ey = alpha * rx - w2 * ry;
-    links[k] = {rx, ry, link.mass * ((ax + link.com * ex) - gravity.x()),
-                link.mass * ((ay + link.com * ey) - gravity.y()), alpha};
-    ax = ax + ex;
-    ay = ay + ey;
+    // a_c = a_{k-1} + alpha x r_c - omega^2 r_c, and a_k likewise with r.
+    const S acx = (ax + alpha * -rcy) - w2 * rcx, acy = (ay + alpha * rcx) - w2 * rcy;
+    ax = ax + (alpha * -ry - w2 * rx);
+    ay = ay + (alpha * rx - w2 * ry);
+    links[k] = {rx, ry, link.mass * (acx - gravity.x()), link.mass * (acy - gravity.y()), alpha};
   }
-  // Backward: tau_k = tau_{k+1} + I alpha + (com r) x F_k + r x f_{k+1}.
-  S fx{}, fy{}, moment{};
+
+  // Backward: each joint carries its link and everything beyond it,
+  // tau_k = tau_{k+1} + I alpha + r_c x F_k + r x f_{k+1}.
+  S fx{}, fy{};  // force joint k+1 exerts on link k+1
+  S moment{};    // torque at joint k+1
   for (std::size_t k = n; k-- > 0;) {
     const Link& link = robot.links[k];
     const NewtonEulerLink<S>& s = links[k];
-    moment = moment + link.inertia * s.alpha + (s.rx * (link.com * s.fy + fy) - s.ry * (link.com * s.fx + fx));
+    const S own = link.inertia * s.alpha + ((link.com * s.rx) * s.fy - (link.com * s.ry) * s.fx);
+    moment = moment + (own + (s.rx * fy - s.ry * fx));
     fx = fx + s.fx;
     fy = fy + s.fy;
     tau[k] = moment;
