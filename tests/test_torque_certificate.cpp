@@ -1,7 +1,7 @@
-// The torque certificate: interval arithmetic against point evaluations, the interval
-// Newton-Euler against the double one, the torque enclosure of a path (its dual-interval
-// derivative against finite differences), and certify_torque against dense sampling, closed
-// forms and constructed cases.
+// The torque certificate: interval arithmetic against point evaluations, the interval and
+// dual-interval Newton-Euler against the double one (and its finite differences), the torque
+// enclosure of a path, and certify_torque against dense sampling, closed forms and
+// constructed cases.
 #include "core/certify/torque_certificate.hpp"
 #include "core/certify/torque_enclosure.hpp"
 
@@ -251,6 +251,51 @@ TEST(GenericNewtonEuler, PointIntervalsEncloseInverseDynamicsTightly) {
     for (std::size_t k = 0; k < n; ++k) {
       EXPECT_TRUE(Interval(itau[k].lo - 1e-12 * scale, itau[k].hi + 1e-12 * scale).contains(tau[k]));
       EXPECT_LT(itau[k].hi - itau[k].lo, 1e-12 * scale * double(n));  // rounding grows with n
+    }
+  }
+}
+
+TEST(GenericNewtonEuler, IntervalAndDualEncloseTheDoubleOnASegmentOfStates) {
+  // States x(t) = x0 + t dx, |t| <= h: the interval instantiation over the box around the
+  // segment must contain the double one at every sampled t, the dual one (seeded with dx)
+  // its t-derivative as well.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0, 1);
+  using interval::down, interval::up;
+  const double range[3] = {6.0, 3.0, 10.0};  // angles, rates, accelerations
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 1 + trial % 7;
+    const Robot robot = random_robot(rng, n);
+    const double h = std::pow(10.0, -6 + 5 * u(rng));
+    std::vector<double> x0[3], dx[3];
+    std::vector<Interval> box[3];
+    std::vector<Dual<Interval>> seeded[3];
+    for (int j = 0; j < 3; ++j)
+      for (std::size_t k = 0; k < n; ++k) {
+        x0[j].push_back(range[j] * (2 * u(rng) - 1));
+        dx[j].push_back(range[j] * (2 * u(rng) - 1));
+        const double reach = up(h * std::abs(dx[j][k]));
+        box[j].emplace_back(down(x0[j][k] - reach), up(x0[j][k] + reach));
+        seeded[j].push_back({box[j][k], Interval(dx[j][k])});
+      }
+    auto torques_at = [&](double t) {
+      std::vector<double> x[3];
+      for (int j = 0; j < 3; ++j)
+        for (std::size_t k = 0; k < n; ++k) x[j].push_back(x0[j][k] + t * dx[j][k]);
+      return torques(robot, x[0], x[1], x[2]);
+    };
+    const std::vector<Interval> value = torques(robot, box[0], box[1], box[2]);
+    const std::vector<Dual<Interval>> both = torques(robot, seeded[0], seeded[1], seeded[2]);
+    for (int i = 0; i <= 20; ++i) {
+      const double t = h * (i / 10.0 - 1), e = 1e-4;
+      const std::vector<double> tau = torques_at(t), ahead = torques_at(t + e), behind = torques_at(t - e);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double fd = (ahead[k] - behind[k]) / (2 * e);
+        const double slack = 1e-12 * (1 + std::abs(tau[k])), fd_slack = 1e-6 * (1 + std::abs(fd) + std::abs(tau[k]));
+        EXPECT_TRUE(Interval(value[k].lo - slack, value[k].hi + slack).contains(tau[k])) << "trial " << trial;
+        EXPECT_TRUE(Interval(both[k].v.lo - slack, both[k].v.hi + slack).contains(tau[k])) << "trial " << trial;
+        EXPECT_TRUE(Interval(both[k].d.lo - fd_slack, both[k].d.hi + fd_slack).contains(fd)) << "trial " << trial;
+      }
     }
   }
 }
