@@ -63,7 +63,7 @@ bool samples_collide(const Robot& robot, const World& world, const JointPath& pa
 TEST(Certificate, EmptyWorldIsFree) {
   const JointPath path{{joint_polynomial(0.0, 3.0, 5.0, -2.0)}};
   const Certificate c = certify_path(arm({1}), World{}, path);
-  EXPECT_TRUE(c.collision_free());
+  EXPECT_EQ(c.verdict, Verdict::proven);
   EXPECT_EQ(c.clearance_lower, inf);
   EXPECT_EQ(c.clearance_upper, inf);
 }
@@ -76,7 +76,7 @@ TEST(Certificate, CatchesAThinWallSweptBetweenSamples) {
   const World world{.polygons = {wall(path.value(0, 0.5025), 0.002)}};
   ASSERT_FALSE(samples_collide(robot, world, path, 100));
   const Certificate c = certify_path(robot, world, path);
-  EXPECT_EQ(c.verdict, CertificateVerdict::collision);
+  EXPECT_EQ(c.verdict, Verdict::violated);
   EXPECT_GT(c.witness, 0.50);
   EXPECT_LT(c.witness, 0.505);
   const double theta = path.value(0, c.witness);
@@ -98,14 +98,14 @@ TEST(Certificate, LooseToleranceStillCatchesTheWall) {
   const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}};
   ASSERT_FALSE(samples_collide(robot, fast, path, 100));
   EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict,
-            CertificateVerdict::collision);
+            Verdict::violated);
   // Near r = 0 the joint is slow and the Taylor bound from the midpoint applies: on [0, 0.01]
   // the tip turns 2.583e-5 rad beyond its pose at r = 0.005, the bound allows 2.597e-5 (2.259e-5
   // without the jerk term's 1/6), and the wall's near face is 2.43e-5 rad ahead.
   const World slow{.polygons = {wall(path.value(0, 0.005) + 2.45e-5, 4e-7, 0.99, 1.5)}};
   ASSERT_FALSE(samples_collide(robot, slow, path, 100));
   EXPECT_EQ(certify_path(robot, slow, path, {.tolerance = inf}).verdict,
-            CertificateVerdict::collision);
+            Verdict::violated);
 }
 
 TEST(Certificate, FreePathClearanceIsTightAndSound) {
@@ -115,7 +115,7 @@ TEST(Certificate, FreePathClearanceIsTightAndSound) {
                     .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
   const JointPath path = JointPath::from_genes(start, goal, genes);
   const Certificate c = certify_path(robot, world, path);
-  ASSERT_EQ(c.verdict, CertificateVerdict::collision_free);
+  ASSERT_EQ(c.verdict, Verdict::proven);
   const auto [truth, at] = sampled_minimum(robot, world, path);
   std::cout << "clearance " << truth << " at r = " << at << ", " << c.intervals << " intervals\n";
   EXPECT_GT(truth, 0.0);
@@ -132,8 +132,8 @@ TEST(Certificate, LooseToleranceNeedsFewerIntervals) {
   const JointPath path = JointPath::from_genes(start, goal, genes);
   const Certificate tight = certify_path(robot, world, path);
   const Certificate loose = certify_path(robot, world, path, {.tolerance = inf});
-  ASSERT_TRUE(tight.collision_free());
-  ASSERT_TRUE(loose.collision_free());
+  ASSERT_EQ(tight.verdict, Verdict::proven);
+  ASSERT_EQ(loose.verdict, Verdict::proven);
   EXPECT_LT(loose.intervals, tight.intervals);
   EXPECT_LE(loose.clearance_lower, tight.clearance_lower);
   EXPECT_GT(loose.clearance_lower, 0.0);
@@ -145,8 +145,7 @@ TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const World world{.circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
   const Certificate c =
       certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
-  EXPECT_EQ(c.verdict, CertificateVerdict::undecided);
-  EXPECT_FALSE(c.collision_free());
+  EXPECT_EQ(c.verdict, Verdict::undecided);
   EXPECT_LE(c.clearance_lower, c.clearance_upper);
 }
 
@@ -165,9 +164,9 @@ TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {
     const JointPath path = JointPath::from_genes(start, goal, genes);
     const Certificate c = certify_path(robot, world, path);
     const Certificate loose = certify_path(robot, world, path, {.tolerance = inf});
-    ASSERT_NE(c.verdict, CertificateVerdict::undecided) << trial;
+    ASSERT_NE(c.verdict, Verdict::undecided) << trial;
     EXPECT_EQ(loose.verdict, c.verdict) << trial;
-    if (c.collision_free()) {
+    if (c.verdict == Verdict::proven) {
       ++free;
       intervals += c.intervals;
       const double truth = sampled_minimum(robot, world, path, 20'000).first;

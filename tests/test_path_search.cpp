@@ -126,9 +126,9 @@ TEST(PathSearch, ReturnsOnlyCertifiedPathsEvenWithCoarseSamples) {
     rejected += r.ga.rejected;
     if (!r.found) continue;
     ++found;
-    EXPECT_TRUE(certify_path(s.robot, s.world, r.path).collision_free());
+    EXPECT_EQ(certify_path(s.robot, s.world, r.path).verdict, Verdict::proven);
     EXPECT_TRUE(within_joint_limits(s.robot, r.path));
-    EXPECT_TRUE(r.certificate.collision_free());
+    EXPECT_EQ(r.certificate.verdict, Verdict::proven);
     EXPECT_DOUBLE_EQ(r.fitness, r.ga.best.fitness);
   }
   EXPECT_GT(found, 0);

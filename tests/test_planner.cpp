@@ -69,7 +69,7 @@ TEST(PaperCases, TheStraightQuinticPathCollides) {
     const Scene s = bundled(name, 1, DurationSearch::ga);
     const PathFitness fitness(s);
     const std::vector<double> quintic(6, 0.0);
-    EXPECT_EQ(certify_path(s.robot, s.world, fitness.path(quintic)).verdict, CertificateVerdict::collision) << name;
+    EXPECT_EQ(certify_path(s.robot, s.world, fitness.path(quintic)).verdict, Verdict::violated) << name;
   }
 }
 

@@ -92,7 +92,7 @@ TEST(OmplBaseline, DiscreteMotionChecksCanLetAPathClipAnObstacle) {
     for (std::size_t i = 1; i < r.path.size(); ++i) {
       const JointPath line = straight_path(r.path[i - 1], r.path[i]);
       const Certificate c = certify_path(s.robot, s.world, line);
-      if (c.verdict != CertificateVerdict::collision) continue;
+      if (c.verdict != Verdict::violated) continue;
       std::vector<double> q(s.start.size());
       line.evaluate(c.witness, 0, q);
       EXPECT_TRUE(arm_collides(s.robot, s.world, q)) << "seed " << seed;

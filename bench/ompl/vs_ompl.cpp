@@ -107,9 +107,9 @@ void certify(const Scene& scene, const std::vector<JointPath>& pieces, Run& run)
   proof_only.tolerance = kInf;
   run.certified = true;
   for (const JointPath& p : pieces) {
-    const CertificateVerdict v = certify_path(scene.robot, scene.world, p, proof_only).verdict;
-    run.certified &= v == CertificateVerdict::collision_free;
-    run.clips |= v == CertificateVerdict::collision;
+    const Verdict v = certify_path(scene.robot, scene.world, p, proof_only).verdict;
+    run.certified &= v == Verdict::proven;
+    run.clips |= v == Verdict::violated;
   }
 }
 

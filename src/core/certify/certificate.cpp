@@ -1,9 +1,11 @@
 #include "core/certify/certificate.hpp"
 
+#include "core/math/bisection.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -13,20 +15,6 @@ namespace heptaplan {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-// A sub-interval [a, b] of r and the clearance certified on all of it.
-struct Interval {
-  double lower;
-  double a;
-  double b;
-};
-
-// Lowest bound first (ties by position), so the heap top is always the weakest leaf.
-struct Weaker {
-  bool operator()(const Interval& x, const Interval& y) const {
-    return x.lower != y.lower ? x.lower > y.lower : x.a > y.a;
-  }
-};
 
 // Bounds how far any point of each link can move while r stays within `half` of a midpoint.
 // Joint j turns at most d_j: the smaller of V_j h (V_j = peak |dtheta_j/dr|) and the Taylor
@@ -72,7 +60,7 @@ Certificate certify_path(const Robot& robot, const World& world, const JointPath
                          const CertificateOptions& options) {
   Certificate cert;
   if (world.empty()) {
-    cert.verdict = CertificateVerdict::collision_free;
+    cert.verdict = Verdict::proven;
     cert.clearance_lower = cert.clearance_upper = inf;
     return cert;
   }
@@ -81,12 +69,10 @@ Certificate certify_path(const Robot& robot, const World& world, const JointPath
 
   Sweep sweep(robot, path);
   std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof());
-  std::priority_queue<Interval, std::vector<Interval>, Weaker> leaves;
   cert.clearance_upper = inf;
 
-  // Measures the clearance at the midpoint and bounds it over [a, b]; false on a collision.
-  auto examine = [&](double a, double b) {
-    ++cert.intervals;
+  // Measures the clearance at the midpoint and bounds it over [a, b] (the key); none on a collision.
+  auto examine = [&](double a, double b) -> std::optional<BisectionLeaf> {
     const double mid = 0.5 * (a + b);
     const double half = 0.5 * (b - a);
     path.evaluate(mid, 0, theta);
@@ -102,41 +88,28 @@ Certificate certify_path(const Robot& robot, const World& world, const JointPath
       cert.clearance_upper = measured;
       cert.witness = mid;
     }
-    if (measured <= 0) return false;
-    leaves.push({lower, a, b});
-    return true;
+    if (measured <= 0) return std::nullopt;
+    return BisectionLeaf{a, b, lower};
   };
-  auto collision = [&] {
+  // Once the weakest leaf is positive and within tolerance of the measured minimum, every
+  // other leaf is at least as good.
+  auto settle = [&](const BisectionLeaf& weakest) {
+    cert.clearance_lower = weakest.key;
+    return weakest.key > 0 && weakest.key >= cert.clearance_upper - options.tolerance ? Verdict::proven
+                                                                                      : Verdict::undecided;
+  };
+  const BisectionLimits limits{options.max_intervals, options.min_width, options.deadline};
+  const Bisection<BisectionLeaf> bisection =
+      best_first_bisection<BisectionLeaf>(0.0, 1.0, options.initial_intervals, limits, examine, settle);
+  cert.verdict = bisection.verdict;
+  cert.intervals = bisection.examined;
+  if (cert.verdict == Verdict::violated) {
     // Distances are >= 0, so no clearance is below minus the largest link radius.
     double radius = 0.0;
     for (const Link& link : robot.links) radius = std::max(radius, link.radius);
-    cert.verdict = CertificateVerdict::collision;
     cert.clearance_lower = std::min(-radius, cert.clearance_upper);
-    return cert;
-  };
-
-  const int n = std::max(1, options.initial_intervals);
-  for (int i = 0; i < n; ++i)
-    if (!examine(static_cast<double>(i) / n, static_cast<double>(i + 1) / n)) return collision();
-
-  // Refine the weakest leaf until it is both positive and within tolerance of the measured
-  // minimum; every other leaf is then at least as good.
-  while (true) {
-    const Interval weakest = leaves.top();
-    cert.clearance_lower = weakest.lower;
-    if (weakest.lower > 0 && weakest.lower >= cert.clearance_upper - options.tolerance) {
-      cert.verdict = CertificateVerdict::collision_free;
-      return cert;
-    }
-    if (weakest.b - weakest.a <= options.min_width || cert.intervals >= options.max_intervals ||
-        (options.deadline && cert.intervals % 256 == 0 && options.deadline->expired())) {
-      cert.verdict = CertificateVerdict::undecided;
-      return cert;
-    }
-    leaves.pop();
-    const double mid = 0.5 * (weakest.a + weakest.b);
-    if (!examine(weakest.a, mid) || !examine(mid, weakest.b)) return collision();
   }
+  return cert;
 }
 
 }  // namespace heptaplan

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/deadline.hpp"
+#include "core/math/verdict.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/world.hpp"
 
@@ -16,27 +17,21 @@ struct CertificateOptions {
   const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
 };
 
-enum class CertificateVerdict {
-  collision_free,  // proven: the arm keeps a positive clearance for all r in [0, 1]
-  collision,       // proven: at r = witness the arm touches or enters an obstacle
-  undecided,       // neither could be proven within the limits: treat as not collision-free
-};
-
 struct Certificate {
-  CertificateVerdict verdict = CertificateVerdict::undecided;
+  // proven: the arm keeps a positive clearance for all r in [0, 1]; violated: at r = witness
+  // the arm touches or enters an obstacle; undecided: treat as not collision-free.
+  Verdict verdict = Verdict::undecided;
   // Certified lower bound on the clearance over all r (the true minimum lies in
-  // [clearance_lower, clearance_upper], and the two are within `tolerance` when collision_free).
+  // [clearance_lower, clearance_upper], and the two are within `tolerance` when proven).
   double clearance_lower = 0.0;
   double clearance_upper = 0.0;  // smallest clearance actually measured, at r = witness
   double witness = 0.0;
   long intervals = 0;            // sub-intervals examined
-
-  bool collision_free() const { return verdict == CertificateVerdict::collision_free; }
 };
 
 // Bounds how far any point of each link can move within a sub-interval of r (from the exact
 // peak joint speeds |dtheta/dr|), and bisects every sub-interval whose bound reaches the
-// clearance measured at its midpoint. For an empty world: collision_free, clearance +inf.
+// clearance measured at its midpoint. For an empty world: proven, clearance +inf.
 Certificate certify_path(const Robot& robot, const World& world, const JointPath& path,
                          const CertificateOptions& options = {});
 

@@ -90,14 +90,15 @@ void check_collisions(Checks& c, const Scene& s, const JointPath& p, const Resul
   CertificateOptions options;
   if (!r.clearance) options.tolerance = std::numeric_limits<double>::infinity();
   const Certificate cert = certify_path(s.robot, s.world, p, options);
-  c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
+  c.at_least("continuous collision certificate", cert.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +
                  std::to_string(cert.intervals) + " intervals");
   const double margin = s.planner.min_clearance;
   if (margin > 0) {
     // The links grown by the margin must be collision-free: a proof that the clearance exceeds it.
     const Certificate grown = certify_path(inflated(s.robot, margin), s.world, p);
-    c.at_least("continuous certificate with links grown by min_clearance", grown.collision_free() ? 1.0 : 0.0, 1.0,
+    c.at_least("continuous certificate with links grown by min_clearance",
+               grown.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
                "certified clearance above " + std::to_string(margin) + " m: lower bound " +
                    std::to_string(grown.clearance_lower + margin) + " m");
     if (r.clearance) c.at_least("claimed clearance is at least min_clearance", *r.clearance, margin);

@@ -100,7 +100,7 @@ CandidateCheck certify_candidate(const Scene& scene, const JointPath& path, cons
   if (worst > 0) return out;
   const Certificate cert =
       certify_path(inflated(scene.robot, scene.planner.min_clearance), scene.world, path, proof_only(deadline));
-  out.certified = cert.collision_free();
+  out.certified = cert.verdict == Verdict::proven;
   out.witness = cert.witness;
   return out;
 }
@@ -117,7 +117,8 @@ PathSearchResult paper_ga(const Scene& scene, const Deadline& deadline) {
   const CertificateOptions certify_options = proof_only(deadline);
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = fitness.path(genes);
-    return within_joint_limits(scene.robot, p) && certify_path(robot, scene.world, p, certify_options).collision_free();
+    return within_joint_limits(scene.robot, p) &&
+           certify_path(robot, scene.world, p, certify_options).verdict == Verdict::proven;
   };
 
   PathSearchResult out;
@@ -144,7 +145,7 @@ PathSearchResult search_path(const Scene& scene, const Deadline& deadline) {
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
   // confirm the path then.
-  if (!out.certificate.collision_free()) out.found = false;
+  if (out.certificate.verdict != Verdict::proven) out.found = false;
   return out;
 }
 
