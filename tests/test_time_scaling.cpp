@@ -192,7 +192,7 @@ TEST(TimeScaling, EveryReturnedDurationIsTorqueCertifiedBetweenGridPoints) {
     EXPECT_TRUE(d.torque_certified);
     points_added += d.torque_points_added;
     for (double t : {d.feasible_min, d.duration, d.feasible_max})
-      EXPECT_TRUE(certify_torque(robot, p, t, 0.0).holds) << "trial " << trial << " T " << t;
+      EXPECT_EQ(certify_torque(robot, p, t, 0.0).verdict, Verdict::proven) << "trial " << trial << " T " << t;
     EXPECT_GT(torque_ratio(robot, prof, d.duration), 1 - 1e-6) << "the torque limit should bind";
   }
   EXPECT_GT(points_added, 0) << "no grid violation was ever found: the test proves nothing";

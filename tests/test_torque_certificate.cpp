@@ -129,8 +129,7 @@ std::vector<double> grid() {
 // Where the certificate says the limit fails, it must fail by the ordinary inverse dynamics.
 void expect_real_violation(const Robot& robot, const JointPath& path, double t, double margin,
                            const TorqueCertificate& c) {
-  ASSERT_FALSE(c.holds);
-  ASSERT_FALSE(c.undecided);
+  ASSERT_EQ(c.verdict, Verdict::violated);
   const double tau = torque(robot, path, t, c.witness)[c.joint];
   EXPECT_GT(std::abs(tau), robot.links[c.joint].max_torque * (1 - margin)) << "witness r = " << c.witness;
 }
@@ -301,16 +300,16 @@ TEST(CertifyTorque, WorstUpperBracketsTheDenseMaximum) {
     EXPECT_LE(c.worst_upper, dense.ratio + 1e-6) << "trial " << trial;
     EXPECT_LE(c.worst_sampled, c.worst_upper);
     EXPECT_GE(c.worst_sampled, dense.ratio - 1e-6);
-    EXPECT_FALSE(c.undecided);
-    if (c.holds)
+    EXPECT_NE(c.verdict, Verdict::undecided);
+    if (c.verdict == Verdict::proven)
       EXPECT_LE(dense.ratio, (1 - kLimitMargin) * (1 + 1e-15));
     else
       expect_real_violation(robot, path, t, kLimitMargin, c);
     // Without a tolerance the answer is the same.
     const TorqueCertificate quick = certify_torque(robot, path, t, kLimitMargin);
-    EXPECT_EQ(quick.holds, c.holds) << "trial " << trial;
+    EXPECT_EQ(quick.verdict, c.verdict) << "trial " << trial;
     EXPECT_GE(quick.worst_upper, dense.ratio * (1 - 1e-15));
-    if (!quick.holds) expect_real_violation(robot, path, t, kLimitMargin, quick);
+    if (quick.verdict != Verdict::proven) expect_real_violation(robot, path, t, kLimitMargin, quick);
   }
 }
 
@@ -366,7 +365,7 @@ TEST(CertifyTorque, DecidesALimitWithin1e8OfTheTrueMaximum) {
     const double margin = kLimitMargin;
     for (int k = 0; k < 3; ++k) robot.links[k].max_torque = peak[k] * (1 + 1e-8) / (1 - margin);
     const TorqueCertificate above = certify_torque(robot, path, t, margin);
-    EXPECT_TRUE(above.holds) << "trial " << trial << " upper " << above.worst_upper;
+    EXPECT_EQ(above.verdict, Verdict::proven) << "trial " << trial << " upper " << above.worst_upper;
     EXPECT_LT(above.intervals, 5000);
     EXPECT_LE(above.worst_upper, (1 - margin) * (1 + 1e-15));
     // The same with one joint's limit just below its peak: a real violation.
@@ -406,7 +405,7 @@ TEST(CertifyTorque, PendulumWithGravityAgainstTheClosedForm) {
   }
   robot.links[0].max_torque = peak * (1 + 1e-8);
   const TorqueCertificate ok = certify_torque(robot, path, t, 0.0);
-  EXPECT_TRUE(ok.holds);
+  EXPECT_EQ(ok.verdict, Verdict::proven);
   EXPECT_NEAR(ok.worst_sampled, 1 / (1 + 1e-8), 1e-12);
   robot.links[0].max_torque = peak * (1 - 1e-8);
   const TorqueCertificate bad = certify_torque(robot, path, t, 0.0);
@@ -424,7 +423,7 @@ TEST(CertifyTorque, HoldingStillAgainstGravity) {
   EXPECT_NEAR(held, 1.5 * 9.81 * 0.5 * std::cos(0.3), 1e-12);
   robot.links[0].max_torque = held * (1 + 1e-12);
   const TorqueCertificate above = certify_torque(robot, path, 1.0, 0.0);
-  EXPECT_TRUE(above.holds);
+  EXPECT_EQ(above.verdict, Verdict::proven);
   EXPECT_EQ(above.intervals, TorqueCertificateOptions{}.initial_intervals);
   robot.links[0].max_torque = held * (1 - 1e-12);
   expect_real_violation(robot, path, 1.0, 0.0, certify_torque(robot, path, 1.0, 0.0));
@@ -433,8 +432,7 @@ TEST(CertifyTorque, HoldingStillAgainstGravity) {
   TorqueCertificateOptions options;
   options.max_intervals = 5000;
   const TorqueCertificate tie = certify_torque(robot, path, 1.0, 0.0, options);
-  EXPECT_FALSE(tie.holds);
-  EXPECT_TRUE(tie.undecided);
+  EXPECT_EQ(tie.verdict, Verdict::undecided);
   EXPECT_LE(tie.intervals, 5000);
 }
 
@@ -453,10 +451,10 @@ TEST(CertifyTorque, CuttingPlaneLoopClosesInFewRounds) {
       t = binding_duration(robot, path, points);
       c = certify_torque(robot, path, t, 0.5 * kLimitMargin);
       ++rounds;
-      if (c.holds || c.undecided) break;
+      if (c.verdict != Verdict::violated) break;
       points.push_back(c.witness);
     }
-    EXPECT_TRUE(c.holds) << "trial " << trial;
+    EXPECT_EQ(c.verdict, Verdict::proven) << "trial " << trial;
     EXPECT_LE(rounds, 3) << "trial " << trial;
     EXPECT_LE(dense_worst(robot, path, t, 200'000).ratio, 1 - 0.5 * kLimitMargin);
   }
@@ -470,7 +468,7 @@ TEST(CertifyTorque, TypicalPathsCloseInAFewPieces) {
     const JointPath path = random_path(rng);
     const double t = 1.5 * binding_duration(robot, path, grid());
     const TorqueCertificate c = certify_torque(robot, path, t, kLimitMargin);
-    EXPECT_TRUE(c.holds);
+    EXPECT_EQ(c.verdict, Verdict::proven);
     EXPECT_LE(c.intervals, 100) << "trial " << trial;
   }
 }
@@ -503,5 +501,5 @@ TEST(CertifyTorque, RejectsBadInputs) {
   EXPECT_THROW(certify_torque(robot, short_path, 1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(certify_torque(robot, path, 0.0, 0.0), std::invalid_argument);
   EXPECT_THROW(certify_torque(robot, path, -1.0, 0.0), std::invalid_argument);
-  EXPECT_TRUE(certify_torque(Robot{}, JointPath{}, 1.0, 0.0).holds);
+  EXPECT_EQ(certify_torque(Robot{}, JointPath{}, 1.0, 0.0).verdict, Verdict::proven);
 }

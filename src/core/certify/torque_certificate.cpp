@@ -2,10 +2,12 @@
 
 #include "core/model/dynamics.hpp"
 #include "core/certify/torque_detail.hpp"
+#include "core/math/bisection.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -144,14 +146,12 @@ using torque_detail::up;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// A leaf of the bisection: [a, b] and the torque bound certified on it.
-struct Piece {
-  double a, b;
-  double key;    // max_k bound_k / limit_k, raised above 1 unless proven (heap order)
+// A leaf of the bisection: [a, b] and the torque bound certified on it. Its key is minus
+// max_k bound_k / limit_k, that ratio raised above 1 unless proven: the nearest to its limit first.
+struct Piece : BisectionLeaf {
   double upper;  // max_k bound_k / max_torque_k, rounded up
   bool proven;   // bound_k <= limit_k for every k
 };
-bool operator<(const Piece& x, const Piece& y) { return x.key != y.key ? x.key < y.key : x.a > y.a; }
 
 // A point where the torque was enclosed: the candidate witness.
 struct Sample {
@@ -179,19 +179,21 @@ class Certifier {
     const double m = 0.5 * (a + b);
     encloser_.enclose(a, b, mid_, rate_, value_);
     const Interval s(down(a - m), up(b - m));
-    Piece piece{a, b, 0.0, 0.0, true};
+    Piece piece{{a, b}, 0.0, true};
+    double nearest = 0.0;  // to its limit: max_k bound_k / limit_k, above 1 unless proven
     for (std::size_t k = 0; k < n_; ++k) {
       const double bound = intersect(mid_[k] + rate_[k] * s, value_[k]).mag();
       const double max_torque = robot_.links[k].max_torque;
       const bool ok = bound <= limit_[k];  // false for NaN
       piece.proven = piece.proven && ok;
-      const double key = limit_[k] > 0.0 ? bound / limit_[k] : bound > 0.0 ? inf : 0.0;
-      piece.key = std::max(piece.key, std::isnan(key) ? inf : ok ? key : std::max(key, kAboveOne));
+      const double ratio = limit_[k] > 0.0 ? bound / limit_[k] : bound > 0.0 ? inf : 0.0;
+      nearest = std::max(nearest, std::isnan(ratio) ? inf : ok ? ratio : std::max(ratio, kAboveOne));
       piece.upper = std::max(piece.upper, std::isnan(bound) ? inf : up(bound / max_torque));
       const Sample sample{mid_[k].mig() > limit_[k], down(mid_[k].mig() / max_torque), m, b - a,
                           static_cast<int>(k)};
       if (sample.better_than(worst_)) worst_ = sample;
     }
+    piece.key = -nearest;
     return piece;
   }
 
@@ -260,38 +262,25 @@ TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, doub
                                  double margin, const TorqueCertificateOptions& options) {
   TorqueCertificate out;
   if (robot.dof() == 0) {
-    out.holds = true;
+    out.verdict = Verdict::proven;
     return out;
   }
   Certifier certifier(robot, path, duration, margin);
-  std::vector<Piece> heap;  // a max-heap on key: the top is the weakest leaf
-  const int n0 = std::max(1, options.initial_intervals);
-  for (int i = 0; i < n0; ++i) heap.push_back(certifier.evaluate(double(i) / n0, double(i + 1) / n0));
-  std::make_heap(heap.begin(), heap.end());
-  out.intervals = n0;
-
-  // Best-first: the top bounds every leaf, so once it is proven all are.
-  for (;;) {
-    const Piece& top = heap.front();
-    const bool tight = top.upper - certifier.worst().ratio <= options.tolerance;
-    if (certifier.worst().violates && (std::isinf(options.tolerance) || tight)) break;
-    if (top.proven && tight) break;
-    const double mid = 0.5 * (top.a + top.b);
-    if (!(top.b - top.a > options.min_width && mid > top.a && mid < top.b) ||
-        out.intervals + 2 > options.max_intervals)
-      break;
-    if (options.deadline && out.intervals % 256 == 0 && options.deadline->expired()) break;
-    const Piece parent = top;
-    std::pop_heap(heap.begin(), heap.end());
-    heap.pop_back();
-    for (const Piece& child : {certifier.evaluate(parent.a, mid), certifier.evaluate(mid, parent.b)}) {
-      heap.push_back(child);
-      std::push_heap(heap.begin(), heap.end());
-    }
-    out.intervals += 2;
-  }
-  const bool all_proven = heap.front().proven;
-  for (const Piece& piece : heap) out.worst_upper = std::max(out.worst_upper, piece.upper);
+  auto examine = [&](double a, double b) -> std::optional<Piece> { return certifier.evaluate(a, b); };
+  // The weakest leaf bounds every other, so once it is proven all are.
+  auto settle = [&](const Piece& weakest) {
+    const Sample& worst = certifier.worst();
+    const bool tight = weakest.upper - worst.ratio <= options.tolerance;
+    if (worst.violates && (std::isinf(options.tolerance) || tight)) return Verdict::violated;
+    return weakest.proven && tight ? Verdict::proven : Verdict::undecided;
+  };
+  // A split examines two leaves: none that would pass max_intervals.
+  const BisectionLimits limits{options.max_intervals - 1, options.min_width, options.deadline};
+  const Bisection<Piece> bisection =
+      best_first_bisection<Piece>(0.0, 1.0, options.initial_intervals, limits, examine, settle);
+  out.intervals = bisection.examined;
+  const bool all_proven = bisection.leaves.front().proven;
+  for (const Piece& piece : bisection.leaves) out.worst_upper = std::max(out.worst_upper, piece.upper);
 
   // Polish the witness to the nearby local peak: a better cutting plane and lower bound.
   const Sample& worst = certifier.worst();
@@ -302,8 +291,7 @@ TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, doub
   out.worst_sampled = std::max(0.0, final.ratio);
   out.witness = final.r;
   out.joint = final.joint;
-  out.holds = all_proven && !final.violates;
-  out.undecided = !all_proven && !final.violates;
+  out.verdict = final.violates ? Verdict::violated : all_proven ? Verdict::proven : Verdict::undecided;
   return out;
 }
 

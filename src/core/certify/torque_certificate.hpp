@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/deadline.hpp"
+#include "core/math/verdict.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/robot.hpp"
 
@@ -22,17 +23,18 @@ struct TorqueCertificateOptions {
 };
 
 struct TorqueCertificate {
-  bool holds = false;       // proven: |tau_k(r)| <= limit_k for all r in [0, 1] and all k
-  bool undecided = false;   // neither proof nor violation within min_width / max_intervals
+  // proven: |tau_k(r)| <= limit_k for all r in [0, 1] and all k; violated: at r = witness;
+  // undecided: neither within min_width / max_intervals.
+  Verdict verdict = Verdict::undecided;
   double worst_upper = 0;   // certified upper bound of max_k max_r |tau_k(r)| / max_torque_k
   double worst_sampled = 0; // certified lower bound of the same: the ratio at r = witness
-  double witness = 0;       // holds false and not undecided: |tau_joint(witness)| > limit_joint
+  double witness = 0;       // violated: |tau_joint(witness)| > limit_joint
   int joint = 0;            // 0-based joint of the witness
   long intervals = 0;       // sub-intervals evaluated
 };
 
 // Proves |tau_k(r; T)| <= limit_k := max_torque_k * (1 - margin) for all r in [0, 1], T =
-// duration, gravity included; or returns holds = false with a witness r where tau provably
+// duration, gravity included; or returns violated with a witness r where tau provably
 // exceeds limit_k (the first violation met in best-first order, i.e. near the largest upper
 // bound, polished to the nearby local peak; with a finite tolerance, the worst to within it);
 // or undecided when neither closes, which happens only when max |tau_k| / limit_k is 1 to

@@ -186,9 +186,10 @@ void check_limits(Checks& c, const Robot& robot, const JointPath& p, const Resul
 
 void check_torque_everywhere(Checks& c, const Robot& robot, const JointPath& p, double t) {
   const TorqueCertificate cert = certify_torque(robot, p, t, 0.0);
-  c.at_least("torque certificate (every r)", cert.holds ? 1.0 : 0.0, 1.0,
+  c.at_least("torque certificate (every r)", cert.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
              "largest |torque| / limit is at most " + std::to_string(cert.worst_upper) + " over " +
-                 std::to_string(cert.intervals) + " intervals" + (cert.undecided ? " (undecided)" : ""));
+                 std::to_string(cert.intervals) + " intervals" +
+                 (cert.verdict == Verdict::undecided ? " (undecided)" : ""));
 }
 
 void check_claims(Checks& c, const Scene& s, const JointPath& p, const ResultFile& r) {

@@ -214,9 +214,10 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
     bool certified = true;
     for (const double t : {out.feasible_min, out.feasible_max}) {
       const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin, certificate);
-      if (c.holds) continue;
+      if (c.verdict == Verdict::proven) continue;
       certified = false;
-      if (c.undecided) return uncertified();  // never seen: a limit met exactly to within rounding
+      // Never seen: a limit met exactly to within rounding.
+      if (c.verdict == Verdict::undecided) return uncertified();
       add_torque_points(robot, p.path, std::array{c.witness}, extra_r, extra_inertial, extra_gravity);
     }
     if (certified) {
