@@ -2,12 +2,13 @@
 
 #include "core/model/dynamics.hpp"
 #include "core/certify/torque_certificate.hpp"
+#include "core/math/bisection.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <optional>
 
 namespace heptaplan {
 namespace {
@@ -19,6 +20,8 @@ constexpr double kShortestDuration = 1e-3;
 // at max_torque (1 - kLimitMargin) can still be proven, with room for rounding.
 constexpr double kCertifyMargin = 0.5 * kLimitMargin;
 constexpr int kMaxCuttingRounds = 20;
+// Splits of the branch and bound over T before it keeps the best so far.
+constexpr long kMaxSplits = 200'000;
 
 // Appends the inertial and gravity torque parts at each r to the rows of `inertial`, `gravity`.
 void add_torque_points(const Robot& robot, const JointPath& path, std::span<const double> rs,
@@ -241,25 +244,23 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
   auto bound = [&](double t1, double t2) {
     return a * t1 + (1.0 - a) * torque_term(p, 1.0 / (t2 * t2), 1.0 / (t1 * t1));
   };
-  struct Piece {
-    double lower, t1, t2;
-    bool operator<(const Piece& other) const { return lower > other.lower; }
-  };
   double best_t = t_lo, best = cost(t_lo);
-  if (const double c = cost(t_hi); c < best) best = c, best_t = t_hi;
-  std::priority_queue<Piece> queue;
-  queue.push({bound(t_lo, t_hi), t_lo, t_hi});
-  for (int iteration = 0; !queue.empty() && iteration < 200000; ++iteration) {
-    if (iteration % 256 == 255 && deadline.expired()) break;  // best_t is feasible: keep it
-    const Piece piece = queue.top();
-    if (piece.lower >= best - 1e-12 * best) break;
-    queue.pop();
-    const double mid = 0.5 * (piece.t1 + piece.t2);
-    if (!(mid > piece.t1 && mid < piece.t2)) continue;
-    if (const double c = cost(mid); c < best) best = c, best_t = mid;
-    queue.push({bound(piece.t1, mid), piece.t1, mid});
-    queue.push({bound(mid, piece.t2), mid, piece.t2});
-  }
+  auto consider = [&](double t) {  // the ends and every split point
+    if (const double c = cost(t); c < best) best = c, best_t = t;
+  };
+  consider(t_hi);
+  auto examine = [&](double t1, double t2) -> std::optional<BisectionLeaf> {
+    return BisectionLeaf{t1, t2, bound(t1, t2)};
+  };
+  // Proven optimal once no leaf can beat the best by more than 1e-12 of it.
+  auto settle = [&](const BisectionLeaf& weakest) {
+    return weakest.key >= best - 1e-12 * best ? Verdict::proven : Verdict::undecided;
+  };
+  // Equal bounds in the heap's own order, as this search has always taken them.
+  auto later = [](const BisectionLeaf& x, const BisectionLeaf& y) { return x.key > y.key; };
+  // The first leaf and two a split. Stopped undecided, best_t is still feasible: keep it.
+  const BisectionLimits limits{1 + 2 * kMaxSplits, 0.0, &deadline};
+  best_first_bisection<BisectionLeaf>(t_lo, t_hi, 1, limits, examine, settle, later, consider);
   out.duration = best_t;
   out.fitness = 1.0 / best;
   return out;
