@@ -73,7 +73,7 @@ TEST(PaperCases, TheStraightQuinticPathCollides) {
     const Scene s = bundled(name, 1, DurationSearch::ga);
     const std::vector<double> quintic(6, 0.0);
     const JointPath path = chromosome::decode(s.problem, quintic);
-    EXPECT_EQ(certify_path(s.problem.robot, s.problem.world, path).verdict, CertificateVerdict::collision) << name;
+    EXPECT_EQ(certify_path(s.problem.robot, s.problem.world, path).verdict, Verdict::violated) << name;
   }
 }
 

@@ -91,14 +91,15 @@ void check_collisions(Checks& c, const Problem& s, const JointPath& p, const Res
   CertificateOptions options;
   if (!r.certificates.clearance) options.tolerance = std::numeric_limits<double>::infinity();
   const Certificate cert = certify_path(s.robot, s.world, p, options);
-  c.at_least("continuous collision certificate", cert.collision_free() ? 1.0 : 0.0, 1.0,
+  c.at_least("continuous collision certificate", cert.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
              "certified lower bound " + std::to_string(cert.clearance_lower) + " m over " +
                  std::to_string(cert.intervals) + " intervals");
   const double margin = o.path.min_clearance;
   if (margin > 0) {
     // The links grown by the margin must be collision-free: a proof that the clearance exceeds it.
     const Certificate grown = certify_path(inflated(s.robot, margin), s.world, p);
-    c.at_least("continuous certificate with links grown by min_clearance", grown.collision_free() ? 1.0 : 0.0, 1.0,
+    c.at_least("continuous certificate with links grown by min_clearance",
+               grown.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
                "certified clearance above " + std::to_string(margin) + " m: lower bound " +
                    std::to_string(grown.clearance_lower + margin) + " m");
     if (r.certificates.clearance)
@@ -186,9 +187,10 @@ void check_limits(Checks& c, const Robot& robot, const JointPath& p, double t, c
 
 void check_torque_everywhere(Checks& c, const Robot& robot, const JointPath& p, double t) {
   const TorqueCertificate cert = certify_torque(robot, p, t, 0.0);
-  c.at_least("torque certificate (every r)", cert.holds ? 1.0 : 0.0, 1.0,
+  c.at_least("torque certificate (every r)", cert.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
              "largest |torque| / limit is at most " + std::to_string(cert.worst_upper) + " over " +
-                 std::to_string(cert.intervals) + " intervals" + (cert.undecided ? " (undecided)" : ""));
+                 std::to_string(cert.intervals) + " intervals" +
+                 (cert.verdict == Verdict::undecided ? " (undecided)" : ""));
 }
 
 void check_claims(Checks& c, const Trajectory& trajectory, const Result& r) {

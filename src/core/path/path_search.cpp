@@ -92,7 +92,7 @@ CandidateCheck certify_candidate(const Problem& problem, const Options& options,
   if (worst > 0) return out;
   const Certificate cert =
       certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, path, proof_only(deadline));
-  out.certified = cert.collision_free();
+  out.certified = cert.verdict == Verdict::proven;
   out.witness = cert.witness;
   return out;
 }
@@ -114,7 +114,7 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
   const CertificateOptions certify_options = proof_only(deadline);
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = chromosome::decode(problem, genes);
-    return within_joint_limits(problem.robot, p) && certify_path(robot, problem.world, p, certify_options).collision_free();
+    return within_joint_limits(problem.robot, p) && certify_path(robot, problem.world, p, certify_options).verdict == Verdict::proven;
   };
 
   PathSearchResult out;
@@ -141,7 +141,7 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
   // confirm the path then.
-  if (!out.certificate.collision_free()) out.found = false;
+  if (out.certificate.verdict != Verdict::proven) out.found = false;
   return out;
 }
 
