@@ -33,35 +33,8 @@ endif()
 if(NOT heptaplan_have_yaml)
   message(STATUS "python3 with PyYAML not found: the independent result checks are not added")
 else()
-  # The test driver: plan SCENE into OUT, then run the checker; with TAMPER set, shrink the
-  # duration by 0.8 in a copy of result.json and require the checker to exit 1 on it.
-  set(heptaplan_check_driver ${CMAKE_CURRENT_BINARY_DIR}/independent_check.cmake)
-  file(WRITE ${heptaplan_check_driver} [=[
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CLI} plan ${SCENE} -o ${OUT} -q RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "heptaplan plan ${SCENE} exited ${rc}")
-endif()
-if(NOT TAMPER)
-  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "check_result.py exited ${rc} on ${OUT}")
-  endif()
-else()
-  file(MAKE_DIRECTORY ${OUT}/tampered)
-  execute_process(COMMAND ${PYTHON} -c
-    "import json,sys; r=json.load(open(sys.argv[1])); r['trajectory']['duration']*=0.8; json.dump(r,open(sys.argv[2],'w'))"
-    ${OUT}/result.json ${OUT}/tampered/result.json RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "could not write the tampered result")
-  endif()
-  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT}/tampered/result.json RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "check_result.py exited ${rc} on a tampered result; expected 1")
-  endif()
-  message(STATUS "the tampered result was rejected, as it should be")
-endif()
-]=])
+  # Plan SCENE, then run the checker; with TAMPER, require it to reject a shortened duration.
+  set(heptaplan_check_driver ${CMAKE_CURRENT_SOURCE_DIR}/cmake/independent_check.cmake)
   foreach(name paper_case_1 paper_case_3 free_space vertical_plane five_links tampered)
     set(scene ${name})
     set(tamper OFF)
@@ -92,19 +65,7 @@ endif()
 # Figures and report.html of real runs, checked from the files alone by tools/check_figures.py
 # (needs python3 only), and report.html played in headless Chromium when it is installed.
 if(HEPTAPLAN_PYTHON)
-  set(heptaplan_figures_driver ${CMAKE_CURRENT_BINARY_DIR}/figures_check.cmake)
-  file(WRITE ${heptaplan_figures_driver} [=[
-file(REMOVE_RECURSE ${OUT})
-separate_arguments(args UNIX_COMMAND "${ARGS}")
-execute_process(COMMAND ${CLI} ${args} -o ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
-if(rc GREATER 1)
-  message(FATAL_ERROR "heptaplan ${ARGS} exited ${rc}")
-endif()
-execute_process(COMMAND ${PYTHON} ${CHECKER} ${OUT} ${CHECK_ARGS} RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "${CHECKER} exited ${rc} on ${OUT}")
-endif()
-]=])
+  set(heptaplan_figures_driver ${CMAKE_CURRENT_SOURCE_DIR}/cmake/figures_check.cmake)
   set(scenes ${PROJECT_SOURCE_DIR}/examples)
   foreach(spec "paper_case_1|plan ${scenes}/paper_case_1.yaml"
                "no_path|plan ${PROJECT_SOURCE_DIR}/tests/scenes/blocked.yaml"

@@ -1,0 +1,26 @@
+# ctest driver (tests/CMakeLists.txt): plan SCENE into OUT with CLI, then run CHECKER (PYTHON);
+# with TAMPER set, shrink the duration by 0.8 in a copy of result.json and require exit 1.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CLI} plan ${SCENE} -o ${OUT} -q RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "heptaplan plan ${SCENE} exited ${rc}")
+endif()
+if(NOT TAMPER)
+  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "check_result.py exited ${rc} on ${OUT}")
+  endif()
+else()
+  file(MAKE_DIRECTORY ${OUT}/tampered)
+  execute_process(COMMAND ${PYTHON} -c
+    "import json,sys; r=json.load(open(sys.argv[1])); r['trajectory']['duration']*=0.8; json.dump(r,open(sys.argv[2],'w'))"
+    ${OUT}/result.json ${OUT}/tampered/result.json RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "could not write the tampered result")
+  endif()
+  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT}/tampered/result.json RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 1)
+    message(FATAL_ERROR "check_result.py exited ${rc} on a tampered result; expected 1")
+  endif()
+  message(STATUS "the tampered result was rejected, as it should be")
+endif()
