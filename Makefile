@@ -10,6 +10,7 @@ FUZZ_SECONDS ?= 60
 
 all: build
 
+# Runs on every make: one dpkg-query (~20 ms); apt-get only when a package is missing.
 deps:
 	@tools/install-deps.sh
 

@@ -9,9 +9,13 @@ packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli
           pkg-config libcairo2-dev libfontconfig-dev fonts-dejavu-core  # PNG figures (cairo)
           chromium               # tests only: report.html played in a headless browser
           clang libfuzzer-14-dev libclang-rt-14-dev)  # `make fuzz` (libFuzzer, clang's sanitizers)
+# `make` runs this every time, so the check is one dpkg-query for all packages (~20 ms; one per
+# package took ~0.3 s) and apt-get runs only when something is missing.
+command -v dpkg-query >/dev/null || { echo "not Debian: install the equivalents of: ${packages[*]}"; exit 0; }
+installed=" $(dpkg-query -W -f='${Package}:${db:Status-Abbrev} ' "${packages[@]}" 2>/dev/null || true) "
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  [[ $installed == *" $p:ii "* ]] || missing+=("$p")
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 echo "installing missing packages: ${missing[*]}"
