@@ -37,64 +37,44 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 
-add_library(heptaplan
-  src/core/math/polynomial.cpp
-  src/core/model/geometry.cpp
-  src/core/model/world.cpp
-  src/core/model/kinematics.cpp
-  src/core/model/dynamics.cpp
-  src/core/model/joint_path.cpp
-  src/core/path/genetic_algorithm.cpp
-  src/core/path/feasibility.cpp
-  src/core/path/evolutionary_search.cpp
-  src/core/path/path_search.cpp
-  src/core/timing/time_scaling.cpp
-  src/core/certify/certificate.cpp
-  src/core/certify/torque_certificate.cpp
-  src/core/certify/verify.cpp
-  src/core/planner.cpp
-  src/core/study.cpp
-  src/io/scene.cpp
-  src/io/result.cpp
-  src/report/figure.cpp
-  src/report/svg.cpp
-  src/report/png.cpp
-  src/report/plot.cpp
-  src/report/figure_motion.cpp
-  src/report/figure_joints.cpp
-  src/report/figure_search.cpp
-  src/report/figure_study.cpp
-  src/report/report.cpp
-  src/report/report_html.cpp
-)
+# Three libraries, one a folder: core (the method), io (files), report (figures and
+# report.html), each building on the ones before it. Static, as before the split: nothing to
+# find at run time and no PIC or interposition cost in the search's hot loops. The price: a
+# static library's private dependencies (pagmo, TBB, yaml-cpp, cairo...) are link dependencies
+# of its users, so the installed config finds them, for the components asked for only
+# (cmake/heptaplanConfig.cmake.in; it also copes with -DBUILD_SHARED_LIBS=ON).
+set(HEPTAPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+include(cmake/heptaplan_component.cmake)
+add_subdirectory(src/core)
+add_subdirectory(src/io)
+add_subdirectory(src/report)
+# heptaplan::heptaplan: all three, as one name (report brings io and core).
+add_library(heptaplan INTERFACE)
+target_link_libraries(heptaplan INTERFACE heptaplan_report)
 add_library(heptaplan::heptaplan ALIAS heptaplan)
-target_include_directories(heptaplan PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(heptaplan
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json Pagmo::pagmo TBB::tbb PkgConfig::CAIRO)
-target_compile_options(heptaplan PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS heptaplan EXPORT heptaplan-report-targets)
+
+# The internal headers (src/), for code that tests or measures the internals. Public headers
+# do not need them, except for the few still reached from planner.hpp and report.hpp (see
+# INTERNAL_HEADERS in src/core and src/report): the CLI and the examples link this for those.
+add_library(heptaplan_internal_headers INTERFACE)
+target_include_directories(heptaplan_internal_headers INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 add_executable(heptaplan_cli app/main.cpp app/study_file.cpp)
 set_target_properties(heptaplan_cli PROPERTIES OUTPUT_NAME heptaplan)
-target_link_libraries(heptaplan_cli PRIVATE heptaplan CLI11::CLI11 TBB::tbb)
+target_link_libraries(heptaplan_cli PRIVATE heptaplan::report heptaplan_internal_headers CLI11::CLI11 TBB::tbb)
 target_compile_options(heptaplan_cli PRIVATE -Wall -Wextra -Wpedantic)
 
-# `cmake --install build` puts the library, headers, CLI and a package config in place, so
-# another project can use find_package(heptaplan) and link heptaplan::heptaplan.
+# `cmake --install build` puts the libraries, headers, CLI and a package config in place, so
+# another project can use find_package(heptaplan [COMPONENTS core io report]) and link
+# heptaplan::core, heptaplan::io, heptaplan::report or heptaplan::heptaplan (all three).
 include(CMakePackageConfigHelpers)
-install(TARGETS heptaplan EXPORT heptaplanTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS heptaplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/heptaplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT heptaplanTargets NAMESPACE heptaplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
 configure_package_config_file(cmake/heptaplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+  INSTALL_DESTINATION ${HEPTAPLAN_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/heptaplanConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+  DESTINATION ${HEPTAPLAN_CMAKE_DIR})
 
 if(HEPTAPLAN_BUILD_TESTS)
   enable_testing()

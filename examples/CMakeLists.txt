@@ -1,6 +1,7 @@
 foreach(example 01_plan_a_scene 02_scene_in_code)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE heptaplan::heptaplan)
+  # internal headers: only because planner.hpp still includes two (src/core/CMakeLists.txt)
+  target_link_libraries(${example} PRIVATE heptaplan::io heptaplan_internal_headers)
 endforeach()
 
 if(HEPTAPLAN_BUILD_TESTS)

@@ -14,7 +14,7 @@ find_library(HEPTAPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIR
 add_library(heptaplan_ompl_baseline STATIC retime.cpp benchmark_log.cpp ompl_baseline.cpp)
 target_include_directories(heptaplan_ompl_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(heptaplan_ompl_baseline SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(heptaplan_ompl_baseline PUBLIC heptaplan PRIVATE ${HEPTAPLAN_OMPL_LIBRARY})
+target_link_libraries(heptaplan_ompl_baseline PUBLIC heptaplan::io heptaplan_internal_headers PRIVATE ${HEPTAPLAN_OMPL_LIBRARY})
 target_compile_definitions(heptaplan_ompl_baseline PRIVATE HEPTAPLAN_OMPL_VERSION="${OMPL_VERSION}")
 target_compile_options(heptaplan_ompl_baseline PRIVATE -Wall -Wextra -Wpedantic)
 
