@@ -98,3 +98,22 @@ if(HEPTAPLAN_PYTHON)
     message(STATUS "chromium not found: the browser test of report.html is not added (tools/install-deps.sh installs it)")
   endif()
 endif()
+
+# The installed package as a user sees it: find_package(heptaplan COMPONENTS core) and a plan,
+# with the io and report dependencies unfindable; and the installed headers checked
+# (tests/cmake/consumer.cmake). Built with the flags this build gives every target (warnings,
+# sanitizers), so that a sanitized install links.
+get_directory_property(consumer_options DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)
+get_directory_property(consumer_definitions DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_DEFINITIONS)
+get_directory_property(consumer_link_options DIRECTORY ${PROJECT_SOURCE_DIR} LINK_OPTIONS)
+list(TRANSFORM consumer_definitions PREPEND -D)
+string(JOIN " " consumer_cxx_flags ${CMAKE_CXX_FLAGS} ${consumer_options} ${consumer_definitions})
+string(JOIN " " consumer_linker_flags ${CMAKE_EXE_LINKER_FLAGS} ${consumer_link_options})
+add_test(NAME consumer_of_installed_core
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/consumer/prefix
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DBINARY=${CMAKE_BINARY_DIR}/consumer/build
+    -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DCXX_FLAGS=${consumer_cxx_flags}" "-DLINKER_FLAGS=${consumer_linker_flags}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer.cmake)
+set_tests_properties(consumer_of_installed_core PROPERTIES TIMEOUT 300 LABELS install)
