@@ -26,6 +26,9 @@ if(HEPTAPLAN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Warnings for every target here and below: libraries, CLI, tests, bench, examples, fuzzers.
+add_compile_options(-Wall -Wextra -Wpedantic)
+
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -63,7 +66,6 @@ target_include_directories(heptaplan_internal_headers INTERFACE ${PROJECT_SOURCE
 add_executable(heptaplan_cli app/main.cpp app/study_file.cpp)
 set_target_properties(heptaplan_cli PROPERTIES OUTPUT_NAME heptaplan)
 target_link_libraries(heptaplan_cli PRIVATE heptaplan::report heptaplan_internal_headers CLI11::CLI11 TBB::tbb)
-target_compile_options(heptaplan_cli PRIVATE -Wall -Wextra -Wpedantic)
 
 # `cmake --install build` puts the libraries, headers, CLI and a package config in place, so
 # another project can use find_package(heptaplan [COMPONENTS core io report]) and link

@@ -73,7 +73,7 @@ TEST(Certificate, CatchesAThinWallSweptBetweenSamples) {
   // sits between the samples r = 0.50 and 0.51, and off the midpoint r = 0.505 as well.
   const Robot robot = arm({1});
   const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
-  const World world{.polygons = {wall(path.value(0, 0.5025), 0.002)}};
+  const World world{.polygons = {wall(path.value(0, 0.5025), 0.002)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, world, path, 100));
   const Certificate c = certify_path(robot, world, path);
   EXPECT_EQ(c.verdict, CertificateVerdict::collision);
@@ -95,14 +95,14 @@ TEST(Certificate, LooseToleranceStillCatchesTheWall) {
   const Robot robot = arm({0.5, 0.5});
   const JointPath path{
       {joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
-  const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}};
+  const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, fast, path, 100));
   EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict,
             CertificateVerdict::collision);
   // Near r = 0 the joint is slow and the Taylor bound from the midpoint applies: on [0, 0.01]
   // the tip turns 2.583e-5 rad beyond its pose at r = 0.005, the bound allows 2.597e-5 (2.259e-5
   // without the jerk term's 1/6), and the wall's near face is 2.43e-5 rad ahead.
-  const World slow{.polygons = {wall(path.value(0, 0.005) + 2.45e-5, 4e-7, 0.99, 1.5)}};
+  const World slow{.polygons = {wall(path.value(0, 0.005) + 2.45e-5, 4e-7, 0.99, 1.5)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, slow, path, 100));
   EXPECT_EQ(certify_path(robot, slow, path, {.tolerance = inf}).verdict,
             CertificateVerdict::collision);
@@ -128,7 +128,7 @@ TEST(Certificate, FreePathClearanceIsTightAndSound) {
 
 TEST(Certificate, LooseToleranceNeedsFewerIntervals) {
   const Robot robot = arm({0.5, 0.4, 0.3});
-  const World world{.circles = {Circle{{0.55, 1.2}, 0.1}}};
+  const World world{.polygons = {}, .circles = {Circle{{0.55, 1.2}, 0.1}}};
   const JointPath path = JointPath::from_genes(start, goal, genes);
   const Certificate tight = certify_path(robot, world, path);
   const Certificate loose = certify_path(robot, world, path, {.tolerance = inf});
@@ -142,7 +142,7 @@ TEST(Certificate, LooseToleranceNeedsFewerIntervals) {
 TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const Robot robot = arm({1});
   const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
-  const World world{.circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
+  const World world{.polygons = {}, .circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
   const Certificate c =
       certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
   EXPECT_EQ(c.verdict, CertificateVerdict::undecided);

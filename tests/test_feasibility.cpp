@@ -98,8 +98,12 @@ TEST(PathEvaluator, AgreesWithTheDeathPenaltyAndAPlainDeficit) {
       // Feasible exactly when the paper's death penalty spares it, with the same fitness.
       EXPECT_EQ(e.fitness(), paper(g)) << name;
       feasible += e.feasible;
-      if (e.feasible) EXPECT_EQ(e.violation, 0.0) << name;
-      if (!e.in_range) EXPECT_GT(e.violation, 0.0) << name;
+      if (e.feasible) {
+        EXPECT_EQ(e.violation, 0.0) << name;
+      }
+      if (!e.in_range) {
+        EXPECT_GT(e.violation, 0.0) << name;
+      }
       if (e.in_range && !e.feasible) {
         EXPECT_NEAR(e.violation, plain_deficit(s, g, e.fine ? 1 : 4), 1e-12) << name;
         ++measured;

@@ -134,7 +134,8 @@ TEST(GoldenOutputs, FiguresAndReportByteIdentical) {
     const ResultFile result = parse_result(j.dump(2), "result.json");
     std::string line = scene.name + "\t" + fnv1a(to_svg(motion_figure(scene, result))) + "\t" +
                        fnv1a(to_svg(search_figure(result))) + "\t" + fnv1a(report_html(scene, result));
-    line += "\t" + (result.duration ? fnv1a(to_svg(joints_figure(scene, result))) : std::string("-"));
+    line += '\t';
+    line += result.duration ? fnv1a(to_svg(joints_figure(scene, result))) : std::string("-");
     lines[i] = line;
   });
   if (std::getenv("HEPTAPLAN_WRITE_GOLDEN")) {

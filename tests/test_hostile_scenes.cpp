@@ -66,7 +66,7 @@ TEST(HostileScene, PlannerSizesThatWouldExhaustMemoryAreRefused) {
 
 TEST(HostileScene, PolygonWithTooManyVerticesIsRefused) {
   std::string polygon = "obstacles:\n  - polygon: [";
-  for (int i = 0; i < 10001; ++i) polygon += "[" + std::to_string(5 + i) + ", 5], ";
+  for (int i = 0; i < 10001; ++i) polygon.append("[").append(std::to_string(5 + i)).append(", 5], ");
   polygon += "[5, 6]]\n";
   EXPECT_EQ(message(kScene + polygon), "test.yaml:7: obstacles[0].polygon: more than 10000 vertices");
 }

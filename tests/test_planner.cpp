@@ -54,7 +54,9 @@ TEST_P(BundledScene, EverySuccessVerifiesAndExactNeverLosesToTheGa) {
       EXPECT_LE(*exact.duration, *ga.duration * (1 + 1e-9) + 1e-9) << "seed " << seed;
     }
   }
-  if (!kSanitized) EXPECT_GT(successes, 0) << "no seed of 1..20 solves " << GetParam();  // sweep.hpp
+  if (!kSanitized) {  // sweep.hpp
+    EXPECT_GT(successes, 0) << "no seed of 1..20 solves " << GetParam();
+  }
 }
 
 TEST_P(BundledScene, SameSeedSameResult) {

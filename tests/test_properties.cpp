@@ -163,7 +163,9 @@ bool check_properties(const Scene& s, const std::string& label) {
     const Verification v = verify(s, parse_result(result_json(r), label));
     for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << label << ": " << c.name << " " << c.detail;
   }
-  if (!r.time_limit_reached) EXPECT_EQ(without_timing(plan(s)), without_timing(r)) << label << " is not reproduced";
+  if (!r.time_limit_reached) {
+    EXPECT_EQ(without_timing(plan(s)), without_timing(r)) << label << " is not reproduced";
+  }
   return r.success();
 }
 
@@ -206,7 +208,9 @@ TEST_P(TimeLimit, PlanEndsWithinItAndSaysSo) {
   const auto json = nlohmann::json::parse(result_json(r));
   EXPECT_EQ(json["time_limit_reached"], true);
   EXPECT_EQ(json["settings"]["time_limit"], 0.2);
-  if (r.success()) EXPECT_TRUE(verify(s, parse_result(result_json(r), "limited")).passed());
+  if (r.success()) {
+    EXPECT_TRUE(verify(s, parse_result(result_json(r), "limited")).passed());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Properties, TimeLimit, ::testing::Values(Optimizer::paper_ga, Optimizer::sade));

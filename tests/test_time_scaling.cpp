@@ -92,7 +92,7 @@ TEST(TimeScaling, TorqueSplitsIntoInertialOverTSquaredPlusGravity) {
 
 TEST(TimeScaling, ShortestTIsTheBisectionOptimumForTimeOnlyWeight) {
   std::mt19937_64 rng(2);
-  for (const Vec2 g : {Vec2(0, 0), Vec2(0, -9.81)}) {
+  for (const Vec2& g : {Vec2(0, 0), Vec2(0, -9.81)}) {
     Robot robot = paper_robot(g);
     for (Link& l : robot.links) l.max_torque *= 3;  // statically feasible in a vertical plane
     PlannerOptions o;
@@ -134,7 +134,7 @@ TEST(TimeScaling, MatchesTheClosedFormWithoutGravity) {
 
 TEST(TimeScaling, ExactIsNeverWorseThanThePapersGa) {
   std::mt19937_64 rng(4);
-  for (const Vec2 g : {Vec2(0, 0), Vec2(0, -9.81)}) {
+  for (const Vec2& g : {Vec2(0, 0), Vec2(0, -9.81)}) {
     Robot robot = paper_robot(g);
     for (Link& l : robot.links) l.max_torque *= 3;
     for (int trial = 0; trial < 4; ++trial) {

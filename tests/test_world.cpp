@@ -62,7 +62,7 @@ TEST(World, RelativeAnglesAndBase) {
   // Link 1 from (1, 1) up to (1, 2); link 2 turns right to (2, 2).
   Robot robot = arm({1, 1});
   robot.base = Vec2(1, 1);
-  const World world{.circles = {Circle{{1.5, 2.5}, 0.25}}};
+  const World world{.polygons = {}, .circles = {Circle{{1.5, 2.5}, 0.25}}};
   const std::vector<double> theta{pi / 2, -pi / 2};
   std::vector<double> c(2);
   link_clearances(robot, world, theta, c);
@@ -73,7 +73,7 @@ TEST(World, RelativeAnglesAndBase) {
 
 TEST(World, LinkInsideObstacleCollides) {
   const Robot robot = arm({0.2});
-  const World world{.polygons = {square({-1, -1}, 2)}};  // the link never touches an edge
+  const World world{.polygons = {square({-1, -1}, 2)}, .circles = {}};  // the link never touches an edge
   const std::vector<double> theta{0.7};
   EXPECT_TRUE(arm_collides(robot, world, theta));
   EXPECT_EQ(arm_clearance(robot, world, theta), 0.0);
@@ -81,7 +81,7 @@ TEST(World, LinkInsideObstacleCollides) {
 
 TEST(World, TouchingIsCollision) {
   const Robot robot = arm({1});
-  const World world{.polygons = {square({1, -1}, 2)}};  // the tip touches the left edge
+  const World world{.polygons = {square({1, -1}, 2)}, .circles = {}};  // the tip touches the left edge
   const std::vector<double> theta{0.0};
   EXPECT_TRUE(arm_collides(robot, world, theta));
   const std::vector<double> away{0.5};
@@ -89,7 +89,7 @@ TEST(World, TouchingIsCollision) {
 }
 
 TEST(World, CapsuleRadius) {
-  const World world{.circles = {Circle{{0.5, 0.3}, 0.1}}};  // 0.2 from the link's axis
+  const World world{.polygons = {}, .circles = {Circle{{0.5, 0.3}, 0.1}}};  // 0.2 from the link's axis
   const std::vector<double> theta{0.0};
   EXPECT_NEAR(arm_clearance(arm({1}, 0.05), world, theta), 0.15, 1e-12);
   EXPECT_FALSE(arm_collides(arm({1}, 0.05), world, theta));
@@ -173,7 +173,9 @@ TEST(World, DeficitMatchesUnprunedSignedDistances) {
       const ArmDeficit d = arm_deficit(robot, world, pieces, theta, margin);
       EXPECT_NEAR(d.deficit, ref, 1e-12);
       EXPECT_EQ(d.collides, arm_collides(robot, world, theta));
-      if (d.collides && margin > 0) EXPECT_GE(d.deficit, margin - 1e-12);  // a contact lacks the whole margin
+      if (d.collides && margin > 0) {
+        EXPECT_GE(d.deficit, margin - 1e-12);  // a contact lacks the whole margin
+      }
       (d.deficit > 0 ? positive : zero)++;
     }
   }

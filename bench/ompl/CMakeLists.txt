@@ -16,13 +16,11 @@ target_include_directories(heptaplan_ompl_baseline PUBLIC ${CMAKE_CURRENT_SOURCE
 target_include_directories(heptaplan_ompl_baseline SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(heptaplan_ompl_baseline PUBLIC heptaplan::io heptaplan_internal_headers PRIVATE ${HEPTAPLAN_OMPL_LIBRARY})
 target_compile_definitions(heptaplan_ompl_baseline PRIVATE HEPTAPLAN_OMPL_VERSION="${OMPL_VERSION}")
-target_compile_options(heptaplan_ompl_baseline PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(heptaplan_vs_ompl vs_ompl.cpp)
 target_link_libraries(heptaplan_vs_ompl PRIVATE heptaplan_ompl_baseline yaml-cpp CLI11::CLI11)
 target_compile_definitions(heptaplan_vs_ompl PRIVATE
   HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEPTAPLAN_VERSION="${PROJECT_VERSION}")
-target_compile_options(heptaplan_vs_ompl PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(heptaplan_vs_ompl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 # --threads: heptaplan's path search may run on TBB; cap it like the CLI's --threads does.
 find_package(TBB QUIET)

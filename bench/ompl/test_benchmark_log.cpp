@@ -53,7 +53,7 @@ struct Reader {
 };
 
 LogExperiment parse(const std::string& text) {
-  Reader r{std::istringstream(text)};
+  Reader r{std::istringstream(text), {}, false};
   LogExperiment e;
   // version ::= library_name " version " version_number EOL
   const std::string v = r.line();
