@@ -45,7 +45,7 @@ find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 # find at run time and no PIC or interposition cost in the search's hot loops. The price: a
 # static library's private dependencies (pagmo, TBB, yaml-cpp, cairo...) are link dependencies
 # of its users, so the installed config finds them, for the components asked for only
-# (cmake/heptaplanConfig.cmake.in; it also copes with -DBUILD_SHARED_LIBS=ON).
+# (cmake/heptaplanConfig.cmake.in).
 set(HEPTAPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
 include(cmake/heptaplan_component.cmake)
 add_subdirectory(src/core)
