@@ -6,8 +6,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)  # private headers
-  target_link_libraries(${name} PRIVATE heptaplan GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
+  target_link_libraries(${name} PRIVATE heptaplan::report heptaplan_internal_headers GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
   target_compile_definitions(${name} PRIVATE
     HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>"
@@ -33,35 +32,8 @@ endif()
 if(NOT heptaplan_have_yaml)
   message(STATUS "python3 with PyYAML not found: the independent result checks are not added")
 else()
-  # The test driver: plan SCENE into OUT, then run the checker; with TAMPER set, shrink the
-  # duration by 0.8 in a copy of result.json and require the checker to exit 1 on it.
-  set(heptaplan_check_driver ${CMAKE_CURRENT_BINARY_DIR}/independent_check.cmake)
-  file(WRITE ${heptaplan_check_driver} [=[
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CLI} plan ${SCENE} -o ${OUT} -q RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "heptaplan plan ${SCENE} exited ${rc}")
-endif()
-if(NOT TAMPER)
-  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "check_result.py exited ${rc} on ${OUT}")
-  endif()
-else()
-  file(MAKE_DIRECTORY ${OUT}/tampered)
-  execute_process(COMMAND ${PYTHON} -c
-    "import json,sys; r=json.load(open(sys.argv[1])); r['trajectory']['duration']*=0.8; json.dump(r,open(sys.argv[2],'w'))"
-    ${OUT}/result.json ${OUT}/tampered/result.json RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "could not write the tampered result")
-  endif()
-  execute_process(COMMAND ${PYTHON} ${CHECKER} ${SCENE} ${OUT}/tampered/result.json RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "check_result.py exited ${rc} on a tampered result; expected 1")
-  endif()
-  message(STATUS "the tampered result was rejected, as it should be")
-endif()
-]=])
+  # Plan SCENE, then run the checker; with TAMPER, require it to reject a shortened duration.
+  set(heptaplan_check_driver ${CMAKE_CURRENT_SOURCE_DIR}/cmake/independent_check.cmake)
   foreach(name paper_case_1 paper_case_3 free_space vertical_plane five_links tampered)
     set(scene ${name})
     set(tamper OFF)
@@ -92,19 +64,7 @@ endif()
 # Figures and report.html of real runs, checked from the files alone by tools/check_figures.py
 # (needs python3 only), and report.html played in headless Chromium when it is installed.
 if(HEPTAPLAN_PYTHON)
-  set(heptaplan_figures_driver ${CMAKE_CURRENT_BINARY_DIR}/figures_check.cmake)
-  file(WRITE ${heptaplan_figures_driver} [=[
-file(REMOVE_RECURSE ${OUT})
-separate_arguments(args UNIX_COMMAND "${ARGS}")
-execute_process(COMMAND ${CLI} ${args} -o ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
-if(rc GREATER 1)
-  message(FATAL_ERROR "heptaplan ${ARGS} exited ${rc}")
-endif()
-execute_process(COMMAND ${PYTHON} ${CHECKER} ${OUT} ${CHECK_ARGS} RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "${CHECKER} exited ${rc} on ${OUT}")
-endif()
-]=])
+  set(heptaplan_figures_driver ${CMAKE_CURRENT_SOURCE_DIR}/cmake/figures_check.cmake)
   set(scenes ${PROJECT_SOURCE_DIR}/examples)
   foreach(spec "paper_case_1|plan ${scenes}/paper_case_1.yaml"
                "no_path|plan ${PROJECT_SOURCE_DIR}/tests/scenes/blocked.yaml"
@@ -147,3 +107,22 @@ if(NOT HEPTAPLAN_NODE)
   set_tests_properties(lint_report_js PROPERTIES DISABLED TRUE)
   message(STATUS "node not found: report.js is not syntax-checked (lint_report_js is disabled)")
 endif()
+
+# The installed package as a user sees it: find_package(heptaplan COMPONENTS core) and a plan,
+# with the io and report dependencies unfindable; and the installed headers checked
+# (tests/cmake/consumer.cmake). Built with the flags this build gives every target (warnings,
+# sanitizers), so that a sanitized install links.
+get_directory_property(consumer_options DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)
+get_directory_property(consumer_definitions DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_DEFINITIONS)
+get_directory_property(consumer_link_options DIRECTORY ${PROJECT_SOURCE_DIR} LINK_OPTIONS)
+list(TRANSFORM consumer_definitions PREPEND -D)
+string(JOIN " " consumer_cxx_flags ${CMAKE_CXX_FLAGS} ${consumer_options} ${consumer_definitions})
+string(JOIN " " consumer_linker_flags ${CMAKE_EXE_LINKER_FLAGS} ${consumer_link_options})
+add_test(NAME consumer_of_installed_core
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/consumer/prefix
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DBINARY=${CMAKE_BINARY_DIR}/consumer/build
+    -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DCXX_FLAGS=${consumer_cxx_flags}" "-DLINKER_FLAGS=${consumer_linker_flags}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer.cmake)
+set_tests_properties(consumer_of_installed_core PROPERTIES TIMEOUT 300 LABELS install)

@@ -296,7 +296,6 @@ TEST(JointsFigure, TorqueCurvesAgreeWithTheTrajectoryRows) {
   const Group& g = group(f, "joints-torque");
   const auto [a, b] = y_axis_from_labels(g);
   const auto curves = marks<PathMark>(g, "curve");
-  const double T = case1().file.trajectory->duration();
   const int rows = static_cast<int>(curves[0]->points.size());
   std::istringstream csv(trajectory_csv(*case1().result.trajectory, rows));
   std::string line;

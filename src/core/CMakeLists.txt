@@ -1,0 +1,29 @@
+# heptaplan::core: the method (model, path search, time scaling, certificates, plan, study).
+# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp.
+heptaplan_component(core
+  SOURCES
+    math/interval.cpp
+    math/polynomial.cpp
+    model/geometry.cpp
+    model/world.cpp
+    model/kinematics.cpp
+    model/dynamics.cpp
+    model/joint_path.cpp
+    path/genetic_algorithm.cpp
+    path/feasibility.cpp
+    path/evolutionary_search.cpp
+    path/path_search.cpp
+    timing/time_scaling.cpp
+    timing/motion_peaks.cpp
+    timing/trajectory.cpp
+    certify/certificate.cpp
+    certify/torque_enclosure.cpp
+    certify/torque_certificate.cpp
+    certify/verify.cpp
+    options.cpp
+    result.cpp
+    plan.cpp
+    study.cpp)
+target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
+  FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)
