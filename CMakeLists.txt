@@ -37,6 +37,22 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 
+# Python bindings (python/, docs/python.md) for Debian's interpreter, whatever python3 is first on
+# PATH: on by default when pybind11 and that interpreter are found. Not with the sanitizers or the
+# fuzzer, whose runtimes a plain python3 cannot load.
+set(HEPTAPLAN_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the bindings are built for")
+set(heptaplan_python_default OFF)
+if(EXISTS ${HEPTAPLAN_PYTHON_EXECUTABLE} AND NOT HEPTAPLAN_SANITIZE AND NOT HEPTAPLAN_FUZZ)
+  set(Python_EXECUTABLE ${HEPTAPLAN_PYTHON_EXECUTABLE})
+  set(PYTHON_EXECUTABLE ${HEPTAPLAN_PYTHON_EXECUTABLE})
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(heptaplan_python_default ON)
+  endif()
+endif()
+option(HEPTAPLAN_BUILD_PYTHON "Build the Python module (needs pybind11-dev and python3-dev)" ${heptaplan_python_default})
+
 add_library(heptaplan
   src/core/math/polynomial.cpp
   src/core/model/geometry.cpp
@@ -114,6 +130,9 @@ endif()
 
 if(HEPTAPLAN_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(HEPTAPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(HEPTAPLAN_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -6,6 +6,8 @@ packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli
           libpagmo-dev libtbb-dev  # the path search's optimizers; parallel lanes
           libompl-dev            # bench/ompl: the OMPL baseline (RRTConnect) heptaplan is compared with
           python3 python3-yaml   # python: the independent checker, tools/check_result.py
+          pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python module (python/)
+          python3-pytest python3-matplotlib python3-distributed   # its tests, heptaplan.plot, heptaplan.study
           pkg-config libcairo2-dev libfontconfig-dev fonts-dejavu-core  # PNG figures (cairo)
           chromium               # tests only: report.html played in a headless browser
           clang libfuzzer-14-dev libclang-rt-14-dev)  # `make fuzz` (libFuzzer, clang's sanitizers)
