@@ -19,6 +19,8 @@ Figures: heptaplan.plot (Matplotlib). Studies of scenes x seeds, in-process or o
 dask.distributed cluster: heptaplan.study (``python3 -m heptaplan.study`` from a shell).
 """
 
+import importlib as _importlib
+
 from ._heptaplan import (
     Check,
     Certificates,
@@ -96,12 +98,9 @@ def __getattr__(name):
     # heptaplan.plot and heptaplan.study load on first use: Matplotlib and dask are slow to
     # import and optional, and `python3 -m heptaplan.study` must find its module not yet loaded.
     if name == "plot":
-        from . import plot
-
-        return plot
+        return _importlib.import_module(__name__ + ".plot")
     if name == "study":
-        from .study import study as function
-
+        function = _importlib.import_module(__name__ + ".study").study
         globals()["study"] = function  # over the submodule the import has just bound
         return function
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

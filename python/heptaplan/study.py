@@ -21,6 +21,7 @@ import re
 import sys
 import tempfile
 import time
+import types
 import uuid
 
 from ._heptaplan import Result, load_scene, parse_scene, plan, study_csv_header, study_csv_row, study_table
@@ -265,7 +266,17 @@ def main(argv=None):
             cluster.close()
 
 
-if __name__ == "__main__":
+class _CallableModule(types.ModuleType):
+    """Importing heptaplan.study by name binds the package's `study` to this module, over the
+    function: calling the module calls the function, so heptaplan.study(...) works either way."""
+
+    def __call__(self, *args, **kwargs):
+        return study(*args, **kwargs)
+
+
+if __name__ != "__main__":
+    sys.modules[__name__].__class__ = _CallableModule
+else:
     from heptaplan.study import main as importable_main  # so the tasks pickle by reference
 
     sys.exit(importable_main())
