@@ -20,6 +20,7 @@ dask.distributed cluster: heptaplan.study (``python3 -m heptaplan.study`` from a
 """
 
 import importlib as _importlib
+from typing import TYPE_CHECKING as _TYPE_CHECKING
 
 from ._heptaplan import (
     Check,
@@ -76,6 +77,10 @@ from ._heptaplan import (
     write_outputs,
     write_report,
 )
+
+if _TYPE_CHECKING:  # what __getattr__ below loads on first use, for type checkers and IDEs
+    from . import plot
+    from .study import study
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["plot", "study", "__version__"]
 

@@ -88,8 +88,10 @@ std::vector<StudyRun> study_runs(const std::vector<std::pair<std::uint64_t, Resu
 }
 
 void bind_io(py::module_& m) {
-  py::register_exception<SceneError>(m, "SceneError", PyExc_ValueError);
-  py::register_exception<ResultError>(m, "ResultError", PyExc_ValueError);
+  py::register_exception<SceneError>(m, "SceneError", PyExc_ValueError).attr("__doc__") =
+      "A scene that cannot be used; str() is the CLI's \"FILE:LINE: KEY: problem\".";
+  py::register_exception<ResultError>(m, "ResultError", PyExc_ValueError).attr("__doc__") =
+      "A result.json that cannot be used (malformed, or of another problem); str() is \"FILE: KEY: problem\".";
   bind_scene(m);
   bind_result_files(m);
   bind_study_rows(m);

@@ -2,6 +2,7 @@
 
 import importlib
 import json
+import os
 import pathlib
 import pickle
 import subprocess
@@ -89,3 +90,11 @@ def test_help_and_the_lazy_submodules():
     done = subprocess.run([sys.executable, "-c", "import heptaplan, sys; print('matplotlib' in sys.modules)"],
                           capture_output=True, text=True, cwd=ROOT)
     assert done.stdout.strip() == "False"  # import heptaplan stays quick
+
+
+def test_every_name_has_a_stub_and_a_docstring():
+    stub = open(os.path.join(os.path.dirname(heptaplan.__file__), "_heptaplan.pyi")).read()
+    public = [n for n in dir(heptaplan._heptaplan) if not n.startswith("_")]
+    assert [n for n in public if f"def {n}(" not in stub and f"class {n}" not in stub] == []
+    undocumented = [n for n in public if not (getattr(heptaplan, n).__doc__ or "").strip()]
+    assert undocumented == []
