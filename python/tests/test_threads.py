@@ -1,5 +1,6 @@
 """plan() releases the GIL: plans in several Python threads run at the same time."""
 
+import hashlib
 import os
 import threading
 import time
@@ -66,24 +67,40 @@ def test_plans_in_two_threads_run_at_the_same_time(scene):
     assert both_inside(intervals) > 0.6 * wall
 
 
+def ratio_of_two_threads(work, items):
+    """Wall time of work(items) split over two threads, as a share of it in one."""
+    started = time.perf_counter()
+    work(items)
+    serial = time.perf_counter() - started
+    threads = [threading.Thread(target=work, args=(items[i::2],)) for i in range(2)]
+    started = time.perf_counter()
+    [t.start() for t in threads]
+    [t.join() for t in threads]
+    return (time.perf_counter() - started) / serial
+
+
+def hashing(blocks):
+    for block in blocks:
+        hashlib.sha256(block).digest()  # releases the GIL: a workload known to run in parallel
+
+
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
 def test_two_threads_plan_in_less_wall_time_than_one(scene):
-    seeds = list(range(1, 9))
-    in_two_threads(scene, seeds[:2])  # warm up
-    best = 1.0
+    def planning(seeds):
+        for seed in seeds:
+            heptaplan.plan(scene.problem, scene.options, seed=seed)
+
+    blocks = [bytes(8 << 20)] * 8
+    planning([1, 2])  # warm up
+    baseline = best = 1.0
     for _ in range(3):  # the machine is shared: the best of three attempts
-        started, cpu = time.perf_counter(), time.process_time()
-        [heptaplan.plan(scene.problem, scene.options, seed=s) for s in seeds]
-        serial = time.perf_counter() - started
-        share = (time.process_time() - cpu) / serial
-        if share < 0.85:  # other work has this process's share of the cores: a second thread gets no more
-            continue
-        best = min(best, in_two_threads(scene, seeds)[0] / serial)
+        baseline = min(baseline, ratio_of_two_threads(hashing, blocks))
+        best = min(best, ratio_of_two_threads(planning, list(range(1, 9))))
         if best < 0.75:
             break
-    if best == 1.0 and share < 0.85:
-        pytest.skip(f"the machine is busy: one thread got {100 * share:.0f}% of a core")
-    assert best < 0.75, f"two threads took {best:.2f} of the serial time"
+    if best >= 0.75 and baseline >= 0.75:
+        pytest.skip(f"no second core for this process now: two hashing threads took {baseline:.2f} of one's time")
+    assert best < 0.75, f"two threads took {best:.2f} of the serial time (hashing: {baseline:.2f})"
 
 
 def test_threads_give_the_same_results(scene):
