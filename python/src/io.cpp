@@ -46,9 +46,18 @@ void bind_result_files(py::module_& m) {
       "to_json", [](const Result& r) { return to_json(r); }, py::arg("result"), "result.json's text (= Result.to_json).");
   m.def(
       "from_json",
-      [](std::string_view text, const Problem& problem, const std::string& source) { return from_json(text, problem, source); },
+      [](std::string_view text, const Problem& problem, const std::string& source) {
+        check_problem(problem);
+        return from_json(text, problem, source);
+      },
       py::arg("text"), py::arg("problem"), py::arg("source") = "result.json", "= Result.from_json.");
-  m.def("read_result", &read_result, py::arg("path"), py::arg("problem"),
+  m.def(
+      "read_result",
+      [](const fs::path& file, const Problem& problem) {
+        check_problem(problem);
+        return read_result(file, problem);
+      },
+      py::arg("path"), py::arg("problem"),
         "A Result from a result.json file, for `problem`. Raises ResultError.");
   m.def(
       "trajectory_csv",

@@ -2,6 +2,7 @@
 #include "bindings.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace heptaplan::python {
@@ -155,6 +156,19 @@ py::dict fields_given(const py::tuple& fields, const char* type, const py::args&
   return given;
 }
 
+// std::filesystem's errors are OSErrors, of the subclass their errno names (FileNotFoundError, ...).
+void translate_filesystem_errors() {
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const std::filesystem::filesystem_error& e) {
+      const py::object error =
+          py::module_::import("builtins").attr("OSError")(e.code().value(), e.what(), e.path1().string());
+      PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
+    }
+  });
+}
+
 void bind_enums(py::module_& m) {
   bind_enum<Optimizer>(m, "The path search: the paper's death-penalty GA ('paper-ga') or a pagmo2 optimizer.");
   bind_enum<DurationSearch>(m, "The duration search: the paper's GA over T ('ga') or the exact optimum ('exact').");
@@ -168,6 +182,7 @@ PYBIND11_MODULE(_heptaplan, m) {
   using namespace heptaplan::python;
   m.doc() = "heptaplan's C++ core, io and report, bound with pybind11 (use the heptaplan package).";
   m.attr("__version__") = HEPTAPLAN_VERSION;
+  translate_filesystem_errors();
   bind_enums(m);
   bind_problem(m);
   bind_result(m);

@@ -9,6 +9,7 @@ void bind_report(py::module_& m) {
   m.def(
       "write_report",
       [](const std::filesystem::path& folder, const Problem& problem, const Result& result, bool png) {
+        check_problem(problem);
         check_fits(problem, result);
         const Problem p = problem;
         py::gil_scoped_release release;
@@ -20,6 +21,7 @@ void bind_report(py::module_& m) {
   m.def(
       "report_html",
       [](const Problem& problem, const Result& result) {
+        check_problem(problem);
         check_fits(problem, result);
         return report_html(problem, result);
       },

@@ -253,6 +253,7 @@ void bind_result_class(py::module_& m) {
       .def_static(
           "from_json",
           [](std::string_view text, const Problem& problem, const std::string& source) {
+            check_problem(problem);
             return from_json(text, problem, source);
           },
           py::arg("text"), py::arg("problem"), py::arg("source") = "result.json",

@@ -164,3 +164,45 @@ def test_joint_path_indices_are_checked():
         heptaplan.Trajectory(heptaplan.Robot(links=[LINK]), path, 1.0)
     with pytest.raises(ValueError, match="duration must be positive"):
         heptaplan.Trajectory(heptaplan.Robot(links=[LINK, LINK]), path, 0.0)
+
+
+HOSTILE = r'''
+import math, numpy as np, heptaplan as h
+link = dict(length=0.3, mass=3, max_velocity=3, max_acceleration=8, max_jerk=10, max_torque=30)
+good = h.Problem(robot={"links": [link, link]}, start=[0.3, 1.2], goal=[2.1, 0.6])
+values = [None, "", "x", b"x", 0, -1, 2**70, -2**70, 1.5, math.nan, math.inf, True, [], [1], [[1, 2]], [1, "a"],
+          {}, {"a": 1}, object(), np.zeros((0, 2)), np.zeros((2, 2, 2)), np.array(["a"]), np.array([1 + 2j]),
+          np.full(3, np.nan), h.Link(), h.Robot(), h.Options(), good]
+calls = [
+    lambda v: h.Link(length=v), lambda v: h.Robot(links=v), lambda v: h.Robot(base=v), lambda v: h.Polygon(v),
+    lambda v: h.World(polygons=v), lambda v: h.World(circles=[v]), lambda v: h.Problem(start=v),
+    lambda v: h.Problem(robot=v), lambda v: h.Options(seed=v), lambda v: h.Options(path=v),
+    lambda v: h.Options(duration={"range": v}), lambda v: h.plan(v), lambda v: h.plan(good, v),
+    lambda v: h.plan(good, seed=v), lambda v: h.load_scene(v), lambda v: h.parse_scene(v),
+    lambda v: h.JointPath(v), lambda v: h.joint_positions(good.robot, v), lambda v: h.arm_clearance(good.robot, h.World(), v),
+    lambda v: h.inverse_kinematics(h.Robot(links=[link] * 3), v, 0.0), lambda v: h.Result.from_json(v, good),
+    lambda v: h.study_csv_header(v), lambda v: h.trajectory_csv(v), lambda v: h.verify(good, v),
+]
+r = h.plan(good, seed=1)
+calls += [lambda v: r.trajectory.sample(v), lambda v: r.trajectory.state(v), lambda v: r.path.path.evaluate(v),
+          lambda v: h.Trajectory(good.robot, r.path.path, v), lambda v: h.write_report(v, good, r)]
+for p in (h.Problem(), h.Problem(robot={"links": [link]}, start=[1], goal=[2]), h.Problem(robot={"links": [{}]}, start=[0], goal=[0])):
+    for f in (lambda: h.plan(p), lambda: h.verify(p, r), lambda: h.report_html(p, r), lambda: h.Result.from_json(r.to_json(), p)):
+        try: f()
+        except Exception: pass
+refused = 0
+for call in calls:
+    for v in values:
+        try: call(v)
+        except (TypeError, ValueError, IndexError, OSError, OverflowError): refused += 1
+print(refused)
+'''
+
+
+def test_hostile_values_never_crash_the_interpreter(tmp_path):
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", HOSTILE], capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert int(done.stdout) > 500

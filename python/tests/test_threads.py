@@ -92,15 +92,18 @@ def test_two_threads_plan_in_less_wall_time_than_one(scene):
 
     blocks = [bytes(8 << 20)] * 8
     planning([1, 2])  # warm up
-    baseline = best = 1.0
-    for _ in range(3):  # the machine is shared: the best of three attempts
-        baseline = min(baseline, ratio_of_two_threads(hashing, blocks))
-        best = min(best, ratio_of_two_threads(planning, list(range(1, 9))))
-        if best < 0.75:
-            break
-    if best >= 0.75 and baseline >= 0.75:
-        pytest.skip(f"no second core for this process now: two hashing threads took {baseline:.2f} of one's time")
-    assert best < 0.75, f"two threads took {best:.2f} of the serial time (hashing: {baseline:.2f})"
+    measured = []
+    for _ in range(5):  # the machine is shared: each attempt beside a workload known to run in parallel
+        hashing_ratio = ratio_of_two_threads(hashing, blocks)
+        planning_ratio = ratio_of_two_threads(planning, list(range(1, 9)))
+        if hashing_ratio >= 0.8:
+            continue  # no second core for this process just now
+        measured.append((round(planning_ratio, 2), round(hashing_ratio, 2)))
+        if planning_ratio < 0.8 or planning_ratio < hashing_ratio + 0.1:
+            return
+    if not measured:
+        pytest.skip("no second core for this process now: two hashing threads took as long as one")
+    pytest.fail(f"two planning threads did not beat one as two hashing threads did: (planning, hashing) {measured}")
 
 
 def test_threads_give_the_same_results(scene):
