@@ -57,3 +57,18 @@ def test_draws_into_given_axes(planned):
     problem, result = planned
     fig, ax = plt.subplots()
     assert heptaplan.plot.motion(problem, result, ax=ax) is fig
+
+
+def test_the_example_script_saves_both_figures(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    from conftest import EXAMPLES
+
+    env = dict(os.environ, MPLBACKEND="Agg")
+    done = subprocess.run([sys.executable, os.path.join(EXAMPLES, "python", "01_plan_paper_case_1.py"), str(tmp_path)],
+                          capture_output=True, text=True, env=env)
+    assert done.returncode == 0, done.stderr
+    assert "verified: True" in done.stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["joints.png", "motion.png"]
