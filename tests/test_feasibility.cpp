@@ -3,6 +3,7 @@
 #include "core/path/feasibility.hpp"
 
 #include "core/path/path_search.hpp"
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/world.hpp"
 

@@ -1,3 +1,4 @@
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/geometry.hpp"
 
 #include <gtest/gtest.h>
@@ -169,9 +170,9 @@ TEST(Polygon, SignedAreaAndBox) {
   std::reverse(cw.vertices.begin(), cw.vertices.end());
   EXPECT_DOUBLE_EQ(signed_area(cw), -3.0);
   const Box b = bounding_box(star());
-  EXPECT_DOUBLE_EQ(b.hi.x(), 1.0);
-  EXPECT_NEAR(b.lo.x(), std::cos(4 * std::numbers::pi / 5), 1e-15);
-  EXPECT_NEAR(b.hi.y(), std::sin(2 * std::numbers::pi / 5), 1e-15);
+  EXPECT_DOUBLE_EQ(b.xhi, 1.0);
+  EXPECT_NEAR(b.xlo, std::cos(4 * std::numbers::pi / 5), 1e-15);
+  EXPECT_NEAR(b.yhi, std::sin(2 * std::numbers::pi / 5), 1e-15);
 }
 
 TEST(PolygonDefect, ValidPolygons) {

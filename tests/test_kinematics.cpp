@@ -1,3 +1,4 @@
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/kinematics.hpp"
 
 #include <gtest/gtest.h>

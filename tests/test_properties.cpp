@@ -5,6 +5,7 @@
 // is reproduced exactly. HEPTAPLAN_PROPERTY_CASES=N runs N scenes instead of the default.
 // Then the edge cases: start == goal, no obstacles, an obstacle touching the base, a goal on
 // an obstacle's boundary, one link, 100 m and 1 mm arms.
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/kinematics.hpp"
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"

@@ -1,3 +1,4 @@
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
 // motion.svg: the paper's panel (a) of Figs. 5-7, at equal aspect and with a scale bar.
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/kinematics.hpp"
 #include "report/figures.hpp"
 
@@ -22,14 +23,6 @@ Rgb mix(const Rgb& a, const Rgb& b, double u) {
   auto c = [u](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>(std::lround(x + u * (y - x))); };
   return {c(a.r, b.r), c(a.g, b.g), c(a.b, b.b)};
 }
-
-struct Box2 {
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  void add(const Vec2& p, double r = 0) {
-    x0 = std::min(x0, p.x() - r), y0 = std::min(y0, p.y() - r);
-    x1 = std::max(x1, p.x() + r), y1 = std::max(y1, p.y() + r);
-  }
-};
 
 // Joint positions at r (the path), or at the start (r < 0.5) / goal when there is no path.
 std::vector<Vec2> pose(const Problem& s, const JointPath* path, double r) {
@@ -83,17 +76,17 @@ Figure motion_figure(const Problem& s, const Result& r) {
   const bool has_path = r.path.path && r.path.path->dof() == s.robot.dof();
   const JointPath* p = has_path ? &*r.path.path : nullptr;
 
-  Box2 box;
+  Box box = Box::empty();
   box.add(s.robot.base);
   for (int i = 0; i < kTraceSamples; ++i)
     for (const Vec2& v : pose(s, p, static_cast<double>(i) / (kTraceSamples - 1))) box.add(v);
   for (const Polygon& poly : s.world.polygons)
     for (const Vec2& v : poly.vertices) box.add(v);
   for (const Circle& c : s.world.circles) box.add(c.center, c.radius);
-  const double pad = 0.06 * std::max(box.x1 - box.x0, box.y1 - box.y0);
-  box.x0 -= pad, box.x1 += pad, box.y0 -= pad, box.y1 += pad;
+  const double pad = 0.06 * std::max(box.width(), box.height());
+  box.xlo -= pad, box.xhi += pad, box.ylo -= pad, box.yhi += pad;
 
-  const double dx = box.x1 - box.x0, dy = box.y1 - box.y0;
+  const double dx = box.width(), dy = box.height();
   const double px = std::min(600.0 / dx, 520.0 / dy);  // pixels per metre, the same on both axes
   const double left = 64, w = dx * px, h = dy * px;
   double legend_bottom = 0;
@@ -103,14 +96,14 @@ Figure motion_figure(const Problem& s, const Result& r) {
   f.width = left + w + 24;
   f.height = top + h + 58;
   f.title = "Motion of " + s.name + " among its obstacles";
-  Axes a = make_axes(left, top, w, h, box.x0, box.x1, box.y0, box.y1);
+  Axes a = make_axes(left, top, w, h, box.xlo, box.xhi, box.ylo, box.yhi);
   const double step = nice_ticks(0, std::max(dx, dy), 6).step;  // one step on both axes
-  a.xticks = nice_ticks(box.x0, box.x1, static_cast<int>(std::round(dx / step)));
-  a.yticks = nice_ticks(box.y0, box.y1, static_cast<int>(std::round(dy / step)));
+  a.xticks = nice_ticks(box.xlo, box.xhi, static_cast<int>(std::round(dx / step)));
+  a.yticks = nice_ticks(box.ylo, box.yhi, static_cast<int>(std::round(dy / step)));
   a.xticks.step = a.yticks.step = step;
   a.xticks.values.clear(), a.yticks.values.clear();
-  for (double k = std::ceil(box.x0 / step); k * step <= box.x1; ++k) a.xticks.values.push_back(k * step);
-  for (double k = std::ceil(box.y0 / step); k * step <= box.y1; ++k) a.yticks.values.push_back(k * step);
+  for (double k = std::ceil(box.xlo / step); k * step <= box.xhi; ++k) a.xticks.values.push_back(k * step);
+  for (double k = std::ceil(box.ylo / step); k * step <= box.yhi; ++k) a.yticks.values.push_back(k * step);
 
   Group axes{"motion-axes", "axes", "", {}};
   draw_axes(axes, a);

@@ -1,4 +1,4 @@
-#include "heptaplan/geometry.hpp"
+#include "core/model/geometry_queries.hpp"
 
 #include <algorithm>
 #include <array>
@@ -210,12 +210,8 @@ double signed_area(const Polygon& polygon) {
 }
 
 Box bounding_box(const Polygon& polygon) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  Box box{Vec2(inf, inf), Vec2(-inf, -inf)};
-  for (const Vec2& v : polygon.vertices) {
-    box.lo = box.lo.cwiseMin(v);
-    box.hi = box.hi.cwiseMax(v);
-  }
+  Box box = Box::empty();
+  for (const Vec2& v : polygon.vertices) box.add(v);
   return box;
 }
 
@@ -231,7 +227,7 @@ std::optional<std::string> polygon_defect(const Polygon& polygon) {
   Polygon clean;
   for (std::size_t i : keep) clean.vertices.push_back(v[i]);
   const Box box = bounding_box(clean);
-  const double scale = (box.hi - box.lo).maxCoeff();
+  const double scale = std::max(box.width(), box.height());
   const double tiny_area = 1e-12 * scale * scale;
   // Flat first, for a clearer message than the fold-backs a flat polygon also has; a zero
   // signed area alone may be a bow-tie, reported as self-intersecting.

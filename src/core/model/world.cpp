@@ -1,5 +1,7 @@
 #include "heptaplan/world.hpp"
 
+#include "core/model/geometry_queries.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>

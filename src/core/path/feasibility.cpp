@@ -2,6 +2,7 @@
 
 #include "core/path/chromosome.hpp"
 #include "core/path/path_search.hpp"
+#include "core/model/geometry_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <algorithm>
@@ -38,7 +39,7 @@ double deficit_bound(const Problem& s, const Options& o) {
   double obstacles = 0.0;
   for (const Polygon& p : s.world.polygons) {
     const Box b = bounding_box(p);
-    obstacles += (b.hi - b.lo).norm();
+    obstacles += Vec2(b.width(), b.height()).norm();
   }
   for (const Circle& c : s.world.circles) obstacles += 2 * c.radius;
   const auto count = static_cast<double>(s.world.polygons.size() + s.world.circles.size());
