@@ -5,6 +5,7 @@
 //   build/bench/heptaplan_compare [--seeds 100] [--markdown docs/benchmarks.md]
 //
 // More rows (another planner) need only a Mode, or Run records from elsewhere fed to table().
+#include "core/model/inflated.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "core/math/statistics.hpp"

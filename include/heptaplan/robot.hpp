@@ -30,11 +30,4 @@ struct Robot {
   int dof() const { return static_cast<int>(links.size()); }
 };
 
-// The robot with every link's radius grown by margin: its clearance is the original's minus
-// margin, so a certificate that it is collision-free proves a clearance above margin.
-inline Robot inflated(Robot robot, double margin) {
-  for (Link& link : robot.links) link.radius += margin;
-  return robot;
-}
-
 }  // namespace heptaplan

@@ -1,3 +1,4 @@
+#include "core/model/inflated.hpp"
 #include "heptaplan/verify.hpp"
 
 #include "core/certify/certificate.hpp"

@@ -1,3 +1,4 @@
+#include "core/model/inflated.hpp"
 #include "core/path/path_search.hpp"
 
 #include "core/math/polynomial.hpp"
