@@ -39,6 +39,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
+# Boost.Geometry's R-tree (header-only, src/core/model/world_index.cpp only): the broad phase that
+# lets the arm-versus-world queries look at the obstacles near the arm, not at all of them.
+find_package(Boost 1.71 REQUIRED)
 
 # Python bindings (python/, docs/python.md) for Debian's interpreter, whatever python3 is first on
 # PATH: on by default when pybind11 and that interpreter are found. Not with the sanitizers or the

@@ -1,11 +1,13 @@
 # heptaplan::core: the method (model, path search, time scaling, certificates, plan, study).
-# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp.
+# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp; Boost's headers
+# (the R-tree) in world_index.cpp, needed only to build it.
 heptaplan_component(core
   SOURCES
     math/interval.cpp
     math/polynomial.cpp
     model/geometry.cpp
     model/world.cpp
+    model/world_index.cpp
     model/kinematics.cpp
     model/dynamics.cpp
     model/joint_path.cpp
@@ -24,6 +26,6 @@ heptaplan_component(core
     result.cpp
     plan.cpp
     study.cpp)
-target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb)
+target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb $<BUILD_INTERFACE:Boost::headers>)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
   FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)

@@ -1,0 +1,162 @@
+#include "core/model/world_index.hpp"
+
+#include "core/model/arm_probes.hpp"
+
+#include <boost/function_output_iterator.hpp>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace heptaplan {
+
+using namespace probes;
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using TreePoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using TreeBox = bg::model::box<TreePoint>;
+using Entry = std::pair<TreeBox, std::size_t>;  // an obstacle's box; circles first, then polygons
+
+struct WorldIndex::Tree {
+  bgi::rtree<Entry, bgi::rstar<16>> rtree;
+  std::vector<Bounds> polygon_boxes;
+  std::size_t circles = 0;
+};
+
+namespace {
+
+TreeBox tree_box(const Bounds& b) { return {{b.xlo, b.ylo}, {b.xhi, b.yhi}}; }
+Bounds bounds_of(const TreeBox& b) {
+  return {b.min_corner().get<0>(), b.max_corner().get<0>(), b.min_corner().get<1>(), b.max_corner().get<1>()};
+}
+
+// Boxes and distances are rounded; anything within this of a cut-off is looked at.
+double rounding_margin(const Bounds& b, double reach) {
+  const double scale = std::max({std::abs(b.xlo), std::abs(b.xhi), std::abs(b.ylo), std::abs(b.yhi), reach});
+  return 1e-9 * (1.0 + scale);
+}
+
+std::shared_ptr<const WorldIndex::Tree> build(const World& world) {
+  auto tree = std::make_shared<WorldIndex::Tree>();
+  std::vector<Entry> entries;
+  for (const Circle& c : world.circles) {
+    const double r = c.radius;
+    entries.emplace_back(tree_box({c.center.x() - r, c.center.x() + r, c.center.y() - r, c.center.y() + r}),
+                         entries.size());
+  }
+  for (const Polygon& p : world.polygons) {
+    tree->polygon_boxes.push_back(probes::bounds_of(p));
+    entries.emplace_back(tree_box(tree->polygon_boxes.back()), entries.size());
+  }
+  tree->circles = world.circles.size();
+  tree->rtree = decltype(tree->rtree)(entries);  // bulk-loaded (packed)
+  return tree;
+}
+
+// The obstacles whose boxes come within links[k]'s radius + extra of some link's box, as
+// ascending circle and polygon indices (the order the full scan visits them in).
+struct Near {
+  std::vector<std::size_t> circles, polygons;
+};
+
+const Near& near_arm(const WorldIndex::Tree& tree, const Robot& robot, std::span<const Probe> links, double extra) {
+  thread_local Near near;  // reused: the searches' inner loop must not allocate
+  near.circles.clear();
+  near.polygons.clear();
+  auto keep = [&](const Entry& e) {
+    if (e.second < tree.circles) near.circles.push_back(e.second);
+    else near.polygons.push_back(e.second - tree.circles);
+  };
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const Bounds& b = links[k].box;
+    const double reach = robot.links[k].radius + extra;
+    const double grow = reach + rounding_margin(b, reach);
+    const TreeBox query = tree_box({b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow});
+    tree.rtree.query(bgi::intersects(query), boost::make_function_output_iterator(keep));
+  }
+  for (auto* ids : {&near.circles, &near.polygons}) {
+    std::sort(ids->begin(), ids->end());
+    ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
+  }
+  return near;
+}
+
+// min over the obstacles of the distance to the probe (the circles' only, without polygons).
+// The obstacle with the nearest box gives an upper bound; only boxes within it can hold a
+// nearer one.
+double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l, bool polygons) {
+  double best = inf;
+  auto visit = boost::make_function_output_iterator([&](const Entry& e) {
+    const std::size_t id = e.second;
+    if (id < tree.circles) best = std::min(best, distance(l.s, world.circles[id]));
+    else if (polygons) best = polygon_distance(l, world.polygons[id - tree.circles], tree.polygon_boxes[id - tree.circles], best);
+  });
+  const TreeBox box = tree_box(l.box);
+  auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };
+  tree.rtree.query(bgi::nearest(box, 1) && bgi::satisfies(wanted), visit);
+  if (best == inf) return best;  // no obstacle of the kind wanted
+  const double grow = best + rounding_margin(l.box, best);
+  const Bounds& b = l.box;
+  tree.rtree.query(bgi::intersects(tree_box({b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow})), visit);
+  return best;
+}
+
+}  // namespace
+
+WorldIndex::WorldIndex(const World& world, std::size_t min_indexed) : world_(&world) {
+  if (world.circles.size() + world.polygons.size() >= min_indexed && !world.empty()) tree_ = build(world);
+}
+
+double distance_to_world(const Segment& segment, const WorldIndex& index) {
+  if (!index.indexed()) return distance_to_world(segment, index.world());
+  return nearest(index.tree(), index.world(), probe(segment), true);
+}
+
+void link_clearances(const Robot& robot, const WorldIndex& index, std::span<const double> theta,
+                     std::span<double> out) {
+  if (!index.indexed()) return link_clearances(robot, index.world(), theta, out);
+  const auto links = Links(robot, theta);
+  const auto probes = links.probes();
+  for (std::size_t k = 0; k < probes.size(); ++k)
+    out[k] = nearest(index.tree(), index.world(), probes[k], true) - robot.links[k].radius;
+}
+
+double arm_clearance(const Robot& robot, const WorldIndex& index, std::span<const double> theta) {
+  if (!index.indexed()) return arm_clearance(robot, index.world(), theta);
+  const auto links = Links(robot, theta);
+  const auto probes = links.probes();
+  // min over circles and links of distance - radius = min over links of (nearest circle - radius).
+  double clearance = inf;
+  for (std::size_t k = 0; k < probes.size(); ++k)
+    clearance = std::min(clearance, nearest(index.tree(), index.world(), probes[k], false) - robot.links[k].radius);
+  // The polygons' part rounds through (clearance + radius) - radius for every polygon, near or
+  // not: kept as the full scan, with the boxes made once.
+  const auto& boxes = index.tree().polygon_boxes;
+  return polygon_clearance(robot, index.world(), probes, clearance, [&](std::size_t i) { return boxes[i]; });
+}
+
+bool arm_collides(const Robot& robot, const WorldIndex& index, std::span<const double> theta) {
+  if (!index.indexed()) return arm_collides(robot, index.world(), theta);
+  const auto links = Links(robot, theta);
+  const Near& near = near_arm(index.tree(), robot, links.probes(), 0.0);
+  const auto& boxes = index.tree().polygon_boxes;
+  return collides_with(robot, index.world(), links.probes(), near.circles, near.polygons,
+                       [&](std::size_t i) { return boxes[i]; });
+}
+
+ArmDeficit arm_deficit(const Robot& robot, const WorldIndex& index, std::span<const std::vector<Polygon>> pieces,
+                       std::span<const double> theta, double margin) {
+  if (!index.indexed()) return arm_deficit(robot, index.world(), pieces, theta, margin);
+  const auto links = Links(robot, theta);
+  const Near& near = near_arm(index.tree(), robot, links.probes(), margin);
+  const auto& boxes = index.tree().polygon_boxes;
+  return deficit_of(robot, index.world(), pieces, links.probes(), margin, near.circles, near.polygons,
+                    [&](std::size_t i) { return boxes[i]; });
+}
+
+}  // namespace heptaplan

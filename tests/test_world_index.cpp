@@ -1,0 +1,128 @@
+// The broad phase (core/model/world_index.hpp) against the full scan (world.hpp): the same bits
+// on random arms and worlds, and far obstacles that change no plan.
+#include "core/model/world_index.hpp"
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
+#include "heptaplan/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using namespace heptaplan;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+// A random obstacle around c: a disc, a square, a triangle or an L.
+void add_obstacle(World& world, Vec2 c, double size, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.2, 1.0);
+  switch (rng() % 4) {
+    case 0: world.circles.push_back({c, size * u(rng)}); break;
+    case 1: world.polygons.push_back({{c, c + Vec2(size, 0), c + Vec2(size, size), c + Vec2(0, size)}}); break;
+    case 2: world.polygons.push_back({{c, c + Vec2(size * u(rng), 0.1 * size), c + Vec2(0.3 * size, size * u(rng))}}); break;
+    default:
+      world.polygons.push_back({{c, c + Vec2(size, 0), c + Vec2(size, size / 2), c + Vec2(size / 2, size / 2),
+                                 c + Vec2(size / 2, size), c + Vec2(0, size)}});
+  }
+}
+
+// Obstacles near the arm's reach (some touching it) and far beyond it.
+World random_world(std::mt19937& rng, double reach) {
+  std::uniform_real_distribution<double> angle(0.0, 2 * pi), near(0.0, 1.2 * reach), far(2 * reach, 8 * reach),
+      size(0.01, 0.3);
+  World world;
+  const int count = static_cast<int>(rng() % 150);
+  for (int i = 0; i < count; ++i) {
+    const double a = angle(rng), d = rng() % 3 ? far(rng) : near(rng);
+    add_obstacle(world, Vec2(d * std::cos(a), d * std::sin(a)), size(rng) * reach, rng);
+  }
+  return world;
+}
+
+Robot random_arm(std::mt19937& rng) {
+  std::uniform_real_distribution<double> length(0.05, 0.6), radius(0.0, 0.05);
+  Robot robot;
+  const int links = 1 + static_cast<int>(rng() % 6);
+  const bool capsules = rng() % 2;
+  for (int k = 0; k < links; ++k) robot.links.push_back(Link{.length = length(rng), .radius = capsules ? radius(rng) : 0.0});
+  return robot;
+}
+
+double reach_of(const Robot& robot) {
+  double reach = 0.0;
+  for (const Link& l : robot.links) reach += l.length;
+  return reach;
+}
+
+}  // namespace
+
+TEST(WorldIndex, SmallWorldsAreScannedLargeOnesIndexed) {
+  World world;
+  for (int i = 0; i < 10; ++i) world.circles.push_back({Vec2(i, 0), 0.1});
+  EXPECT_FALSE(WorldIndex(world).indexed());
+  EXPECT_TRUE(WorldIndex(world, 10).indexed());
+  EXPECT_FALSE(WorldIndex(World{}, 0).indexed());
+}
+
+TEST(WorldIndex, EveryQueryEqualsTheFullScanBitForBit) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> angle(0.0, 2 * pi);
+  int collisions = 0, deficits = 0, poses = 0;
+  for (int scene = 0; scene < 150; ++scene) {
+    const Robot robot = random_arm(rng);
+    const World world = random_world(rng, reach_of(robot));
+    const WorldIndex index(world, 0);  // a tree for every world, however small
+    const auto pieces = convex_pieces(world);
+    const double margin = std::vector<double>{0.0, 0.02, 0.2}[rng() % 3];
+    const auto n = static_cast<std::size_t>(robot.dof());
+    std::vector<double> theta(n), scanned(n), indexed(n);
+    for (int pose = 0; pose < 60; ++pose, ++poses) {
+      for (double& t : theta) t = angle(rng);
+      link_clearances(robot, world, theta, scanned);
+      link_clearances(robot, index, theta, indexed);
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(bits(scanned[k]), bits(indexed[k])) << scene << " " << pose;
+      ASSERT_EQ(bits(arm_clearance(robot, world, theta)), bits(arm_clearance(robot, index, theta)));
+      const bool collides = arm_collides(robot, world, theta);
+      ASSERT_EQ(collides, arm_collides(robot, index, theta));
+      const ArmDeficit a = arm_deficit(robot, world, pieces, theta, margin);
+      const ArmDeficit b = arm_deficit(robot, index, pieces, theta, margin);
+      ASSERT_EQ(bits(a.deficit), bits(b.deficit));
+      ASSERT_EQ(a.collides, b.collides);
+      const Segment s{Vec2(angle(rng) - pi, angle(rng) - pi), Vec2(angle(rng) - pi, angle(rng) - pi)};
+      ASSERT_EQ(bits(distance_to_world(s, world)), bits(distance_to_world(s, index)));
+      collisions += collides;
+      deficits += a.deficit > 0;
+    }
+  }
+  // The random poses reach both sides of every cut-off.
+  EXPECT_GT(collisions, poses / 20);
+  EXPECT_LT(collisions, poses - poses / 20);
+  EXPECT_GT(deficits, collisions);
+}
+
+TEST(WorldIndex, TenThousandFarCirclesChangeNoPlan) {
+  Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
+  Result bare = plan(s.problem, s.options);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> angle(0.0, 2 * pi), spread(-0.5, 0.5);
+  for (int i = 0; i < 10'000; ++i) {
+    const double a = angle(rng), d = 5.0 + spread(rng);
+    s.problem.world.circles.push_back({Vec2(d * std::cos(a), d * std::sin(a)), 0.01});
+  }
+  Result crowded = plan(s.problem, s.options);
+  ASSERT_TRUE(crowded.success());
+  EXPECT_FALSE(crowded.time_limit_reached);
+  bare.timing = crowded.timing = {};
+  bare.problem = crowded.problem;
+  EXPECT_EQ(to_json(bare), to_json(crowded));
+}
