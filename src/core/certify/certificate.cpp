@@ -58,8 +58,13 @@ class Sweep {
 
 Certificate certify_path(const Robot& robot, const World& world, const JointPath& path,
                          const CertificateOptions& options) {
+  return certify_path(robot, WorldIndex(world), path, options);
+}
+
+Certificate certify_path(const Robot& robot, const WorldIndex& world, const JointPath& path,
+                         const CertificateOptions& options) {
   Certificate cert;
-  if (world.empty()) {
+  if (world.world().empty()) {
     cert.verdict = Verdict::proven;
     cert.clearance_lower = cert.clearance_upper = inf;
     return cert;

@@ -4,6 +4,7 @@
 
 #include "core/deadline.hpp"
 #include "core/math/verdict.hpp"
+#include "core/model/world_index.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/world.hpp"
 
@@ -33,6 +34,9 @@ struct Certificate {
 // peak joint speeds |dtheta/dr|), and bisects every sub-interval whose bound reaches the
 // clearance measured at its midpoint. For an empty world: proven, clearance +inf.
 Certificate certify_path(const Robot& robot, const World& world, const JointPath& path,
+                         const CertificateOptions& options = {});
+// The same with the world indexed once by the caller.
+Certificate certify_path(const Robot& robot, const WorldIndex& world, const JointPath& path,
                          const CertificateOptions& options = {});
 
 }  // namespace heptaplan

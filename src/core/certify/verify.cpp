@@ -71,10 +71,11 @@ void check_joint_ranges(Checks& c, const Robot& robot, const JointPath& p) {
 
 double dense_clearance(const Problem& s, const JointPath& p) {
   std::vector<double> q(static_cast<std::size_t>(p.dof()));
+  const WorldIndex world(s.world);
   double lowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kDenseSamples; ++i) {
     p.evaluate(static_cast<double>(i) / (kDenseSamples - 1), 0, q);
-    lowest = std::min(lowest, arm_clearance(s.robot, s.world, q));
+    lowest = std::min(lowest, arm_clearance(s.robot, world, q));
   }
   return lowest;
 }

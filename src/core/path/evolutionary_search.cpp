@@ -167,7 +167,7 @@ class Lane {
   void consider() {
     const Incumbent candidate = *std::exchange(pending_, std::nullopt);
     const CandidateCheck check =
-        certify_candidate(problem_, options_, chromosome::decode(problem_, candidate.genes), deadline_);
+        certify_candidate(problem_, evaluator_.world_index(), options_, chromosome::decode(problem_, candidate.genes), deadline_);
     if (check.certified) {
       out_.best = candidate;
       if (!out_.first) out_.first = out_.best;

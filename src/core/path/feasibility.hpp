@@ -9,6 +9,7 @@
 // points ranks above every path that is not.
 #pragma once
 
+#include "core/model/world_index.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "core/path/chromosome.hpp"
 #include "heptaplan/options.hpp"
@@ -61,12 +62,14 @@ class PathEvaluator {
   // Adds r to the checked points (adaptive samples); false when it is checked already.
   bool add_sample(double r);
   int checked_points() const { return static_cast<int>(r_.size()); }
+  const WorldIndex& world_index() const { return index_; }
 
  private:
   static constexpr std::size_t kCoarse = 4;
   const Problem& problem_;
   const Options& options_;
   std::size_t samples_;  // the evenly spaced points come first in r_; added ones after
+  WorldIndex index_;
   std::vector<std::vector<Polygon>> pieces_;
   std::vector<double> r_;
   std::vector<chromosome::Basis> basis_;  // at each checked point

@@ -26,7 +26,7 @@ double travel_distance(const Coefficients& c, int intervals) {
   return sum * h / 3.0;
 }
 
-PathFitness::PathFitness(const Problem& problem, const Options& options) : problem_(problem) {
+PathFitness::PathFitness(const Problem& problem, const Options& options) : problem_(problem), index_(problem.world) {
   const int n = std::max(2, options.samples);
   for (int i = 0; i < n; ++i) basis_.push_back(chromosome::basis_at(static_cast<double>(i) / (n - 1)));
 }
@@ -47,7 +47,7 @@ double PathFitness::operator()(std::span<const double> genes) const {
   }
   if (!problem_.world.empty())
     for (std::size_t i = 0; i < basis_.size(); ++i)
-      if (arm_collides(robot, problem_.world, std::span<const double>(theta.data() + i * n, n))) return 0.0;
+      if (arm_collides(robot, index_, std::span<const double>(theta.data() + i * n, n))) return 0.0;
   const int intervals = simpson_intervals(static_cast<int>(basis_.size()));
   double total = 0.0;
   for (const Coefficients& c : chromosome::decode(problem_, genes).joints) total += travel_distance(c, intervals);
@@ -78,6 +78,11 @@ bool within_joint_limits(const Robot& robot, const JointPath& path) {
 
 CandidateCheck certify_candidate(const Problem& problem, const Options& options, const JointPath& path,
                                  const Deadline& deadline) {
+  return certify_candidate(problem, WorldIndex(problem.world), options, path, deadline);
+}
+
+CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
+                                 const JointPath& path, const Deadline& deadline) {
   // Joint ranges: the worst excess sits at an end or at a real root of the joint's velocity.
   CandidateCheck out;
   double worst = 0.0;
@@ -91,7 +96,7 @@ CandidateCheck certify_candidate(const Problem& problem, const Options& options,
   }
   if (worst > 0) return out;
   const Certificate cert =
-      certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, path, proof_only(deadline));
+      certify_path(inflated(problem.robot, options.path.min_clearance), world, path, proof_only(deadline));
   out.certified = cert.verdict == Verdict::proven;
   out.witness = cert.witness;
   return out;
@@ -112,9 +117,10 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
   const Robot robot = inflated(problem.robot, o.path.min_clearance);
   const CertificateOptions certify_options = proof_only(deadline);
+  const WorldIndex world(problem.world);
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = chromosome::decode(problem, genes);
-    return within_joint_limits(problem.robot, p) && certify_path(robot, problem.world, p, certify_options).verdict == Verdict::proven;
+    return within_joint_limits(problem.robot, p) && certify_path(robot, world, p, certify_options).verdict == Verdict::proven;
   };
 
   PathSearchResult out;

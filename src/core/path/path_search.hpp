@@ -32,6 +32,7 @@ class PathFitness {
 
  private:
   const Problem& problem_;
+  WorldIndex index_;
   std::vector<chromosome::Basis> basis_;  // at each checked point
 };
 
@@ -70,6 +71,9 @@ struct CandidateCheck {
 };
 CandidateCheck certify_candidate(const Problem& problem, const Options& options, const JointPath& path,
                                  const Deadline& deadline = {});
+// The same with the problem's world indexed once by the caller.
+CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
+                                 const JointPath& path, const Deadline& deadline = {});
 
 // True when every joint of `path` stays within its limits for all r (exact extrema).
 bool within_joint_limits(const Robot& robot, const JointPath& path);
