@@ -11,6 +11,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <numbers>
+#include <random>
+
 using namespace heptaplan;
 
 namespace {
@@ -27,6 +31,44 @@ const Result& solved() {
   static const Result r = plan(s.problem, s.options);
   return r;
 }
+
+// Paper case 1 with `count` small circles 5 m from the base, all out of reach: a broad phase
+// must make them cost what they cost to skip.
+Scene with_far_circles(int count) {
+  Scene s = paper_case(DurationSearch::exact, Options{}.path.optimizer);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), spread(-0.5, 0.5);
+  for (int i = 0; i < count; ++i) {
+    const double a = angle(rng), d = 5.0 + spread(rng);
+    s.problem.world.circles.push_back({Vec2(d * std::cos(a), d * std::sin(a)), 0.01});
+  }
+  return s;
+}
+
+// Paper case 1 with `count` tiny circles in reach, below the base where the motion (over the top)
+// does not go: every query has near obstacles to look at.
+Scene with_near_circles(int count) {
+  Scene s = paper_case(DurationSearch::exact, Options{}.path.optimizer);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> angle(std::numbers::pi + 0.3, 2 * std::numbers::pi - 0.3), reach(0.1, 0.8);
+  for (int i = 0; i < count; ++i) {
+    const double a = angle(rng), d = reach(rng);
+    s.problem.world.circles.push_back({Vec2(d * std::cos(a), d * std::sin(a)), 0.002});
+  }
+  return s;
+}
+
+void WholePlanFarCircles(benchmark::State& state) {  // the default plan, with state.range(0) far circles
+  const Scene s = with_far_circles(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
+}
+BENCHMARK(WholePlanFarCircles)->Arg(0)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void WholePlanNearCircles(benchmark::State& state) {
+  const Scene s = with_near_circles(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
+}
+BENCHMARK(WholePlanNearCircles)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void WholePlanPaperMode(benchmark::State& state) {
   const Scene s = paper_case();
