@@ -1,4 +1,5 @@
 #include "core/model/geometry_queries.hpp"
+#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>

@@ -4,6 +4,7 @@
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
+#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/model/geometry_queries.hpp"
+#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <algorithm>

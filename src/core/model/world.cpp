@@ -1,3 +1,4 @@
+#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include "core/model/arm_probes.hpp"

@@ -5,6 +5,7 @@
 // a boolean or a deficit depends on), with a margin for rounding in the boxes.
 #pragma once
 
+#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <cstddef>
