@@ -1,17 +1,17 @@
 // heptaplan: plan, verify and study point-to-point motions of planar arms.
 // Exit status: 0 success, 1 no feasible trajectory (or a failed verification), 2 bad input;
 // a study stopped by SIGINT or SIGTERM: 130 or 143, its study.csv whole (docs/usage.md).
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/report/report.hpp"
-#include "heptaplan/io/result.hpp"
-#include "io/atomic_file.hpp"
-#include "heptaplan/io/scene.hpp"
 #include "heptaplan/study.hpp"
-#include "study_file.hpp"
 #include "heptaplan/verify.hpp"
+#include "io/atomic_file.hpp"
+#include "study_file.hpp"
 
-#include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
+#include <CLI/CLI.hpp>
 
 #include <signal.h>
 #include <unistd.h>
@@ -78,7 +78,8 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
     std::printf("  path      %s: %s; %ld evaluations, %d restarts, %d samples added\n", to_string(o.path.optimizer),
                 p.path ? "certified path found" : "no certified path", p.evaluations, p.restarts, p.samples_added);
   else if (p.escape_generation())
-    std::printf("  path      escaped zero fitness at generation %d of %d\n", *p.escape_generation(), o.path.generations);
+    std::printf("  path      escaped zero fitness at generation %d of %d\n", *p.escape_generation(),
+                o.path.generations);
   else
     std::printf("  path      never escaped zero fitness in %d generations\n", o.path.generations);
   if (p.path) {
@@ -133,8 +134,8 @@ int run_verify(const std::string& scene_file, const std::string& result_file) {
   const Problem problem = load_scene(scene_file).problem;
   const Verification v = verify(problem, read_result(result_file, problem));
   for (const Check& c : v.checks)
-    std::printf("%s  %-52s %14.9g %s %-14.9g %s\n", c.passed ? "pass" : "FAIL", c.name.c_str(), c.measured,
-                c.relation, c.limit, c.detail.c_str());
+    std::printf("%s  %-52s %14.9g %s %-14.9g %s\n", c.passed ? "pass" : "FAIL", c.name.c_str(), c.measured, c.relation,
+                c.limit, c.detail.c_str());
   const auto failed = std::count_if(v.checks.begin(), v.checks.end(), [](const Check& c) { return !c.passed; });
   std::printf("%s: %zu checks, %ld failed\n", v.passed() ? "verified" : "NOT verified", v.checks.size(),
               static_cast<long>(failed));
@@ -209,13 +210,14 @@ int run_study_command(const StudyArgs& a) {
   write_uninterrupted(out / "study.svg", study_svg(all));
   std::printf("wrote %s and study.svg\n", csv_file.string().c_str());
   if (g_stop_signal != 0) {
-    std::fprintf(stderr, "heptaplan: study interrupted by %s after %zu of %d runs; %s holds them (--resume continues)\n",
+    std::fprintf(stderr,
+                 "heptaplan: study interrupted by %s after %zu of %d runs; %s holds them (--resume continues)\n",
                  g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM", done.seeds.size() + all.size(), a.runs,
                  csv_file.string().c_str());
     return 128 + g_stop_signal;
   }
-  const bool any = done.successes > 0 ||
-                   std::any_of(all.begin(), all.end(), [](const StudyRun& r) { return r.result.success(); });
+  const bool any =
+      done.successes > 0 || std::any_of(all.begin(), all.end(), [](const StudyRun& r) { return r.result.success(); });
   return any ? kSuccess : kNotFound;
 }
 

@@ -50,7 +50,8 @@ StudyProgress read_study_progress(const fs::path& folder, const fs::path& scene_
     if (ec != std::errc() || end == row.data() + row.size() || *end != ',') throw bad("expected a seed first");
     if (!progress.seeds.empty() && seed != progress.seeds.back() + 1)
       throw bad("seed " + std::to_string(seed) + " does not follow seed " + std::to_string(progress.seeds.back()));
-    if (std::count(row.begin(), row.end(), ',') != fields) throw bad("expected " + std::to_string(fields + 1) + " fields");
+    if (std::count(row.begin(), row.end(), ',') != fields)
+      throw bad("expected " + std::to_string(fields + 1) + " fields");
     const std::size_t from = static_cast<std::size_t>(end - row.data()) + 1;
     const std::string status = row.substr(from, row.find(',', from) - from);
     if (status != "success" && status != "no_collision_free_path" && status != "no_feasible_duration")
@@ -58,7 +59,8 @@ StudyProgress read_study_progress(const fs::path& folder, const fs::path& scene_
     progress.seeds.push_back(seed);
     progress.successes += status == "success";
   }
-  if (!progress.csv.empty() && progress.csv.back() != '\n') throw StudyError(csv_file.string() + ": the last row is incomplete");
+  if (!progress.csv.empty() && progress.csv.back() != '\n')
+    throw StudyError(csv_file.string() + ": the last row is incomplete");
   return progress;
 }
 

@@ -1,12 +1,12 @@
 // Timings of a whole plan of paper case 1 (the paper's mode and the default) and of its parts.
 // Run: make bench  (or build/bench/heptaplan_bench --benchmark_repetitions=10)
 #include "core/certify/certificate.hpp"
+#include "core/certify/torque_certificate.hpp"
 #include "core/path/feasibility.hpp"
 #include "core/path/path_search.hpp"
 #include "core/timing/time_scaling.hpp"
-#include "heptaplan/plan.hpp"
 #include "heptaplan/io/scene.hpp"
-#include "core/certify/torque_certificate.hpp"
+#include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
 
 #include <benchmark/benchmark.h>
@@ -101,8 +101,10 @@ void PathSearchOptimizer(benchmark::State& state) {  // the feasibility-rule sea
   for (auto _ : state) benchmark::DoNotOptimize(search_path(s.problem, s.options));
 }
 BENCHMARK(PathSearchOptimizer)
-    ->Arg(static_cast<int>(Optimizer::sade))->Arg(static_cast<int>(Optimizer::de))
-    ->Arg(static_cast<int>(Optimizer::cmaes))->Arg(static_cast<int>(Optimizer::pso))
+    ->Arg(static_cast<int>(Optimizer::sade))
+    ->Arg(static_cast<int>(Optimizer::de))
+    ->Arg(static_cast<int>(Optimizer::cmaes))
+    ->Arg(static_cast<int>(Optimizer::pso))
     ->Unit(benchmark::kMillisecond);
 
 void PathEvaluationOneChromosome(benchmark::State& state) {  // violation and fitness of a feasible one
@@ -131,7 +133,8 @@ BENCHMARK(ContinuousCertificate)->Unit(benchmark::kMicrosecond);
 
 void DurationProfileOfPath(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(duration_profile(s.problem.robot, *solved().path.path, s.options.samples));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(duration_profile(s.problem.robot, *solved().path.path, s.options.samples));
 }
 BENCHMARK(DurationProfileOfPath)->Unit(benchmark::kMicrosecond);
 
@@ -151,7 +154,9 @@ BENCHMARK(DurationExact)->Unit(benchmark::kMicrosecond);
 
 void TorqueCertificateAtSolvedDuration(benchmark::State& state) {
   const Scene s = paper_case();
-  for (auto _ : state) benchmark::DoNotOptimize(certify_torque(s.problem.robot, *solved().path.path, solved().trajectory->duration(), 0.0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        certify_torque(s.problem.robot, *solved().path.path, solved().trajectory->duration(), 0.0));
 }
 BENCHMARK(TorqueCertificateAtSolvedDuration)->Unit(benchmark::kMicrosecond);
 

@@ -5,13 +5,14 @@
 //   build/bench/heptaplan_compare [--seeds 100] [--markdown docs/benchmarks.md]
 //
 // More rows (another planner) need only a Mode, or Run records from elsewhere fed to table().
-#include "core/model/inflated.hpp"
-#include "heptaplan/plan.hpp"
-#include "heptaplan/io/scene.hpp"
 #include "core/math/statistics.hpp"
+#include "core/model/inflated.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
 
 #include <tbb/global_control.h>
 
+#include <sys/utsname.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,7 +23,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <sys/utsname.h>
 #include <vector>
 
 using namespace heptaplan;
@@ -34,11 +34,11 @@ struct Run {
   std::string scene, mode;
   std::uint64_t seed = 0;
   bool success = false;
-  double seconds = 0.0;        // wall time of the whole plan
-  double cpu_seconds = 0.0;    // CPU time of the whole plan (less sensitive to a busy machine)
-  double path_fitness = 0.0;   // Eq. 8 (successes)
-  double duration = 0.0;       // T, s (successes)
-  long evaluations = 0;        // path evaluations
+  double seconds = 0.0;       // wall time of the whole plan
+  double cpu_seconds = 0.0;   // CPU time of the whole plan (less sensitive to a busy machine)
+  double path_fitness = 0.0;  // Eq. 8 (successes)
+  double duration = 0.0;      // T, s (successes)
+  long evaluations = 0;       // path evaluations
 };
 
 struct Mode {
@@ -48,8 +48,16 @@ struct Mode {
 
 const std::vector<Mode>& modes() {
   static const std::vector<Mode> m = {
-      {"paper (paper-ga + ga)", [](Options& o) { o.path.optimizer = Optimizer::paper_ga; o.duration.search = DurationSearch::ga; }},
-      {"paper-ga + exact", [](Options& o) { o.path.optimizer = Optimizer::paper_ga; o.duration.search = DurationSearch::exact; }},
+      {"paper (paper-ga + ga)",
+       [](Options& o) {
+         o.path.optimizer = Optimizer::paper_ga;
+         o.duration.search = DurationSearch::ga;
+       }},
+      {"paper-ga + exact",
+       [](Options& o) {
+         o.path.optimizer = Optimizer::paper_ga;
+         o.duration.search = DurationSearch::exact;
+       }},
       {"sade (default)", [](Options& o) { o.path.optimizer = Optimizer::sade; }},
       {"de", [](Options& o) { o.path.optimizer = Optimizer::de; }},
       {"cmaes", [](Options& o) { o.path.optimizer = Optimizer::cmaes; }},
@@ -58,7 +66,8 @@ const std::vector<Mode>& modes() {
   return m;
 }
 
-const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "free_space", "vertical_plane", "five_links"};
+const char* const kScenes[] = {"paper_case_1", "paper_case_2",   "paper_case_3",
+                               "free_space",   "vertical_plane", "five_links"};
 
 Run run_once(const Scene& base, const std::string& scene, const Mode& mode, std::uint64_t seed) {
   Scene s = base;
@@ -93,7 +102,8 @@ std::string table(const std::vector<Run>& runs) {
     groups[key].push_back(&r);
   }
   std::ostringstream out;
-  out << "| scene | mode | success | median time | p90 time | median CPU | median fitness | median T | median evaluations |\n"
+  out << "| scene | mode | success | median time | p90 time | median CPU | median fitness | median T | median "
+         "evaluations |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   char line[512];
   for (const auto& key : order) {
@@ -107,9 +117,11 @@ std::string table(const std::vector<Run>& runs) {
     }
     const auto n = groups[key].size();
     std::snprintf(line, sizeof line, "| %s | %s | %d/%zu (%.0f%%) | %.1f ms | %.1f ms | %.1f ms | %s | %s | %.0f |\n",
-                  key.first.c_str(), key.second.c_str(), ok, n, 100.0 * ok / static_cast<double>(n), statistics::median(time),
-                  quantile(time, 0.9), statistics::median(cpu), ok ? std::to_string(statistics::median(fitness)).substr(0, 6).c_str() : "-",
-                  ok ? (std::to_string(statistics::median(duration)).substr(0, 5) + " s").c_str() : "-", statistics::median(evaluations));
+                  key.first.c_str(), key.second.c_str(), ok, n, 100.0 * ok / static_cast<double>(n),
+                  statistics::median(time), quantile(time, 0.9), statistics::median(cpu),
+                  ok ? std::to_string(statistics::median(fitness)).substr(0, 6).c_str() : "-",
+                  ok ? (std::to_string(statistics::median(duration)).substr(0, 5) + " s").c_str() : "-",
+                  statistics::median(evaluations));
     out << line;
   }
   return out.str();
@@ -137,9 +149,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     command += " " + a;
-    if (a == "--seeds" && i + 1 < argc) seeds = std::stoi(argv[++i]), command += std::string(" ") + argv[i];
-    else if (a == "--markdown" && i + 1 < argc) markdown = argv[++i], command += std::string(" ") + argv[i];
-    else if (a == "--scenes" && i + 1 < argc) only = argv[++i], command += std::string(" ") + argv[i];
+    if (a == "--seeds" && i + 1 < argc)
+      seeds = std::stoi(argv[++i]), command += std::string(" ") + argv[i];
+    else if (a == "--markdown" && i + 1 < argc)
+      markdown = argv[++i], command += std::string(" ") + argv[i];
+    else if (a == "--scenes" && i + 1 < argc)
+      only = argv[++i], command += std::string(" ") + argv[i];
     else {
       std::fprintf(stderr, "usage: heptaplan_compare [--seeds N] [--scenes a,b] [--markdown FILE]\n");
       return 2;
@@ -151,7 +166,8 @@ int main(int argc, char** argv) {
     if (!only.empty() && only.find(scene) == std::string::npos) continue;
     const Scene base = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + scene + ".yaml");
     for (const Mode& mode : modes()) {
-      for (int seed = 1; seed <= seeds; ++seed) runs.push_back(run_once(base, scene, mode, static_cast<std::uint64_t>(seed)));
+      for (int seed = 1; seed <= seeds; ++seed)
+        runs.push_back(run_once(base, scene, mode, static_cast<std::uint64_t>(seed)));
       std::fprintf(stderr, "%s / %s done\n", scene, mode.name.c_str());
     }
   }
@@ -164,10 +180,12 @@ int main(int argc, char** argv) {
     std::ofstream out(markdown);
     out << "# Benchmarks: the paper's mode and the optimizers, side by side\n\n"
         << "Every bundled scene (`examples/*.yaml`, with its own planner settings), seeds 1-" << seeds
-        << ", one thread, in one run:\n\n```\n" << command << "\n```\n\n"
+        << ", one thread, in one run:\n\n```\n"
+        << command << "\n```\n\n"
         << "Machine: " << machine() << "; " << date << ".\n\n"
         << "Time is the wall time of the whole plan (path search, duration, both certificates) over\n"
-        << "all runs, CPU its processor time (a fairer figure on a busy machine); fitness (Eq. 8, higher is shorter) and T over the successes. Modes other than\n"
+        << "all runs, CPU its processor time (a fairer figure on a busy machine); fitness (Eq. 8, higher is shorter) "
+           "and T over the successes. Modes other than\n"
         << "\"paper\" use the exact duration solver (the default). \"evaluations\" are path evaluations.\n"
         << "On a shared machine wall times are inflated by other processes; quote timings from a quiet one.\n\n"
         << t;

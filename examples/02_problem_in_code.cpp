@@ -36,10 +36,10 @@ int main() {
   const Trajectory& trajectory = *result.trajectory;
   for (double t : {0.0, 0.25 * trajectory.duration(), 0.5 * trajectory.duration(), trajectory.duration()}) {
     const State s = trajectory.state(t);
-    std::printf("t = %.3f s: theta = (%.3f, %.3f) rad, velocity = (%.3f, %.3f) rad/s, torque = (%.2f, %.2f) N m, "
-                "tip at (%.3f, %.3f) m\n",
-                s.time, s.angle[0], s.angle[1], s.velocity[0], s.velocity[1], s.torque[0], s.torque[1], s.tip.x(),
-                s.tip.y());
+    std::printf(
+        "t = %.3f s: theta = (%.3f, %.3f) rad, velocity = (%.3f, %.3f) rad/s, torque = (%.2f, %.2f) N m, "
+        "tip at (%.3f, %.3f) m\n",
+        s.time, s.angle[0], s.angle[1], s.velocity[0], s.velocity[1], s.torque[0], s.torque[1], s.tip.x(), s.tip.y());
   }
   std::printf("T = %.4f s is the exact optimum of Eq. 11 on [%.4f, %.4f] s (limited by %s)\n", trajectory.duration(),
               result.duration.feasible.min, result.duration.feasible.max, result.duration.binding.c_str());

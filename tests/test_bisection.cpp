@@ -93,7 +93,9 @@ TEST(Bisection, SettleCanRuleViolated) {
 }
 
 // f touches 0 at 0.5: neither provable nor violated, so only a limit ends the search.
-auto touching() { return PositiveClaim{[](double x) { return (x - 0.5) * (x - 0.5) + 1e-300; }, 1.0}; }
+auto touching() {
+  return PositiveClaim{[](double x) { return (x - 0.5) * (x - 0.5) + 1e-300; }, 1.0};
+}
 
 TEST(Bisection, UndecidedOnceOutOfLeaves) {
   auto claim = touching();

@@ -29,8 +29,8 @@ double clearance_at(const Robot& robot, const World& world, const JointPath& pat
 }
 
 // Dense sampling, then a finer look around the lowest sample: the true minimum to ~1e-10.
-std::pair<double, double> sampled_minimum(const Robot& robot, const World& world,
-                                          const JointPath& path, int n = 100'000) {
+std::pair<double, double> sampled_minimum(const Robot& robot, const World& world, const JointPath& path,
+                                          int n = 100'000) {
   double best = inf, at = 0;
   auto look = [&](double r) {
     const double c = clearance_at(robot, world, path, r);
@@ -45,8 +45,7 @@ std::pair<double, double> sampled_minimum(const Robot& robot, const World& world
 // A thin radial wall: a rectangle from radius `from` to `to` around direction `angle`.
 Polygon wall(double angle, double width, double from = 0.5, double to = 0.9) {
   const Vec2 e(std::cos(angle), std::sin(angle)), n(-e.y(), e.x());
-  return {{from * e - 0.5 * width * n, to * e - 0.5 * width * n, to * e + 0.5 * width * n,
-           from * e + 0.5 * width * n}};
+  return {{from * e - 0.5 * width * n, to * e - 0.5 * width * n, to * e + 0.5 * width * n, from * e + 0.5 * width * n}};
 }
 
 bool samples_collide(const Robot& robot, const World& world, const JointPath& path, int n) {
@@ -93,19 +92,16 @@ TEST(Certificate, LooseToleranceStillCatchesTheWall) {
   // points move almost as fast as the tip. A bound 10% low misses the wall.
   // Link 2's bound must include link 1's rotation although its own joint is still.
   const Robot robot = arm({0.5, 0.5});
-  const JointPath path{
-      {joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
+  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
   const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, fast, path, 100));
-  EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict,
-            Verdict::violated);
+  EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict, Verdict::violated);
   // Near r = 0 the joint is slow and the Taylor bound from the midpoint applies: on [0, 0.01]
   // the tip turns 2.583e-5 rad beyond its pose at r = 0.005, the bound allows 2.597e-5 (2.259e-5
   // without the jerk term's 1/6), and the wall's near face is 2.43e-5 rad ahead.
   const World slow{.polygons = {wall(path.value(0, 0.005) + 2.45e-5, 4e-7, 0.99, 1.5)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, slow, path, 100));
-  EXPECT_EQ(certify_path(robot, slow, path, {.tolerance = inf}).verdict,
-            Verdict::violated);
+  EXPECT_EQ(certify_path(robot, slow, path, {.tolerance = inf}).verdict, Verdict::violated);
 }
 
 TEST(Certificate, FreePathClearanceIsTightAndSound) {
@@ -143,17 +139,16 @@ TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const Robot robot = arm({1});
   const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
   const World world{.polygons = {}, .circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
-  const Certificate c =
-      certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
+  const Certificate c = certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
   EXPECT_EQ(c.verdict, Verdict::undecided);
   EXPECT_LE(c.clearance_lower, c.clearance_upper);
 }
 
 TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {
   const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
-  const World world{.polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}},
-                                 {{{-0.3, -0.9}, {0.3, -0.9}, {0.0, -0.6}}}},
-                    .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
+  const World world{
+      .polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}, {{{-0.3, -0.9}, {0.3, -0.9}, {0.0, -0.6}}}},
+      .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> gene(-20, 20);
   int free = 0, collision = 0;
@@ -178,8 +173,7 @@ TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {
       EXPECT_LE(clearance_at(robot, world, path, c.witness), 0.0) << trial;
     }
   }
-  std::cout << free << " free (mean " << (free ? intervals / free : 0) << " intervals), "
-            << collision << " collide\n";
+  std::cout << free << " free (mean " << (free ? intervals / free : 0) << " intervals), " << collision << " collide\n";
   EXPECT_GT(free, 3);
   EXPECT_GT(collision, 3);
 }

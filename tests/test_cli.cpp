@@ -3,15 +3,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
@@ -117,7 +117,8 @@ TEST_F(Cli, ThreadsDoNotChangeTheResult) {
   for (const char* threads : {"1", "2", "4"}) {
     const fs::path out = dir_ / (std::string("t") + threads);
     write("lanes.yaml", read(example("paper_case_1.yaml")) + "  lanes: 3\n  evaluations: 1500\n");
-    ASSERT_EQ(run("plan " + (dir_ / "lanes.yaml").string() + " --threads " + threads + " -q -o " + out.string()).status, 0);
+    ASSERT_EQ(run("plan " + (dir_ / "lanes.yaml").string() + " --threads " + threads + " -q -o " + out.string()).status,
+              0);
     auto j = nlohmann::json::parse(read(out / "result.json"));
     j.erase("timing");
     if (first.empty()) first = j.dump();
@@ -153,9 +154,10 @@ TEST_F(Cli, VerifyCatchesATamperedResult) {
 }
 
 TEST_F(Cli, VerifyRefusesMalformedResults) {
-  for (const char* text : {"", "{", "[]", R"({"status": "success"})", R"({"status": "won"})",
-                           R"({"status": "success", "path": {"coefficients": [[1, 2]]}, "trajectory": {"duration": 1}})",
-                           R"({"status": "success", "path": {"coefficients": [[0,0,0,0,0,0,0,0]]}, "trajectory": {"duration": -1}})"}) {
+  for (const char* text :
+       {"", "{", "[]", R"({"status": "success"})", R"({"status": "won"})",
+        R"({"status": "success", "path": {"coefficients": [[1, 2]]}, "trajectory": {"duration": 1}})",
+        R"({"status": "success", "path": {"coefficients": [[0,0,0,0,0,0,0,0]]}, "trajectory": {"duration": -1}})"}) {
     write("bad.json", text);
     const Outcome r = run("verify " + example("free_space.yaml") + " " + (dir_ / "bad.json").string());
     EXPECT_EQ(r.status, 2) << text << "\n" << r.out;
@@ -209,20 +211,45 @@ const std::string kJoints = "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {joints: [2
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadScene,
     ::testing::Values(
-        BadScene{"MissingKey", "robot:\n  links:\n    - {length: 0.3, mass: 3.0, max_velocity: 3, max_acceleration: 8, max_jerk: 10}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n", "max_torque"},
-        BadScene{"WrongType", std::string(kRobot) + "start: {joints: [0.3, one, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n", "start.joints[1]"},
-        BadScene{"NotANumber", std::string(kRobot) + "start: {joints: [0.3, .nan, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n", "start.joints[1]"},
-        BadScene{"Infinite", std::string(kRobot) + kJoints + "obstacles:\n  - circle: {center: [.inf, 0.5], radius: 0.1}\n", "obstacles[0].circle.center[0]"},
-        BadScene{"NegativeMass", "robot:\n  links:\n    - {length: 0.3, mass: -3.0, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n", "robot.links[0].mass"},
-        BadScene{"NegativeLimit", "robot:\n  links:\n    - {length: 0.3, mass: 3.0, max_velocity: -3, max_acceleration: 8, max_jerk: 10, max_torque: 30}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n", "robot.links[0].max_velocity"},
-        BadScene{"SelfIntersectingPolygon", std::string(kRobot) + kJoints + "obstacles:\n  - polygon: [[0.5, 0.5], [0.6, 0.6], [0.6, 0.5], [0.5, 0.6]]\n", "obstacles[0].polygon"},
-        BadScene{"DegeneratePolygon", std::string(kRobot) + kJoints + "obstacles:\n  - polygon: [[0.5, 0.5], [0.6, 0.6], [0.7, 0.7]]\n", "obstacles[0].polygon"},
-        BadScene{"StartInCollision", std::string(kRobot) + kJoints + "obstacles:\n  - circle: {center: [0.2866, 0.0887], radius: 0.02}\n", "start"},
-        BadScene{"GoalOutsideJointLimits", std::string(kRobot) + "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {joints: [2.1, 0.6, 7.0]}\n", "goal"},
-        BadScene{"UnreachablePose", std::string(kRobot) + "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {position: [1.5, 0.0], orientation: 0.0, elbow: up}\n", "goal"},
+        BadScene{"MissingKey",
+                 "robot:\n  links:\n    - {length: 0.3, mass: 3.0, max_velocity: 3, max_acceleration: 8, max_jerk: "
+                 "10}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n",
+                 "max_torque"},
+        BadScene{"WrongType",
+                 std::string(kRobot) + "start: {joints: [0.3, one, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n",
+                 "start.joints[1]"},
+        BadScene{"NotANumber",
+                 std::string(kRobot) + "start: {joints: [0.3, .nan, 0.8]}\ngoal: {joints: [2.1, 0.6, 1.5]}\n",
+                 "start.joints[1]"},
+        BadScene{"Infinite",
+                 std::string(kRobot) + kJoints + "obstacles:\n  - circle: {center: [.inf, 0.5], radius: 0.1}\n",
+                 "obstacles[0].circle.center[0]"},
+        BadScene{"NegativeMass",
+                 "robot:\n  links:\n    - {length: 0.3, mass: -3.0, max_velocity: 3, max_acceleration: 8, max_jerk: "
+                 "10, max_torque: 30}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n",
+                 "robot.links[0].mass"},
+        BadScene{"NegativeLimit",
+                 "robot:\n  links:\n    - {length: 0.3, mass: 3.0, max_velocity: -3, max_acceleration: 8, max_jerk: "
+                 "10, max_torque: 30}\nstart: {joints: [0.3]}\ngoal: {joints: [2.1]}\n",
+                 "robot.links[0].max_velocity"},
+        BadScene{"SelfIntersectingPolygon",
+                 std::string(kRobot) + kJoints +
+                     "obstacles:\n  - polygon: [[0.5, 0.5], [0.6, 0.6], [0.6, 0.5], [0.5, 0.6]]\n",
+                 "obstacles[0].polygon"},
+        BadScene{"DegeneratePolygon",
+                 std::string(kRobot) + kJoints + "obstacles:\n  - polygon: [[0.5, 0.5], [0.6, 0.6], [0.7, 0.7]]\n",
+                 "obstacles[0].polygon"},
+        BadScene{"StartInCollision",
+                 std::string(kRobot) + kJoints + "obstacles:\n  - circle: {center: [0.2866, 0.0887], radius: 0.02}\n",
+                 "start"},
+        BadScene{"GoalOutsideJointLimits",
+                 std::string(kRobot) + "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {joints: [2.1, 0.6, 7.0]}\n", "goal"},
+        BadScene{"UnreachablePose",
+                 std::string(kRobot) +
+                     "start: {joints: [0.3, 1.2, 0.8]}\ngoal: {position: [1.5, 0.0], orientation: 0.0, elbow: up}\n",
+                 "goal"},
         BadScene{"UnknownKey", std::string(kRobot) + kJoints + "planner: {popluation: 20}\n", "popluation"},
-        BadScene{"EmptyFile", "", "empty"},
-        BadScene{"NotYaml", "robot: [links: {\n  - ::: ]\n", "scene.yaml:"},
+        BadScene{"EmptyFile", "", "empty"}, BadScene{"NotYaml", "robot: [links: {\n  - ::: ]\n", "scene.yaml:"},
         BadScene{"MissingFile", "<missing>", "cannot read"}),
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 
@@ -230,7 +257,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST_F(Cli, ReportRedrawsExactlyWhatPlanDrew) {
   const std::string scene = example("paper_case_1.yaml");
   ASSERT_EQ(run("plan " + scene + " -q -o " + (dir_ / "plan").string()).status, 0);
-  const Outcome r = run("report " + scene + " " + (dir_ / "plan/result.json").string() + " -o " + (dir_ / "again").string());
+  const Outcome r =
+      run("report " + scene + " " + (dir_ / "plan/result.json").string() + " -o " + (dir_ / "again").string());
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* name : {"motion.svg", "joints.svg", "search.svg", "report.html"}) {
     EXPECT_FALSE(read(dir_ / "plan" / name).empty()) << name;
@@ -243,7 +271,8 @@ TEST_F(Cli, ReportRedrawsExactlyWhatPlanDrew) {
 }
 
 TEST_F(Cli, StudyWritesItsFigure) {
-  ASSERT_EQ(run("study " + example("paper_case_1.yaml") + " --runs 3 --seed 6 -o " + (dir_ / "study").string()).status, 0);
+  ASSERT_EQ(run("study " + example("paper_case_1.yaml") + " --runs 3 --seed 6 -o " + (dir_ / "study").string()).status,
+            0);
   EXPECT_NE(read(dir_ / "study/study.svg").find("class=\"run\""), std::string::npos);
 }
 
@@ -287,7 +316,8 @@ TEST_F(Cli, ReportRefusesMalformedResultsAndWritesNothing) {
   }
   for (const char* text : {"", "{", "[1, 2]"}) {
     std::ofstream(dir_ / "bad/result.json") << text;
-    const Outcome r = run("report " + scene + " " + (dir_ / "bad/result.json").string() + " -o " + (dir_ / "fresh").string());
+    const Outcome r =
+        run("report " + scene + " " + (dir_ / "bad/result.json").string() + " -o " + (dir_ / "fresh").string());
     EXPECT_EQ(r.status, 2) << text;
     EXPECT_NE(r.out.find("bad/result.json"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir_ / "fresh"));

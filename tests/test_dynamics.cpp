@@ -2,8 +2,8 @@
 // Jacobians written from the geometry, torques from finite differences of L = T - V.
 #include "core/model/dynamics.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <cstdlib>
@@ -23,8 +23,7 @@ constexpr double pi = std::numbers::pi;
 
 std::span<const double> view(const VectorXd& v) { return {v.data(), std::size_t(v.size())}; }
 
-VectorXd id(const Robot& robot, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd,
-            const Vec2& g) {
+VectorXd id(const Robot& robot, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd, const Vec2& g) {
   VectorXd tau(q.size());
   inverse_dynamics(robot, view(q), view(qd), view(qdd), g, {tau.data(), std::size_t(tau.size())});
   return tau;
@@ -78,8 +77,8 @@ double derivative(F f, double h) {
 }
 
 // tau = d/dt (dL/dqd) - dL/dq along q(t) = q + qd t + qdd t^2 / 2.
-VectorXd lagrange_torque(const Robot& robot, const VectorXd& q, const VectorXd& qd,
-                         const VectorXd& qdd, const Vec2& g) {
+VectorXd lagrange_torque(const Robot& robot, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd,
+                         const Vec2& g) {
   const int n = robot.dof();
   VectorXd tau(n);
   for (int i = 0; i < n; ++i) {
@@ -88,10 +87,9 @@ VectorXd lagrange_torque(const Robot& robot, const VectorXd& q, const VectorXd& 
     auto momentum = [&](const VectorXd& qt, const VectorXd& qdt) {
       return (lagrangian(robot, qt, qdt + e, g) - lagrangian(robot, qt, qdt - e, g)) / 2.0;
     };
-    const double dp_dt = derivative(
-        [&](double t) { return momentum(q + qd * t + qdd * (t * t / 2), qd + qdd * t); }, 1e-3);
-    const double dL_dq = derivative([&](double h) { return lagrangian(robot, q + h * e, qd, g); },
-                                    1e-3);
+    const double dp_dt =
+        derivative([&](double t) { return momentum(q + qd * t + qdd * (t * t / 2), qd + qdd * t); }, 1e-3);
+    const double dL_dq = derivative([&](double h) { return lagrangian(robot, q + h * e, qd, g); }, 1e-3);
     tau[i] = dp_dt - dL_dq;
   }
   return tau;
@@ -150,8 +148,7 @@ TEST(DynamicsModel, ComJacobianMatchesFiniteDifferences) {
       const MatrixXd J = com_jacobian(c.robot, c.q, k);
       for (int j = 0; j < n; ++j) {
         const VectorXd e = VectorXd::Unit(n, j);
-        const Vec2 fd = (com_position(c.robot, c.q + 1e-6 * e, k) -
-                         com_position(c.robot, c.q - 1e-6 * e, k)) / 2e-6;
+        const Vec2 fd = (com_position(c.robot, c.q + 1e-6 * e, k) - com_position(c.robot, c.q - 1e-6 * e, k)) / 2e-6;
         EXPECT_NEAR((J.col(j) - fd).norm(), 0.0, 1e-8) << "n=" << n << " k=" << k << " j=" << j;
       }
     }
@@ -194,8 +191,7 @@ TEST(InverseDynamics, MassMatrixIsSymmetricPositiveDefiniteAndMatchesJacobians) 
       const Case c = random_case(n, rng);
       MatrixXd M(n, n);
       const VectorXd zero = VectorXd::Zero(n);
-      for (int j = 0; j < n; ++j)
-        M.col(j) = id(c.robot, c.q, zero, VectorXd::Unit(n, j), Vec2::Zero());
+      for (int j = 0; j < n; ++j) M.col(j) = id(c.robot, c.q, zero, VectorXd::Unit(n, j), Vec2::Zero());
       const double scale = M.norm();
       EXPECT_LE((M - M.transpose()).norm(), 1e-12 * scale);
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
@@ -213,10 +209,8 @@ TEST(InverseDynamics, SinglePendulumClosedForm) {
     const Link& link = c.robot.links[0];
     const double lc = link.com * link.length;
     // The velocity term drops out: centripetal force points at the joint.
-    const double expected = (link.inertia + link.mass * lc * lc) * c.qdd[0] +
-                            link.mass * g * lc * std::cos(c.q[0]);
-    EXPECT_NEAR(id(c.robot, c.q, c.qd, c.qdd, Vec2(0, -g))[0], expected,
-                1e-12 * (1 + std::abs(expected)));
+    const double expected = (link.inertia + link.mass * lc * lc) * c.qdd[0] + link.mass * g * lc * std::cos(c.q[0]);
+    EXPECT_NEAR(id(c.robot, c.q, c.qd, c.qdd, Vec2(0, -g))[0], expected, 1e-12 * (1 + std::abs(expected)));
   }
 }
 
@@ -265,8 +259,7 @@ TEST(InverseDynamics, DoesNotAllocateUpToSixtyFourLinks) {
     const Case c = random_case(n, rng);
     VectorXd tau(n);
     const std::size_t before = allocations;
-    inverse_dynamics(c.robot, view(c.q), view(c.qd), view(c.qdd), Vec2(0, -9.81),
-                     {tau.data(), std::size_t(n)});
+    inverse_dynamics(c.robot, view(c.q), view(c.qd), view(c.qdd), Vec2(0, -9.81), {tau.data(), std::size_t(n)});
     EXPECT_EQ(allocations, before) << "n=" << n;
   }
 }
@@ -276,11 +269,9 @@ TEST(InverseDynamics, WrongSizesThrow) {
   const Case c = random_case(3, rng);
   const VectorXd two = VectorXd::Zero(2);
   VectorXd tau(3), short_tau(2);
-  EXPECT_THROW(inverse_dynamics(c.robot, view(two), view(c.qd), view(c.qdd), Vec2::Zero(),
-                                {tau.data(), 3}),
+  EXPECT_THROW(inverse_dynamics(c.robot, view(two), view(c.qd), view(c.qdd), Vec2::Zero(), {tau.data(), 3}),
                std::invalid_argument);
-  EXPECT_THROW(inverse_dynamics(c.robot, view(c.q), view(c.qd), view(c.qdd), Vec2::Zero(),
-                                {short_tau.data(), 2}),
+  EXPECT_THROW(inverse_dynamics(c.robot, view(c.q), view(c.qd), view(c.qdd), Vec2::Zero(), {short_tau.data(), 2}),
                std::invalid_argument);
 }
 

@@ -2,8 +2,8 @@
 // the paper's death penalty and a plain re-computation, the margin and adaptive samples.
 #include "core/path/feasibility.hpp"
 
-#include "core/path/path_search.hpp"
 #include "core/model/geometry_queries.hpp"
+#include "core/path/path_search.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/world.hpp"
 
@@ -82,10 +82,13 @@ TEST(FeasibilityRules, TheObjectiveRanksAsTheRules) {
     for (const auto& g : chromosomes(s.problem.robot.dof(), 3000, 3)) e.push_back(evaluate(g));
     int classes[4] = {};
     for (const PathEvaluation& x : e) ++classes[x.feasible ? 0 : x.fine ? 1 : x.in_range ? 2 : 3];
-    for (int c : classes) EXPECT_GT(c, 0) << name << ": " << classes[0] << " feasible, " << classes[1] << " fine, " << classes[2] << " coarse, " << classes[3] << " out of range";
+    for (int c : classes)
+      EXPECT_GT(c, 0) << name << ": " << classes[0] << " feasible, " << classes[1] << " fine, " << classes[2]
+                      << " coarse, " << classes[3] << " out of range";
     for (std::size_t i = 0; i < e.size(); ++i)
       for (std::size_t j = 0; j < e.size(); j += 29)
-        ASSERT_EQ(better(e[i], e[j]), evaluate.objective(e[i]) < evaluate.objective(e[j])) << name << " " << i << " " << j;
+        ASSERT_EQ(better(e[i], e[j]), evaluate.objective(e[i]) < evaluate.objective(e[j]))
+            << name << " " << i << " " << j;
   }
 }
 

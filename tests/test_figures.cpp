@@ -9,9 +9,10 @@
 #include "report/figures.hpp"
 
 #include <cairo.h>
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -19,7 +20,6 @@
 #include <random>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 using namespace heptaplan;
 namespace fs = std::filesystem;
@@ -85,7 +85,8 @@ std::pair<double, double> y_axis_from_labels(const Group& g) {
 void expect_finite_inside(const Figure& f) {
   auto inside = [&](const Point& p, const std::string& what) {
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << what;
-    EXPECT_TRUE(p.x >= -1 && p.x <= f.width + 1 && p.y >= -1 && p.y <= f.height + 1) << what << " at " << p.x << ", " << p.y;
+    EXPECT_TRUE(p.x >= -1 && p.x <= f.width + 1 && p.y >= -1 && p.y <= f.height + 1)
+        << what << " at " << p.x << ", " << p.y;
   };
   for (const Group& g : f.groups)
     for (const Mark& m : g.marks) {
@@ -187,10 +188,14 @@ TEST(Svg, EscapesTextAndWritesEveryMark) {
   EXPECT_NE(svg.find("<title>a &lt; b &amp; c</title>"), std::string::npos);
   EXPECT_NE(svg.find("<g id=\"g1\" class=\"panel\" data-quantity=\"velocity\">"), std::string::npos);
   EXPECT_NE(svg.find("class=\"curve\" data-joint=\"2\" d=\"M1 2 L3.3 0 Z\""), std::string::npos) << svg;
-  EXPECT_NE(svg.find("stroke=\"#0072b2\" stroke-width=\"1.5\" stroke-opacity=\"0.5\" stroke-dasharray=\"6 4\" stroke-dashoffset=\"-6\""),
-            std::string::npos) << svg;
+  EXPECT_NE(svg.find("stroke=\"#0072b2\" stroke-width=\"1.5\" stroke-opacity=\"0.5\" stroke-dasharray=\"6 4\" "
+                     "stroke-dashoffset=\"-6\""),
+            std::string::npos)
+      << svg;
   EXPECT_NE(svg.find("<circle class=\"dot\" cx=\"5\" cy=\"6\" r=\"2\" fill=\"#ff0000\"/>"), std::string::npos);
-  EXPECT_NE(svg.find("text-anchor=\"middle\" transform=\"rotate(-90 10 20)\">x&quot;&lt;y&gt;</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("text-anchor=\"middle\" transform=\"rotate(-90 10 20)\">x&quot;&lt;y&gt;</text>"),
+            std::string::npos)
+      << svg;
 }
 
 TEST(Png, DrawsTheMarksAtTheRequestedScale) {
@@ -257,7 +262,8 @@ TEST(JointsFigure, LimitLinesSitAtTheLimitsReadThroughTheTickLabels) {
     for (const PathMark* m : marks<PathMark>(g, "limit")) {
       const double value = a + b * m->points.front().y;
       EXPECT_NEAR(std::abs(value), robot.links[static_cast<std::size_t>(m->joint - 1)].*limit,
-                  0.01 * robot.links[0].*limit) << q;
+                  0.01 * robot.links[0].*limit)
+          << q;
     }
   }
 }
@@ -284,7 +290,8 @@ TEST(JointsFigure, EachCurveIsTheTimeDerivativeOfTheOneAbove) {
         const double plotted = a1 + b1 * v[i].y;
         scale = std::max(scale, std::abs(plotted));
         // Pixel rounding (0.1 px) of two neighbours 2.6 px apart limits the agreement.
-        EXPECT_NEAR(derivative, plotted, 0.15 * std::abs(b0) / dt + 0.02 * std::abs(plotted)) << order[d + 1] << " joint " << k + 1;
+        EXPECT_NEAR(derivative, plotted, 0.15 * std::abs(b0) / dt + 0.02 * std::abs(plotted))
+            << order[d + 1] << " joint " << k + 1;
       }
     }
     EXPECT_GT(scale, 0.0);
@@ -403,11 +410,14 @@ TEST(StudyFigure, OneMarkerPerRun) {
   expect_finite_inside(f);
   const Group& escape = group(f, "study-escape");
   int escaped = 0, successes = 0;
-  for (const StudyRun& r : runs) escaped += r.result.path.escape_generation().has_value(), successes += r.result.success();
+  for (const StudyRun& r : runs)
+    escaped += r.result.path.escape_generation().has_value(), successes += r.result.success();
   EXPECT_EQ(marks<DotMark>(escape, "run").size(), static_cast<std::size_t>(escaped));
   EXPECT_EQ(marks<PathMark>(escape, "run-failed").size(), runs.size() - static_cast<std::size_t>(escaped));
-  EXPECT_EQ(marks<PathMark>(group(f, "study-fitness"), "trajectory-fitness").size(), static_cast<std::size_t>(successes));
-  for (const TextMark* t : marks<TextMark>(escape, "xtick")) EXPECT_EQ(parse_label(t->text), std::round(parse_label(t->text)));
+  EXPECT_EQ(marks<PathMark>(group(f, "study-fitness"), "trajectory-fitness").size(),
+            static_cast<std::size_t>(successes));
+  for (const TextMark* t : marks<TextMark>(escape, "xtick"))
+    EXPECT_EQ(parse_label(t->text), std::round(parse_label(t->text)));
 }
 
 TEST(ReportHtml, IsSelfContained) {
@@ -480,7 +490,10 @@ TEST(ResultReadBack, MalformedKeysAreNamed) {
       {"path.escape.generation", [](auto& j) { j["path"]["escape"]["generation"] = 0; }},
       {"path.evolved.genes", [](auto& j) { j["path"]["evolved"]["genes"] = "x"; }},
       {"path.evaluations", [](auto& j) { j["path"]["evaluations"] = -1; }},
-      {"trajectory.history", [](auto& j) { j["trajectory"]["history"] = {{"a", 1}}; }},
+      {"trajectory.history",
+       [](auto& j) {
+         j["trajectory"]["history"] = {{"a", 1}};
+       }},
       {"trajectory.escape.generation", [](auto& j) { j["trajectory"]["escape"].erase("generation"); }},
       {"trajectory.feasible_duration", [](auto& j) { j["trajectory"]["feasible_duration"] = {1.0}; }},
       {"trajectory.torque_certified", [](auto& j) { j["trajectory"]["torque_certified"] = "yes"; }},

@@ -93,8 +93,8 @@ TEST(GeneticAlgorithm, ReevaluatesOnlyNewOrMutatedIndividuals) {
   const Fitness f = [&](std::span<const double> x) { return ++calls, peak_at(x, 1.0); };
   const GaResult r = run_genetic_algorithm(6, options(4, 10), f);
   EXPECT_EQ(r.evaluations, calls);
-  EXPECT_GE(calls, 20 + 9 * 10);   // every child is new
-  EXPECT_LE(calls, 20 + 9 * 19);   // the best is never mutated
+  EXPECT_GE(calls, 20 + 9 * 10);  // every child is new
+  EXPECT_LE(calls, 20 + 9 * 19);  // the best is never mutated
 }
 
 TEST(GeneticAlgorithm, RefusesInvalidOptions) {

@@ -19,8 +19,7 @@ Vec2 lerp(const Segment& s, double t) { return s.a + t * (s.b - s.a); }
 double sampled_distance(const Segment& s, const Segment& t, int n) {
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j)
-      best = std::min(best, (lerp(s, double(i) / n) - lerp(t, double(j) / n)).norm());
+    for (int j = 0; j <= n; ++j) best = std::min(best, (lerp(s, double(i) / n) - lerp(t, double(j) / n)).norm());
   return best;
 }
 
@@ -29,8 +28,7 @@ bool ray_inside(const Polygon& poly, const Vec2& p) {
   const auto& v = poly.vertices;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
     if ((v[i].y() > p.y()) != (v[j].y() > p.y())) {
-      const double x =
-          v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
+      const double x = v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
       if (p.x() < x) inside = !inside;
     }
   }
@@ -153,8 +151,7 @@ TEST(SegmentPolygon, MatchesDenseSampling) {
       double sampled = std::numeric_limits<double>::infinity();
       for (int i = 0; i <= n; ++i) {
         const Vec2 p = lerp(s, double(i) / n);
-        sampled =
-            std::min(sampled, ray_inside(poly, p) ? 0.0 : sampled_boundary_distance(poly, p, n));
+        sampled = std::min(sampled, ray_inside(poly, p) ? 0.0 : sampled_boundary_distance(poly, p, n));
       }
       const double exact = distance(s, poly);
       const double slack = (s.b - s.a).norm() / n + 4.0 / n;  // both samplings' spacing
@@ -179,8 +176,7 @@ TEST(PolygonDefect, ValidPolygons) {
   EXPECT_EQ(polygon_defect(l_shape()), std::nullopt);
   EXPECT_EQ(polygon_defect(star()), std::nullopt);
   // Repeated consecutive vertices (also last == first) and a collinear vertex are fine.
-  EXPECT_EQ(polygon_defect({{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}}}),
-            std::nullopt);
+  EXPECT_EQ(polygon_defect({{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}}}), std::nullopt);
 }
 
 TEST(PolygonDefect, RejectsDegenerateAndSelfIntersecting) {
@@ -197,14 +193,11 @@ TEST(PolygonDefect, RejectsDegenerateAndSelfIntersecting) {
   EXPECT_EQ(defect({{{0, 0}, {1, 0}, {0, 1}, {1, 1}}}),
             "self-intersecting: edge 1-2 crosses edge 3-0 (0-based vertex indices)");
   // A vertex touching a non-adjacent edge.
-  EXPECT_NE(defect({{{0, 0}, {4, 0}, {4, 2}, {2, 0}, {0, 2}}}).find("self-intersecting"),
-            std::string::npos);
+  EXPECT_NE(defect({{{0, 0}, {4, 0}, {4, 2}, {2, 0}, {0, 2}}}).find("self-intersecting"), std::string::npos);
   // A spike that folds back on itself.
-  EXPECT_NE(defect({{{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}}).find("self-intersecting"),
-            std::string::npos);
+  EXPECT_NE(defect({{{0, 0}, {2, 0}, {2, 1}, {3, 1}, {2, 1}, {0, 1}}}).find("self-intersecting"), std::string::npos);
   // The same vertex visited twice (figure eight through one point).
-  EXPECT_NE(defect({{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}}})
-                .find("self-intersecting"),
+  EXPECT_NE(defect({{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}}}).find("self-intersecting"),
             std::string::npos);
 }
 

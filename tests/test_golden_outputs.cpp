@@ -9,9 +9,9 @@
 #include "heptaplan/report/report.hpp"
 #include "report/figures.hpp"
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <cstdio>
@@ -29,10 +29,9 @@ using namespace heptaplan;
 namespace {
 
 const std::string kGolden = std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/golden/outputs.tsv";
-const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3",
+const char* const kScenes[] = {"paper_case_1", "paper_case_2",   "paper_case_3",
                                "free_space",   "vertical_plane", "five_links"};
-const Optimizer kOptimizers[] = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de,
-                                 Optimizer::pso};
+const Optimizer kOptimizers[] = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso};
 const DurationSearch kDurations[] = {DurationSearch::ga, DurationSearch::exact};
 constexpr int kSeeds = 20;
 

@@ -9,8 +9,7 @@
 namespace heptaplan {
 namespace {
 
-const std::string kLink =
-    "{length: 0.3, mass: 3, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}";
+const std::string kLink = "{length: 0.3, mass: 3, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}";
 const std::string kScene = "robot:\n  links:\n    - " + kLink + "\nstart: {joints: [0.5]}\ngoal: {joints: [1.5]}\n";
 
 // The SceneError's message, or "accepted".
@@ -80,7 +79,8 @@ TEST(HostileScene, MoreThanAHundredLinksAreRefused) {
 TEST(TimeLimit, DefaultsToTenSecondsAndMustBePositive) {
   EXPECT_EQ(parse_scene(kScene, "test.yaml").options.time_limit, 10.0);
   EXPECT_EQ(parse_scene(kScene + "planner: {time_limit: 0.25}\n", "test.yaml").options.time_limit, 0.25);
-  EXPECT_EQ(message(kScene + "planner:\n  time_limit: 0\n"), "test.yaml:7: planner.time_limit: must be positive, got 0");
+  EXPECT_EQ(message(kScene + "planner:\n  time_limit: 0\n"),
+            "test.yaml:7: planner.time_limit: must be positive, got 0");
   EXPECT_EQ(message(kScene + "planner:\n  time_limit: .inf\n"),
             "test.yaml:7: planner.time_limit: must be a finite number, got .inf");
   EXPECT_EQ(message(kScene + "planner:\n  time_limits: 1\n"),

@@ -2,8 +2,8 @@
 // solve of the end conditions, derivatives against finite differences, peaks against sampling.
 #include "heptaplan/joint_path.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <random>

@@ -240,8 +240,10 @@ TEST(InverseKinematics, ElbowUpIsLeftOfBaseToWristLine) {
       expect_vec(p[3], target.position, 1e-12);
       EXPECT_LT(angle_gap((*ik)[0] + (*ik)[1] + (*ik)[2], target.orientation), 1e-12);
       const double side = cross(p[2] - robot.base, p[1] - robot.base);  // > 0: elbow on the left
-      if (elbow == Elbow::up) EXPECT_GT(side, 0.0);
-      else EXPECT_LT(side, 0.0);
+      if (elbow == Elbow::up)
+        EXPECT_GT(side, 0.0);
+      else
+        EXPECT_LT(side, 0.0);
     }
   }
 }

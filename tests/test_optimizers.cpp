@@ -7,14 +7,14 @@
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
-#include "sweep.hpp"
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
+#include "sweep.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <tuple>
 
@@ -22,7 +22,8 @@ using namespace heptaplan;
 
 namespace {
 
-const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "free_space", "vertical_plane", "five_links"};
+const char* const kScenes[] = {"paper_case_1", "paper_case_2",   "paper_case_3",
+                               "free_space",   "vertical_plane", "five_links"};
 
 Scene bundled(const std::string& name, std::uint64_t seed, Optimizer optimizer) {
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
@@ -51,17 +52,17 @@ TEST_P(EveryOptimizer, EverySuccessOfSeedsOneToTwentyVerifies) {
     ++successes;
     EXPECT_EQ(r.path.violation, 0.0);
     const Verification v = verify(s.problem, from_json(to_json(r), s.problem));
-    for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << scene << " seed " << seed << ": " << c.name << " " << c.detail;
+    for (const Check& c : v.checks)
+      EXPECT_TRUE(c.passed) << scene << " seed " << seed << ": " << c.name << " " << c.detail;
   }
   EXPECT_GT(successes, 0) << scene;
 }
 
-INSTANTIATE_TEST_SUITE_P(Bundled, EveryOptimizer,
-                         ::testing::Combine(::testing::Values(Optimizer::sade, Optimizer::de, Optimizer::cmaes, Optimizer::pso),
-                                            ::testing::ValuesIn(kScenes)),
-                         [](const auto& info) {
-                           return std::string(to_string(std::get<0>(info.param))) + "_" + std::get<1>(info.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Bundled, EveryOptimizer,
+    ::testing::Combine(::testing::Values(Optimizer::sade, Optimizer::de, Optimizer::cmaes, Optimizer::pso),
+                       ::testing::ValuesIn(kScenes)),
+    [](const auto& info) { return std::string(to_string(std::get<0>(info.param))) + "_" + std::get<1>(info.param); });
 
 TEST(DefaultOptimizer, SolvesEveryPaperCaseAndIsAtLeastAsShortAsThePapersMode) {
   // 40 seeds: the paper mode's median is over its successes only (its lucky runs), and over

@@ -6,8 +6,8 @@
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <fstream>

@@ -8,8 +8,8 @@
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include "sweep.hpp"
 
 #include <string>
@@ -18,7 +18,8 @@ using namespace heptaplan;
 
 namespace {
 
-const char* const kScenes[] = {"paper_case_1", "paper_case_2", "paper_case_3", "free_space", "vertical_plane", "five_links"};
+const char* const kScenes[] = {"paper_case_1", "paper_case_2",   "paper_case_3",
+                               "free_space",   "vertical_plane", "five_links"};
 
 Scene bundled(const std::string& name, std::uint64_t seed, DurationSearch search) {
   Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/examples/" + name + ".yaml");
@@ -49,7 +50,8 @@ TEST_P(BundledScene, EverySuccessVerifiesAndExactNeverLosesToTheGa) {
     for (const Result* r : {&ga, &exact}) {
       if (!r->success()) continue;
       const Verification v = verify(exact_scene.problem, from_json(to_json(*r), exact_scene.problem));
-      for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << GetParam() << " seed " << seed << ": " << c.name << " " << c.detail;
+      for (const Check& c : v.checks)
+        EXPECT_TRUE(c.passed) << GetParam() << " seed " << seed << ": " << c.name << " " << c.detail;
     }
     if (ga.success()) {
       ++successes;

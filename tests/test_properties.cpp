@@ -6,16 +6,16 @@
 // Then the edge cases: start == goal, no obstacles, an obstacle touching the base, a goal on
 // an obstacle's boundary, one link, 100 m and 1 mm arms.
 #include "core/model/geometry_queries.hpp"
-#include "heptaplan/kinematics.hpp"
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"
+#include "heptaplan/kinematics.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>
-#include "sweep.hpp"
 #include <nlohmann/json.hpp>
+#include "sweep.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -95,8 +95,10 @@ Scene random_scene(std::uint64_t seed) {
     const double angle = rng.uniform(0, 2 * kPi), distance = reach * rng.uniform(0.3, 1.2);
     const Vec2 center = distance * Vec2(std::cos(angle), std::sin(angle));
     const double size = reach * rng.uniform(0.03, 0.15);
-    if (rng.coin(0.4)) s.problem.world.circles.push_back({center, size});
-    else s.problem.world.polygons.push_back(random_polygon(rng, center, size, rng.coin()));
+    if (rng.coin(0.4))
+      s.problem.world.circles.push_back({center, size});
+    else
+      s.problem.world.polygons.push_back(random_polygon(rng, center, size, rng.coin()));
   }
   for (int attempt = 0;; ++attempt) {
     if (attempt == 200) s.problem.world = World{}, attempt = 0;
@@ -138,8 +140,8 @@ std::string non_finite(const Result& r) {
   if (r.trajectory) check(r.trajectory->duration(), "duration");
   check(r.duration.fitness, "trajectory fitness");
   if (r.duration.peak)
-    for (const auto* v : {&r.duration.peak->velocity, &r.duration.peak->acceleration, &r.duration.peak->jerk,
-                          &r.duration.peak->torque})
+    for (const auto* v :
+         {&r.duration.peak->velocity, &r.duration.peak->acceleration, &r.duration.peak->jerk, &r.duration.peak->torque})
       check_all(*v, "peak");
   check(r.duration.feasible.min, "feasible min");
   if (r.success()) check(r.duration.feasible.max, "feasible max");
@@ -161,7 +163,8 @@ bool check_properties(const Scene& s, const std::string& label) {
   if (std::getenv("HEPTAPLAN_PROPERTY_VERBOSE"))
     std::printf("%s: %s in %.3f s (path %.3f s, duration %.3f s, %ld certificate intervals, binding %s)%s\n",
                 label.c_str(), to_string(r.status), r.timing.total_seconds, r.timing.path_seconds,
-                r.timing.duration_seconds, r.certificates.intervals, r.duration.binding.c_str(), r.time_limit_reached ? " (time limit reached)" : "");
+                r.timing.duration_seconds, r.certificates.intervals, r.duration.binding.c_str(),
+                r.time_limit_reached ? " (time limit reached)" : "");
   EXPECT_LE(r.timing.total_seconds, s.options.time_limit + 1.0) << label;
   if (r.success()) {
     const Verification v = verify(s.problem, from_json(to_json(r), s.problem, label));
@@ -181,7 +184,8 @@ int property_cases() {
 TEST(Properties, RandomScenesNeverCrashNeverNanAndEverySuccessVerifies) {
   const int cases = property_cases();
   int successes = 0;
-  for (int i = 1; i <= cases; ++i) successes += check_properties(random_scene(static_cast<std::uint64_t>(i)), "scene " + std::to_string(i));
+  for (int i = 1; i <= cases; ++i)
+    successes += check_properties(random_scene(static_cast<std::uint64_t>(i)), "scene " + std::to_string(i));
   std::printf("%d random scenes, %d successes\n", cases, successes);
   EXPECT_GT(successes, 0);
 }
@@ -267,7 +271,8 @@ TEST(EdgeCase, HundredMetreAndMillimetreArms) {
       l.radius = 0.01 * l.length;
     }
     s.problem.world.circles.push_back({Vec2(-0.5, -0.5) * scale, 0.1 * scale});
-    s.problem.world.polygons.push_back(random_polygon(*std::make_unique<Random>(2), Vec2(0.6, -0.6) * scale, 0.1 * scale, false));
+    s.problem.world.polygons.push_back(
+        random_polygon(*std::make_unique<Random>(2), Vec2(0.6, -0.6) * scale, 0.1 * scale, false));
     s.problem.robot.gravity = Vec2(0, -9.81);
     for (Link& l : s.problem.robot.links) l.max_torque *= 2e3 * std::max(1.0, scale);
     check_properties(s, "scale " + std::to_string(scale));
@@ -306,7 +311,8 @@ TEST(EdgeCase, GoalOnAnObstaclesBoundaryIsRefused) {
 }
 
 TEST(EdgeCase, ObstacleTouchingTheBaseIsRefused) {
-  EXPECT_EQ(refusal(std::string(kOneLink) + "goal: {joints: [1.0]}\nobstacles:\n  - circle: {center: [0.0, -0.5], radius: 0.5}\n"),
+  EXPECT_EQ(refusal(std::string(kOneLink) +
+                    "goal: {joints: [1.0]}\nobstacles:\n  - circle: {center: [0.0, -0.5], radius: 0.5}\n"),
             "edge.yaml:4: start: the arm collides with an obstacle in this configuration");
 }
 

@@ -6,8 +6,8 @@
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -104,7 +104,8 @@ TEST(ResultIo, FromJsonRefusesAResultThatDoesNotFitTheProblem) {
 TEST(ResultIo, HasEveryKeyOfTheContract) {
   const Scene s = free_space();
   const auto j = nlohmann::json::parse(to_json(plan(s.problem, s.options)));
-  for (const char* key : {"scene", "status", "seed", "path", "trajectory", "clearance"}) EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"scene", "status", "seed", "path", "trajectory", "clearance"})
+    EXPECT_TRUE(j.contains(key)) << key;
   for (const char* key : {"coefficients", "fitness", "joint_distance", "escape_generation", "history"})
     EXPECT_TRUE(j["path"].contains(key)) << key;
   for (const char* key : {"duration", "fitness", "peak"}) EXPECT_TRUE(j["trajectory"].contains(key)) << key;
@@ -124,8 +125,8 @@ TEST(ResultIo, AClaimTheFileOmitsFailsItsCheck) {
   const Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_3.yaml");
   const std::string text = to_json(plan(s.problem, s.options));
   ASSERT_TRUE(verify(s.problem, from_json(text, s.problem)).passed());
-  for (const auto& [part, check] : {std::pair{"path", "claimed path fitness"},
-                                    std::pair{"trajectory", "claimed trajectory fitness"}}) {
+  for (const auto& [part, check] :
+       {std::pair{"path", "claimed path fitness"}, std::pair{"trajectory", "claimed trajectory fitness"}}) {
     nlohmann::json j = nlohmann::json::parse(text);
     j[part].erase("fitness");
     const Result r = from_json(j.dump(), s.problem);

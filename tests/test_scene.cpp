@@ -53,8 +53,7 @@ std::string with(std::string_view text, std::string_view from, std::string_view 
 }
 
 // Succeeds when parsing fails with "test.yaml:LINE: KEY: ..." whose problem contains `problem`.
-::testing::AssertionResult refused(std::string_view text, int line, std::string_view key,
-                                   std::string_view problem) {
+::testing::AssertionResult refused(std::string_view text, int line, std::string_view key, std::string_view problem) {
   std::string message;
   try {
     parse_scene(text, "test.yaml");
@@ -65,8 +64,7 @@ std::string with(std::string_view text, std::string_view from, std::string_view 
   const std::string prefix = "test.yaml:" + std::to_string(line) + ": " + std::string(key) + ": ";
   if (message.rfind(prefix, 0) == 0 && message.find(problem, prefix.size()) != std::string::npos)
     return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "message:  " << message << "\nexpected: " << prefix
-                                       << "... " << problem;
+  return ::testing::AssertionFailure() << "message:  " << message << "\nexpected: " << prefix << "... " << problem;
 }
 
 std::string exact(double v) {
@@ -267,13 +265,13 @@ TEST(Scene, LargeSeedReadExactly) {
 TEST(Scene, PoseSolvedByInverseKinematics) {
   const Robot robot = parse_scene(kThreeLinks, "t.yaml").problem.robot;
   const std::vector<double> theta = {0.3, 1.2, 0.8};  // sin(theta_2) > 0: elbow down
-  const Scene down = parse_scene(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}",
-                                      pose_goal(robot, theta, "down")), "t.yaml");
+  const Scene down =
+      parse_scene(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}", pose_goal(robot, theta, "down")), "t.yaml");
   ASSERT_EQ(down.problem.goal.size(), 3u);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(down.problem.goal[k], theta[k], 1e-9);
 
-  const Scene up = parse_scene(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}",
-                                    pose_goal(robot, theta, "up")), "t.yaml");
+  const Scene up =
+      parse_scene(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}", pose_goal(robot, theta, "up")), "t.yaml");
   ASSERT_EQ(up.problem.goal.size(), 3u);
   EXPECT_LT(std::sin(up.problem.goal[1]), 0.0);
   const Vec2 tip = joint_positions(robot, theta).back();
@@ -332,23 +330,21 @@ TEST(SceneRefused, MissingRequiredKey) {
 
 TEST(SceneRefused, UnknownKeyAtEveryLevel) {
   EXPECT_TRUE(refused("robt: 1\n" + std::string(kMinimal), 1, "robt", "did you mean 'robot'?"));
-  EXPECT_TRUE(refused(with(kMinimal, "mass: 3", "mas: 3"), 4, "robot.links[0].mas",
-                      "did you mean 'mass'?"));
+  EXPECT_TRUE(refused(with(kMinimal, "mass: 3", "mas: 3"), 4, "robot.links[0].mas", "did you mean 'mass'?"));
   EXPECT_TRUE(refused(with(kMinimal, "  links:", "  colour: red\n  links:"), 2, "robot.colour",
                       "expected one of: base, gravity, links"));
-  EXPECT_TRUE(refused(with(kMinimal, "{joints: [0.5]}", "{joints: [0.5], speed: 1}"), 9, "start.speed",
-                      "unknown key"));
+  EXPECT_TRUE(refused(with(kMinimal, "{joints: [0.5]}", "{joints: [0.5], speed: 1}"), 9, "start.speed", "unknown key"));
   EXPECT_TRUE(refused(std::string(kMinimal) + "planner: {populaton: 10}\n", 11, "planner.populaton",
                       "did you mean 'population'?"));
-  EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles:\n  - circle: {center: [1, 1], radius: 0.1, rad: 2}\n",
-                      12, "obstacles[0].circle.rad", "unknown key"));
+  EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles:\n  - circle: {center: [1, 1], radius: 0.1, rad: 2}\n", 12,
+                      "obstacles[0].circle.rad", "unknown key"));
   EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles:\n  - box: [1, 1]\n", 12, "obstacles[0].box",
                       "expected one of: polygon, circle"));
 }
 
 TEST(SceneRefused, DuplicateKeys) {
-  EXPECT_TRUE(refused(with(kMinimal, "      mass: 3\n", "      mass: 3\n      mass: 4\n"), 5,
-                      "robot.links[0].mass", "duplicate key (first given on line 4)"));
+  EXPECT_TRUE(refused(with(kMinimal, "      mass: 3\n", "      mass: 3\n      mass: 4\n"), 5, "robot.links[0].mass",
+                      "duplicate key (first given on line 4)"));
   EXPECT_TRUE(refused(std::string(kMinimal) + "goal: {joints: [2.0]}\n", 11, "goal", "duplicate key"));
   EXPECT_TRUE(refused(R"({"robot": {"links": []}, "robot": {}})", 1, "robot", "duplicate key"));
 }
@@ -356,8 +352,8 @@ TEST(SceneRefused, DuplicateKeys) {
 // --- refusals: types and numbers
 
 TEST(SceneRefused, StringWhereNumberExpected) {
-  EXPECT_TRUE(refused(with(kMinimal, "mass: 3", "mass: heavy"), 4, "robot.links[0].mass",
-                      "expected a number, got 'heavy'"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "mass: 3", "mass: heavy"), 4, "robot.links[0].mass", "expected a number, got 'heavy'"));
   EXPECT_TRUE(refused(with(kMinimal, "mass: 3", "mass: \"3\""), 4, "robot.links[0].mass",
                       "expected a number, got the string \"3\""));
 }
@@ -365,17 +361,14 @@ TEST(SceneRefused, StringWhereNumberExpected) {
 TEST(SceneRefused, NumberWithTrailingText) {
   EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: 1.0abc"), 3, "robot.links[0].length",
                       "expected a number, got '1.0abc'"));
-  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: 0.3 m"), 3, "robot.links[0].length",
-                      "expected a number"));
-  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: 0x10"), 3, "robot.links[0].length",
-                      "expected a number"));
+  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: 0.3 m"), 3, "robot.links[0].length", "expected a number"));
+  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: 0x10"), 3, "robot.links[0].length", "expected a number"));
 }
 
 TEST(SceneRefused, EmptyValueWhereNumberExpected) {
-  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length:"), 3, "robot.links[0].length",
-                      "expected a number, got nothing"));
-  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: \"\""), 3, "robot.links[0].length",
-                      "expected a number"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "length: 0.3", "length:"), 3, "robot.links[0].length", "expected a number, got nothing"));
+  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: \"\""), 3, "robot.links[0].length", "expected a number"));
 }
 
 TEST(SceneRefused, BooleanAsNumber) {
@@ -384,8 +377,8 @@ TEST(SceneRefused, BooleanAsNumber) {
 }
 
 TEST(SceneRefused, MapWhereListExpected) {
-  EXPECT_TRUE(refused(with(kMinimal, "start: {joints: [0.5]}", "start: {joints: {a: 0.5}}"), 9,
-                      "start.joints", "expected a list of joint angles, got a map"));
+  EXPECT_TRUE(refused(with(kMinimal, "start: {joints: [0.5]}", "start: {joints: {a: 0.5}}"), 9, "start.joints",
+                      "expected a list of joint angles, got a map"));
   EXPECT_TRUE(refused("robot:\n  links: {length: 1}\n", 2, "robot.links", "expected a list of links, got a map"));
   EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: [0.3]"), 3, "robot.links[0].length",
                       "expected a number, got a list"));
@@ -400,8 +393,8 @@ TEST(SceneRefused, NonFiniteNumber) {
   }
   EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: .nan"), 8, "robot.links[0].max_torque",
                       "must be a finite number"));
-  EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: 1e999"), 8, "robot.links[0].max_torque",
-                      "out of range"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "max_torque: 30", "max_torque: 1e999"), 8, "robot.links[0].max_torque", "out of range"));
   EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles: [{circle: {center: [.inf, 0], radius: 1}}]\n", 11,
                       "obstacles[0].circle.center[0]", "must be a finite number"));
 }
@@ -410,8 +403,8 @@ TEST(SceneRefused, NonFiniteNumber) {
 
 TEST(SceneRefused, NonPositiveLength) {
   EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: 0"), 3, "robot.links[0].length", "must be positive"));
-  EXPECT_TRUE(refused(with(kMinimal, "length: 0.3", "length: -0.3"), 3, "robot.links[0].length",
-                      "must be positive, got -0.3"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "length: 0.3", "length: -0.3"), 3, "robot.links[0].length", "must be positive, got -0.3"));
 }
 
 TEST(SceneRefused, NonPositiveMass) {
@@ -425,8 +418,7 @@ TEST(SceneRefused, NonPositiveLimits) {
                       "must be positive"));
   EXPECT_TRUE(refused(with(kMinimal, "max_acceleration: 8", "max_acceleration: -8"), 6,
                       "robot.links[0].max_acceleration", "must be positive"));
-  EXPECT_TRUE(refused(with(kMinimal, "max_jerk: 10", "max_jerk: 0"), 7, "robot.links[0].max_jerk",
-                      "must be positive"));
+  EXPECT_TRUE(refused(with(kMinimal, "max_jerk: 10", "max_jerk: 0"), 7, "robot.links[0].max_jerk", "must be positive"));
   EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: -1e-3"), 8, "robot.links[0].max_torque",
                       "must be positive"));
 }
@@ -439,10 +431,10 @@ TEST(SceneRefused, NegativeRadiusOrInertia) {
 }
 
 TEST(SceneRefused, ComOutsideUnitInterval) {
-  EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: 30\n      com: 1.5"), 9,
-                      "robot.links[0].com", "must be in [0, 1], got 1.5"));
-  EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: 30\n      com: -0.1"), 9,
-                      "robot.links[0].com", "must be in [0, 1]"));
+  EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: 30\n      com: 1.5"), 9, "robot.links[0].com",
+                      "must be in [0, 1], got 1.5"));
+  EXPECT_TRUE(refused(with(kMinimal, "max_torque: 30", "max_torque: 30\n      com: -0.1"), 9, "robot.links[0].com",
+                      "must be in [0, 1]"));
 }
 
 TEST(SceneRefused, BadJointLimits) {
@@ -457,33 +449,32 @@ TEST(SceneRefused, BadJointLimits) {
 }
 
 TEST(SceneRefused, BadBaseOrGravity) {
-  EXPECT_TRUE(refused(with(kMinimal, "  links:", "  base: [0, 0, 0]\n  links:"), 2, "robot.base",
-                      "expected a point [x, y]"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "  links:", "  base: [0, 0, 0]\n  links:"), 2, "robot.base", "expected a point [x, y]"));
   EXPECT_TRUE(refused(with(kMinimal, "  links:", "  gravity: {x: 0}\n  links:"), 2, "robot.gravity",
                       "expected a point [x, y], got a map"));
 }
 
 TEST(SceneRefused, NoLinks) {
-  EXPECT_TRUE(refused("robot:\n  links: []\nstart: {joints: []}\ngoal: {joints: []}\n", 2, "robot.links",
-                      "at least one link"));
+  EXPECT_TRUE(
+      refused("robot:\n  links: []\nstart: {joints: []}\ngoal: {joints: []}\n", 2, "robot.links", "at least one link"));
 }
 
 // --- refusals: obstacles
 
 TEST(SceneRefused, NonPositiveCircleRadius) {
   const std::string base(kMinimal);
-  EXPECT_TRUE(refused(base + "obstacles:\n  - circle: {center: [1, 1], radius: 0}\n", 12,
-                      "obstacles[0].circle.radius", "must be positive"));
+  EXPECT_TRUE(refused(base + "obstacles:\n  - circle: {center: [1, 1], radius: 0}\n", 12, "obstacles[0].circle.radius",
+                      "must be positive"));
   EXPECT_TRUE(refused(base + "obstacles:\n  - circle: {center: [1, 1], radius: -0.1}\n", 12,
                       "obstacles[0].circle.radius", "must be positive"));
-  EXPECT_TRUE(refused(base + "obstacles:\n  - circle: {center: [1, 1]}\n", 12, "obstacles[0].circle.radius",
-                      "missing"));
+  EXPECT_TRUE(
+      refused(base + "obstacles:\n  - circle: {center: [1, 1]}\n", 12, "obstacles[0].circle.radius", "missing"));
 }
 
 TEST(SceneRefused, SelfIntersectingPolygon) {
-  EXPECT_TRUE(refused(std::string(kMinimal) +
-                          "obstacles:\n  - circle: {center: [1, 1], radius: 0.1}\n"
-                          "  - polygon: [[1, 1], [2, 2], [2, 1], [1, 2]]\n",
+  EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles:\n  - circle: {center: [1, 1], radius: 0.1}\n"
+                                              "  - polygon: [[1, 1], [2, 2], [2, 1], [1, 2]]\n",
                       13, "obstacles[1].polygon", "not a simple polygon"));
 }
 
@@ -491,8 +482,7 @@ TEST(SceneRefused, DegeneratePolygon) {
   const std::string base = std::string(kMinimal) + "obstacles:\n  - polygon: ";
   EXPECT_TRUE(refused(base + "[[1, 1], [2, 2], [3, 3]]\n", 12, "obstacles[0].polygon", "not a simple polygon"));
   EXPECT_TRUE(refused(base + "[[1, 1], [2, 2]]\n", 12, "obstacles[0].polygon", "not a simple polygon"));
-  EXPECT_TRUE(refused(base + "[[1, 1], [1, 1], [1, 1], [1, 1]]\n", 12, "obstacles[0].polygon",
-                      "not a simple polygon"));
+  EXPECT_TRUE(refused(base + "[[1, 1], [1, 1], [1, 1], [1, 1]]\n", 12, "obstacles[0].polygon", "not a simple polygon"));
   EXPECT_TRUE(refused(base + "[]\n", 12, "obstacles[0].polygon", "not a simple polygon"));
 }
 
@@ -502,18 +492,19 @@ TEST(SceneRefused, PolygonPointNotXY) {
                       "obstacles[0].polygon[2]", "expected a point [x, y], got 3 values"));
   EXPECT_TRUE(refused(base + "      - [1, 1]\n      - 2\n      - [2, 2]\n", 14, "obstacles[0].polygon[1]",
                       "expected a point [x, y], got '2'"));
-  EXPECT_TRUE(refused(base + "      - [1, 1]\n      - [2, x]\n      - [2, 2]\n", 14,
-                      "obstacles[0].polygon[1][1]", "expected a number, got 'x'"));
+  EXPECT_TRUE(refused(base + "      - [1, 1]\n      - [2, x]\n      - [2, 2]\n", 14, "obstacles[0].polygon[1][1]",
+                      "expected a number, got 'x'"));
   EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles:\n  - polygon: {a: 1}\n", 12, "obstacles[0].polygon",
                       "expected a list of points"));
 }
 
 TEST(SceneRefused, ObstacleNeitherOrBoth) {
-  EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles:\n  - {}\n", 12, "obstacles[0]",
-                      "expected a polygon or a circle"));
-  EXPECT_TRUE(refused(std::string(kMinimal) +
-                          "obstacles:\n  - polygon: [[1, 1], [2, 1], [2, 2]]\n    circle: {center: [1, 1], radius: 1}\n",
-                      13, "obstacles[0].circle", "not both"));
+  EXPECT_TRUE(
+      refused(std::string(kMinimal) + "obstacles:\n  - {}\n", 12, "obstacles[0]", "expected a polygon or a circle"));
+  EXPECT_TRUE(
+      refused(std::string(kMinimal) +
+                  "obstacles:\n  - polygon: [[1, 1], [2, 1], [2, 2]]\n    circle: {center: [1, 1], radius: 1}\n",
+              13, "obstacles[0].circle", "not both"));
   EXPECT_TRUE(refused(std::string(kMinimal) + "obstacles: {circle: 1}\n", 11, "obstacles",
                       "expected a list of obstacles, got a map"));
 }
@@ -550,9 +541,9 @@ TEST(SceneRefused, GoalInCollision) {
 }
 
 TEST(SceneRefused, UnreachablePose) {
-  EXPECT_TRUE(refused(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}",
-                           "goal: {position: [2.0, 0.0], orientation: 0.0, elbow: up}"),
-                      9, "goal", "pose is out of reach"));
+  EXPECT_TRUE(refused(
+      with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}", "goal: {position: [2.0, 0.0], orientation: 0.0, elbow: up}"),
+      9, "goal", "pose is out of reach"));
 }
 
 TEST(SceneRefused, PoseReachableOnlyOutsideJointLimits) {
@@ -564,38 +555,37 @@ TEST(SceneRefused, PoseReachableOnlyOutsideJointLimits) {
 }
 
 TEST(SceneRefused, PoseNeedsThreeLinks) {
-  EXPECT_TRUE(refused(with(kMinimal, "start: {joints: [0.5]}", "start: {position: [0.3, 0], orientation: 0, elbow: up}"),
-                      9, "start.position", "a pose needs exactly 3 links, this robot has 1"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "start: {joints: [0.5]}", "start: {position: [0.3, 0], orientation: 0, elbow: up}"), 9,
+              "start.position", "a pose needs exactly 3 links, this robot has 1"));
 }
 
 TEST(SceneRefused, PoseNeedsElbowAndOrientation) {
   const std::string_view goal = "goal: {joints: [2.1, 0.6, 1.5]}";
-  EXPECT_TRUE(refused(with(kThreeLinks, goal, "goal: {position: [0.3, 0.3], orientation: 0}"), 9, "goal.elbow",
-                      "missing"));
-  EXPECT_TRUE(refused(with(kThreeLinks, goal, "goal: {position: [0.3, 0.3], elbow: up}"), 9, "goal.orientation",
-                      "missing"));
+  EXPECT_TRUE(
+      refused(with(kThreeLinks, goal, "goal: {position: [0.3, 0.3], orientation: 0}"), 9, "goal.elbow", "missing"));
+  EXPECT_TRUE(
+      refused(with(kThreeLinks, goal, "goal: {position: [0.3, 0.3], elbow: up}"), 9, "goal.orientation", "missing"));
   EXPECT_TRUE(refused(with(kThreeLinks, goal, "goal: {position: [0.3, 0.3], orientation: 0, elbow: left}"), 9,
                       "goal.elbow", "must be one of up | down, got 'left'"));
-  EXPECT_TRUE(refused(with(kThreeLinks, goal, "goal: {orientation: 0, elbow: up}"), 9, "goal.position",
-                      "missing"));
+  EXPECT_TRUE(refused(with(kThreeLinks, goal, "goal: {orientation: 0, elbow: up}"), 9, "goal.position", "missing"));
 }
 
 TEST(SceneRefused, JointsAndPoseTogether) {
-  EXPECT_TRUE(refused(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}",
-                           "goal: {joints: [2.1, 0.6, 1.5], elbow: up}"),
-                      9, "goal.elbow", "give joints or a pose, not both"));
+  EXPECT_TRUE(
+      refused(with(kThreeLinks, "goal: {joints: [2.1, 0.6, 1.5]}", "goal: {joints: [2.1, 0.6, 1.5], elbow: up}"), 9,
+              "goal.elbow", "give joints or a pose, not both"));
 }
 
 TEST(SceneRefused, NeitherJointsNorPose) {
   EXPECT_TRUE(refused(with(kMinimal, "goal: {joints: [1.5]}", "goal: {}"), 10, "goal", "expected joints"));
-  EXPECT_TRUE(refused(with(kMinimal, "goal: {joints: [1.5]}", "goal: [1.5]"), 10, "goal",
-                      "expected a map, got a list"));
+  EXPECT_TRUE(
+      refused(with(kMinimal, "goal: {joints: [1.5]}", "goal: [1.5]"), 10, "goal", "expected a map, got a list"));
 }
 
 // --- refusals: planner
 
-::testing::AssertionResult planner_refused(std::string_view setting, std::string_view key,
-                                           std::string_view problem) {
+::testing::AssertionResult planner_refused(std::string_view setting, std::string_view key, std::string_view problem) {
   return refused(std::string(kMinimal) + "planner:\n  " + std::string(setting) + "\n", 12,
                  "planner." + std::string(key), problem);
 }
@@ -664,7 +654,8 @@ TEST(SceneRefused, EmptyName) {
 }
 
 TEST(SceneRefused, BadOptimizerSettings) {
-  EXPECT_TRUE(planner_refused("optimizer: ga", "optimizer", "must be one of cmaes | sade | de | pso | paper-ga, got 'ga'"));
+  EXPECT_TRUE(
+      planner_refused("optimizer: ga", "optimizer", "must be one of cmaes | sade | de | pso | paper-ga, got 'ga'"));
   EXPECT_TRUE(planner_refused("evaluations: 0", "evaluations", "must be an integer >= 1, got 0"));
   EXPECT_TRUE(planner_refused("optimizer_population: 6", "optimizer_population", "must be an integer >= 7, got 6"));
   EXPECT_TRUE(planner_refused("lanes: 0", "lanes", "must be an integer >= 1, got 0"));
@@ -682,7 +673,9 @@ TEST(Scene, OptimizerSettingsRead) {
   EXPECT_EQ(s.options.path.lanes, 3);
   EXPECT_EQ(s.options.path.min_clearance, 0.02);
   for (Optimizer k : {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
-    EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml").options.path.optimizer, k);
+    EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml")
+                  .options.path.optimizer,
+              k);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // Step 2: the exact duration solver against closed forms, against bisection, against the
 // paper's GA, and every returned T re-checked with inverse dynamics directly.
+#include "core/certify/torque_certificate.hpp"
 #include "core/model/dynamics.hpp"
 #include "core/timing/time_scaling.hpp"
-#include "core/certify/torque_certificate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -182,7 +182,8 @@ TEST(TimeScaling, EveryReturnedDurationIsTorqueCertifiedBetweenGridPoints) {
   for (int trial = 0; trial < 12; ++trial) {
     Robot robot = paper_robot(trial % 2 ? Vec2(0, -9.81) : Vec2::Zero());
     for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;  // torque binds
-    if (trial % 2) for (Link& l : robot.links) l.max_torque *= 3;
+    if (trial % 2)
+      for (Link& l : robot.links) l.max_torque *= 3;
     const JointPath p = random_path(rng);
     const DurationProfile prof = duration_profile(robot, p, 101);
     Options o;

@@ -31,7 +31,9 @@ Robot paper_robot(Vec2 gravity = Vec2::Zero()) {
   r.gravity = gravity;
   const double torque[3] = {30, 25, 25}, length[3] = {0.3, 0.3, 0.2}, mass[3] = {3, 3, 2};
   for (int k = 0; k < 3; ++k)
-    r.links.push_back(Link{.length = length[k], .mass = mass[k], .max_torque = torque[k],
+    r.links.push_back(Link{.length = length[k],
+                           .mass = mass[k],
+                           .max_torque = torque[k],
                            .inertia = mass[k] * length[k] * length[k] / 12});
   return r;
 }
@@ -143,8 +145,8 @@ Robot random_robot(std::mt19937_64& rng, std::size_t n) {
   Robot robot;
   robot.gravity = u(rng) < 0.5 ? Vec2(0, -9.81) : Vec2(3 * u(rng) - 1.5, 2 * u(rng) - 1);
   for (std::size_t k = 0; k < n; ++k)
-    robot.links.push_back(Link{.length = 0.1 + u(rng), .mass = 0.5 + 3 * u(rng), .com = u(rng),
-                               .inertia = 0.1 * u(rng)});
+    robot.links.push_back(
+        Link{.length = 0.1 + u(rng), .mass = 0.5 + 3 * u(rng), .com = u(rng), .inertia = 0.1 * u(rng)});
   return robot;
 }
 

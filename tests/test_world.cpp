@@ -23,13 +23,10 @@ Robot arm(std::vector<double> lengths, double radius = 0.0) {
   return robot;
 }
 
-Polygon square(Vec2 lo, double side) {
-  return {{lo, lo + Vec2(side, 0), lo + Vec2(side, side), lo + Vec2(0, side)}};
-}
+Polygon square(Vec2 lo, double side) { return {{lo, lo + Vec2(side, 0), lo + Vec2(side, side), lo + Vec2(0, side)}}; }
 
 // Reference clearances: forward kinematics written out, every obstacle tested, no pruning.
-std::vector<double> reference_clearances(const Robot& robot, const World& world,
-                                         const std::vector<double>& theta) {
+std::vector<double> reference_clearances(const Robot& robot, const World& world, const std::vector<double>& theta) {
   std::vector<double> out;
   Vec2 p = robot.base;
   double phi = 0;

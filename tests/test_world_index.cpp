@@ -1,10 +1,10 @@
 // The broad phase (core/model/world_index.hpp) against the full scan (world.hpp): the same bits
 // on random arms and worlds, and far obstacles that change no plan.
 #include "core/model/world_index.hpp"
+#include "core/model/world_queries.hpp"
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
-#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <gtest/gtest.h>
@@ -30,7 +30,9 @@ void add_obstacle(World& world, Vec2 c, double size, std::mt19937& rng) {
   switch (rng() % 4) {
     case 0: world.circles.push_back({c, size * u(rng)}); break;
     case 1: world.polygons.push_back({{c, c + Vec2(size, 0), c + Vec2(size, size), c + Vec2(0, size)}}); break;
-    case 2: world.polygons.push_back({{c, c + Vec2(size * u(rng), 0.1 * size), c + Vec2(0.3 * size, size * u(rng))}}); break;
+    case 2:
+      world.polygons.push_back({{c, c + Vec2(size * u(rng), 0.1 * size), c + Vec2(0.3 * size, size * u(rng))}});
+      break;
     default:
       world.polygons.push_back({{c, c + Vec2(size, 0), c + Vec2(size, size / 2), c + Vec2(size / 2, size / 2),
                                  c + Vec2(size / 2, size), c + Vec2(0, size)}});
@@ -55,7 +57,8 @@ Robot random_arm(std::mt19937& rng) {
   Robot robot;
   const int links = 1 + static_cast<int>(rng() % 6);
   const bool capsules = rng() % 2;
-  for (int k = 0; k < links; ++k) robot.links.push_back(Link{.length = length(rng), .radius = capsules ? radius(rng) : 0.0});
+  for (int k = 0; k < links; ++k)
+    robot.links.push_back(Link{.length = length(rng), .radius = capsules ? radius(rng) : 0.0});
   return robot;
 }
 

@@ -28,10 +28,10 @@ struct LogExperiment {
   std::string host, date;      // date: ISO 8601, e.g. 2026-12-13T20:40:00
   std::string setup, cpuinfo;  // free text, any number of lines
   unsigned long seed = 0;
-  double time_limit = 0.0;     // s per run
-  double memory_limit = 0.0;   // MB per run
+  double time_limit = 0.0;    // s per run
+  double memory_limit = 0.0;  // MB per run
   int runs_per_planner = 0;
-  double total_time = 0.0;     // s spent to collect the data
+  double total_time = 0.0;  // s spent to collect the data
   // Each {name, value 0 description, value 1 description, ...}.
   std::vector<std::vector<std::string>> enums;
   std::vector<LogPlanner> planners;

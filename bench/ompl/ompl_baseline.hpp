@@ -12,23 +12,23 @@
 namespace heptaplan::bench {
 
 struct OmplOptions {
-  double time_limit = 1.0;   // s for RRTConnect's solve()
+  double time_limit = 1.0;  // s for RRTConnect's solve()
   // DiscreteMotionValidator step as a fraction of the joint box's diagonal (OMPL's default).
   double resolution = 0.01;
-  double range = 0.0;        // RRTConnect's range (rad); 0 keeps OMPL's default (0.2 of the diagonal)
-  std::uint32_t seed = 1;    // passed to ompl::RNG::setSeed before the run; must be > 0
+  double range = 0.0;      // RRTConnect's range (rad); 0 keeps OMPL's default (0.2 of the diagonal)
+  std::uint32_t seed = 1;  // passed to ompl::RNG::setSeed before the run; must be > 0
 };
 
 struct OmplRun {
-  int status = 0;            // ompl::base::PlannerStatus::StatusType
-  bool solved = false;       // an exact solution
+  int status = 0;       // ompl::base::PlannerStatus::StatusType
+  bool solved = false;  // an exact solution
   double solve_seconds = 0.0, simplify_seconds = 0.0;
-  Waypoints raw, path;       // RRTConnect's path, and after PathSimplifier::simplifyMax
+  Waypoints raw, path;                    // RRTConnect's path, and after PathSimplifier::simplifyMax
   double raw_length = 0.0, length = 0.0;  // OMPL's length: sum of Euclidean segment lengths, rad
-  double smoothness = 0.0;   // OMPL's smoothness of the simplified path (0 = straight)
-  bool simplified_valid = false;  // OMPL's own check of the simplified path (discrete)
-  long validity_checks = 0;  // state validity checks in solve + simplify
-  long graph_states = 0;     // vertices of RRTConnect's two trees
+  double smoothness = 0.0;                // OMPL's smoothness of the simplified path (0 = straight)
+  bool simplified_valid = false;          // OMPL's own check of the simplified path (discrete)
+  long validity_checks = 0;               // state validity checks in solve + simplify
+  long graph_states = 0;                  // vertices of RRTConnect's two trees
 };
 
 // Joint space: RealVectorStateSpace with the joint limits as bounds. A state is valid when

@@ -1,11 +1,11 @@
 #include "retime.hpp"
 
+#include "core/math/polynomial.hpp"
 #include "core/model/dynamics.hpp"
 #include "core/path/path_search.hpp"
-#include "heptaplan/plan.hpp"
-#include "core/math/polynomial.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
+#include "heptaplan/plan.hpp"
 
 #include <algorithm>
 #include <cmath>

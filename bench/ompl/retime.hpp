@@ -43,8 +43,8 @@ struct WaypointTrajectory {
 WaypointTrajectory trapezoid_retime(const Robot& robot, const Waypoints& waypoints);
 
 struct SmoothRetime {
-  bool found = false;   // false when some segment has no feasible duration (e.g. gravity torque)
-  std::string why;      // when not found
+  bool found = false;  // false when some segment has no feasible duration (e.g. gravity torque)
+  std::string why;     // when not found
   WaypointTrajectory trajectory;
 };
 

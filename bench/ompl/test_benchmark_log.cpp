@@ -82,7 +82,8 @@ LogExperiment parse(const std::string& text) {
   };
   e.time_limit = real("seconds per run");
   e.memory_limit = real("MB per run");
-  if (Reader::ends_with(r.peek(), " runs per planner")) e.runs_per_planner = static_cast<int>(r.count("runs per planner"));
+  if (Reader::ends_with(r.peek(), " runs per planner"))
+    e.runs_per_planner = static_cast<int>(r.count("runs per planner"));
   e.total_time = real("seconds spent to collect the data");
   if (Reader::ends_with(r.peek(), " enum type") || Reader::ends_with(r.peek(), " enum types")) {
     const std::string l = r.line();
@@ -141,7 +142,8 @@ LogExperiment sample() {
   e.runs_per_planner = 2;
   e.total_time = 0.25;
   e.enums = {{"status", "Unknown status", "Exact solution"}};
-  LogPlanner a{"heptaplan", {{"population", "20"}}, {"time REAL", "solved BOOLEAN", "status ENUM", "peak jerk ratio REAL"}, {}};
+  LogPlanner a{
+      "heptaplan", {{"population", "20"}}, {"time REAL", "solved BOOLEAN", "status ENUM", "peak jerk ratio REAL"}, {}};
   a.runs = {{log_real(0.1), log_bool(true), "1", log_real(0.99)}, {log_real(0.3), log_bool(false), "0", ""}};
   LogPlanner b{"geometric_RRTConnect", {}, {"time REAL", "segments INTEGER"}, {{log_real(1e-3), "4"}, {"nan", "7"}}};
   LogPlanner c{"trapezoid", {}, {"peak jerk ratio REAL"}, {{log_real(std::numeric_limits<double>::infinity())}}};
@@ -186,13 +188,27 @@ TEST(BenchmarkLog, RoundTripsThroughAReaderOfTheDocumentedGrammar) {
 
 TEST(BenchmarkLog, LinesAreExactlyAsTheGrammarSpells) {
   const std::string text = written(sample());
-  for (const char* line : {"heptaplan version 0.1.0\n", "Experiment paper case 1\n", "2 experiment properties\n",
-                           "dof INTEGER = 3\n", "Running on vm\n", "Starting at 2026-12-13T20:40:00\n",
-                           "1 is the random seed\n", "1.5 seconds per run\n", "0 MB per run\n",
-                           "2 runs per planner\n", "0.25 seconds spent to collect the data\n", "1 enum type\n",
-                           "status|Unknown status|Exact solution\n", "3 planners\n", "1 common properties\n",
-                           "population = 20\n", "4 properties for each run\n", "2 runs\n", "0.1; 1; 1; 0.99; \n",
-                           "0.3; 0; 0; ; \n", "nan; 7; \n"})
+  for (const char* line : {"heptaplan version 0.1.0\n",
+                           "Experiment paper case 1\n",
+                           "2 experiment properties\n",
+                           "dof INTEGER = 3\n",
+                           "Running on vm\n",
+                           "Starting at 2026-12-13T20:40:00\n",
+                           "1 is the random seed\n",
+                           "1.5 seconds per run\n",
+                           "0 MB per run\n",
+                           "2 runs per planner\n",
+                           "0.25 seconds spent to collect the data\n",
+                           "1 enum type\n",
+                           "status|Unknown status|Exact solution\n",
+                           "3 planners\n",
+                           "1 common properties\n",
+                           "population = 20\n",
+                           "4 properties for each run\n",
+                           "2 runs\n",
+                           "0.1; 1; 1; 0.99; \n",
+                           "0.3; 0; 0; ; \n",
+                           "nan; 7; \n"})
     EXPECT_NE(text.find(line), std::string::npos) << line;
   EXPECT_EQ(text.substr(text.size() - 2), ".\n");
 }
@@ -211,13 +227,13 @@ TEST(BenchmarkLog, RefusesWhatTheFormatCannotCarry) {
     std::ostringstream out;
     EXPECT_THROW(write_benchmark_log(out, e), std::invalid_argument);
   };
-  refuses([](LogExperiment& e) { e.planners[0].runs[0].pop_back(); });                 // wrong length
-  refuses([](LogExperiment& e) { e.planners[0].runs[0][0] = "1; 2"; });                // a separator
+  refuses([](LogExperiment& e) { e.planners[0].runs[0].pop_back(); });   // wrong length
+  refuses([](LogExperiment& e) { e.planners[0].runs[0][0] = "1; 2"; });  // a separator
   refuses([](LogExperiment& e) { e.planners[0].runs[0][0] = "two words"; });
-  refuses([](LogExperiment& e) { e.planners[0].properties[0] = "time"; });             // no type
-  refuses([](LogExperiment& e) { e.planners[0].properties[0] = "time TEXT"; });        // unknown type
+  refuses([](LogExperiment& e) { e.planners[0].properties[0] = "time"; });       // no type
+  refuses([](LogExperiment& e) { e.planners[0].properties[0] = "time TEXT"; });  // unknown type
   refuses([](LogExperiment& e) { e.planners[0].name = "two\nlines"; });
-  refuses([](LogExperiment& e) { e.setup = "a\n|>>> b\n"; });                          // ends the block early
+  refuses([](LogExperiment& e) { e.setup = "a\n|>>> b\n"; });  // ends the block early
   refuses([](LogExperiment& e) { e.host = "my host"; });
   refuses([](LogExperiment& e) { e.enums[0] = {"status"}; });
 }

@@ -6,13 +6,13 @@
 #include "retime.hpp"
 
 #include "core/certify/certificate.hpp"
-#include "heptaplan/plan.hpp"
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
 #include "io/atomic_file.hpp"
 
-#include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
+#include <CLI/CLI.hpp>
 
 #include <unistd.h>
 
@@ -55,11 +55,11 @@ struct Run {
   bool clips = false;       // the certificate proves a collision: the path clips an obstacle
   double seconds = 0.0;     // wall time to the trajectory (OMPL: solve + simplify + retime)
   double path_seconds = 0.0, retime_seconds = 0.0;
-  double length = kNan;     // Euclidean joint-space length (OMPL's measure)
-  double least = kNan;      // least feasible duration of the path (OMPL's retimings: their duration)
-  Measures m;               // duration, joint travel, Eq. 9, peaks
+  double length = kNan;  // Euclidean joint-space length (OMPL's measure)
+  double least = kNan;   // least feasible duration of the path (OMPL's retimings: their duration)
+  Measures m;            // duration, joint travel, Eq. 9, peaks
   double jerk_share = kNan, torque_share = kNan;
-  int status = 0;           // heptaplan Status or ompl PlannerStatus
+  int status = 0;  // heptaplan Status or ompl PlannerStatus
   long segments = 0, graph_states = 0, checks = 0;
   double simplify_seconds = 0.0;
 };
@@ -89,7 +89,8 @@ Scene load_with(const fs::path& file, const std::vector<std::string>& sets) {
 }
 
 // The planner keys the scene sets (after --set), for the log; the others are at their defaults.
-std::vector<std::pair<std::string, std::string>> planner_keys(const fs::path& file, const std::vector<std::string>& sets) {
+std::vector<std::pair<std::string, std::string>> planner_keys(const fs::path& file,
+                                                              const std::vector<std::string>& sets) {
   std::vector<std::pair<std::string, std::string>> keys;
   const YAML::Node planner = scene_yaml(file, sets)["planner"];
   if (!planner.IsMap()) return keys;
@@ -236,8 +237,8 @@ std::vector<double> column(const Method& m, F f, bool only_trajectories = true) 
 
 struct Row {
   std::string scene, method;
-  double success = 0, certified = kNan, median_ms = kNan, p90_ms = kNan, travel = kNan, eq9 = kNan,
-         duration = kNan, least = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan, segments = kNan;
+  double success = 0, certified = kNan, median_ms = kNan, p90_ms = kNan, travel = kNan, eq9 = kNan, duration = kNan,
+         least = kNan, jerk = kNan, torque = kNan, torque_max = kNan, path_ms = kNan, segments = kNan;
   int clips = 0, trajectories = 0;  // runs whose path provably collides; runs with a trajectory
   int over_torque = 0;              // runs whose torque exceeds a limit somewhere
 };
@@ -255,9 +256,15 @@ Row summarise(const std::string& scene, const Method& m) {
   row.segments = quantile(column(m, [](const Run& r) { return static_cast<double>(r.segments); }), 0.5);
   row.success = 100.0 * ok / n;
   if (ok > 0) row.certified = 100.0 * cert / ok;
-  row.median_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.seconds; }, false), 0.5);
-  row.p90_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.seconds; }, false), 0.9);
-  row.path_ms = 1e3 * quantile(column(m, [](const Run& r) { return r.path_seconds; }, false), 0.5);
+  row.median_ms = 1e3 * quantile(column(
+                                     m, [](const Run& r) { return r.seconds; }, false),
+                                 0.5);
+  row.p90_ms = 1e3 * quantile(column(
+                                  m, [](const Run& r) { return r.seconds; }, false),
+                              0.9);
+  row.path_ms = 1e3 * quantile(column(
+                                   m, [](const Run& r) { return r.path_seconds; }, false),
+                               0.5);
   row.travel = quantile(column(m, [](const Run& r) { return r.m.joint_travel; }), 0.5);
   row.eq9 = quantile(column(m, [](const Run& r) { return r.m.eq9; }), 0.5);
   row.duration = quantile(column(m, [](const Run& r) { return r.m.duration; }), 0.5);
@@ -276,8 +283,9 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-const std::vector<std::string> kHeader = {"scene",      "planner",   "traj. %", "certified %", "median ms", "p90 ms",
-                                          "path ms",    "segments", "travel rad", "Eq. 9",  "T s", "T min s",         "jerk %",    "torque % (max)"};
+const std::vector<std::string> kHeader = {"scene",  "planner", "traj. %",  "certified %",   "median ms",
+                                          "p90 ms", "path ms", "segments", "travel rad",    "Eq. 9",
+                                          "T s",    "T min s", "jerk %",   "torque % (max)"};
 
 std::vector<std::string> cells(const Row& r) {
   return {r.scene,
@@ -304,7 +312,8 @@ void print_table(std::ostream& out, const std::vector<Row>& rows) {
     for (std::size_t c = 0; c < cs.size(); ++c) width[c] = std::max(width[c], cs[c].size());
   }
   auto line = [&](const std::vector<std::string>& cs) {
-    for (std::size_t c = 0; c < cs.size(); ++c) out << (c ? "  " : "") << std::setw(static_cast<int>(width[c])) << std::left << cs[c];
+    for (std::size_t c = 0; c < cs.size(); ++c)
+      out << (c ? "  " : "") << std::setw(static_cast<int>(width[c])) << std::left << cs[c];
     out << '\n';
   };
   line(kHeader);
@@ -403,11 +412,21 @@ std::string utc_now(const char* format) {
 
 LogPlanner log_planner(const Method& m, bool heptaplan, const Robot& robot) {
   LogPlanner p{m.name, m.settings, {}, {}};
-  p.properties = {"time REAL",          "solved BOOLEAN",           "trajectory found BOOLEAN",
-                  "certified collision free BOOLEAN", "solution length REAL", "joint travel REAL",
-                  "eq9 length REAL",    "duration REAL",            "least duration REAL",            "peak jerk ratio REAL",
-                  "peak torque ratio REAL", "path time REAL",       "retime time REAL",
-                  "seed INTEGER",       heptaplan ? "heptaplan status ENUM" : "status ENUM"};
+  p.properties = {"time REAL",
+                  "solved BOOLEAN",
+                  "trajectory found BOOLEAN",
+                  "certified collision free BOOLEAN",
+                  "solution length REAL",
+                  "joint travel REAL",
+                  "eq9 length REAL",
+                  "duration REAL",
+                  "least duration REAL",
+                  "peak jerk ratio REAL",
+                  "peak torque ratio REAL",
+                  "path time REAL",
+                  "retime time REAL",
+                  "seed INTEGER",
+                  heptaplan ? "heptaplan status ENUM" : "status ENUM"};
   if (!heptaplan)
     for (const char* extra : {"simplification time REAL", "solution segments INTEGER", "graph states INTEGER",
                               "state validity checks INTEGER"})
@@ -532,7 +551,8 @@ int main(int argc, char** argv) {
       const double total = seconds_since(start);
       const std::string stem = fs::path(file).stem().string();
       for (const Method& m : methods) rows.push_back(summarise(stem, m));
-      if (!log_dir.empty()) write_log(fs::path(log_dir) / (stem + ".log"), scene.problem, methods, ompl, runs, total, date);
+      if (!log_dir.empty())
+        write_log(fs::path(log_dir) / (stem + ".log"), scene.problem, methods, ompl, runs, total, date);
       std::cerr << stem << ": " << total << " s\n";
     }
   } catch (const std::exception& e) {
@@ -550,7 +570,11 @@ int main(int argc, char** argv) {
     md << " --threads " << threads << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution;
     if (ompl.range > 0.0) md << " --range " << ompl.range;
     md << " --markdown " << markdown << "` on " << cpu_model() << " (" << std::thread::hardware_concurrency()
-       << " hardware threads), " << (threads == 1 ? std::string("single-threaded") : "heptaplan on " + (threads ? std::to_string(threads) : std::string("all")) + " threads, OMPL single-threaded") << ", " << ompl_version() << ". Medians over seeds 1.." << runs
+       << " hardware threads), "
+       << (threads == 1 ? std::string("single-threaded")
+                        : "heptaplan on " + (threads ? std::to_string(threads) : std::string("all")) +
+                              " threads, OMPL single-threaded")
+       << ", " << ompl_version() << ". Medians over seeds 1.." << runs
        << "; times over all runs, the other columns over the runs with a trajectory.\n\n";
     markdown_table(md, rows);
     md << "\n" << findings(rows) << kEnd << "\n";

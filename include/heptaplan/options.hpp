@@ -12,7 +12,7 @@ enum class Optimizer { paper_ga, cmaes, sade, de, pso };
 // The duration search: the paper's GA over T, or the exact optimum over the feasible set of T.
 enum class DurationSearch { ga, exact };
 
-const char* to_string(Optimizer optimizer);            // "paper-ga", "cmaes", ...
+const char* to_string(Optimizer optimizer);             // "paper-ga", "cmaes", ...
 const char* to_string(DurationSearch duration_search);  // "ga", "exact"
 
 struct Range {
@@ -29,20 +29,20 @@ struct GeneticOptions {
 // Step 1: the joint path.
 struct PathOptions {
   Optimizer optimizer = Optimizer::sade;
-  int generations = 100;                  // of the paper's GA
-  Range coefficients{-100.0, 100.0};      // range of a6 and a7 of every joint
-  long evaluations = 0;                   // of a pagmo optimizer; 0 = its default budget
-  int population = 0;                     // of a pagmo optimizer; 0 = its default
-  int lanes = 1;                          // independent restart chains sharing the evaluations
-  double min_clearance = 0.0;             // m: the certified clearance a success must keep
+  int generations = 100;              // of the paper's GA
+  Range coefficients{-100.0, 100.0};  // range of a6 and a7 of every joint
+  long evaluations = 0;               // of a pagmo optimizer; 0 = its default budget
+  int population = 0;                 // of a pagmo optimizer; 0 = its default
+  int lanes = 1;                      // independent restart chains sharing the evaluations
+  double min_clearance = 0.0;         // m: the certified clearance a success must keep
 };
 
 // Step 2: the total time T.
 struct DurationOptions {
   DurationSearch search = DurationSearch::exact;
-  int generations = 1000;                 // of the paper's GA
-  Range range{0.0, 100.0};                // s, searched for T (T itself must be > 0)
-  double torque_weight = 0.9;             // the weighting factor a of Eq. 11
+  int generations = 1000;      // of the paper's GA
+  Range range{0.0, 100.0};     // s, searched for T (T itself must be > 0)
+  double torque_weight = 0.9;  // the weighting factor a of Eq. 11
 };
 
 struct Options {

@@ -11,7 +11,7 @@
 namespace heptaplan {
 
 struct Problem {
-  std::string name;           // shown in results and reports
+  std::string name;  // shown in results and reports
   Robot robot;
   World world;
   std::vector<double> start;  // relative joint angles, rad, one per link

@@ -27,18 +27,18 @@ struct Peaks {
   std::vector<double> velocity, acceleration, jerk, torque;
 };
 
-struct PathReport {                       // step 1
-  std::optional<JointPath> path;          // the certified path, when one was found
-  double fitness = 0.0;                   // Eq. 8: 1 / (f_1 + ... + f_N)
-  std::vector<double> joint_distance;     // f_k of Eq. 9
-  std::vector<double> history;            // best fitness of each generation
-  std::optional<Individual> escape;       // the first best with non-zero fitness
-  std::optional<Individual> evolved;      // the final best
+struct PathReport {                    // step 1
+  std::optional<JointPath> path;       // the certified path, when one was found
+  double fitness = 0.0;                // Eq. 8: 1 / (f_1 + ... + f_N)
+  std::vector<double> joint_distance;  // f_k of Eq. 9
+  std::vector<double> history;         // best fitness of each generation
+  std::optional<Individual> escape;    // the first best with non-zero fitness
+  std::optional<Individual> evolved;   // the final best
   long evaluations = 0;
-  long rejected = 0;                      // best candidates the continuous certificate refused
-  int restarts = 0;                       // pagmo optimizers: fresh populations after a stall
-  int samples_added = 0;                  // pagmo optimizers: points of r added where contact was found
-  std::optional<double> violation;        // pagmo optimizers: the best's constraint violation
+  long rejected = 0;                // best candidates the continuous certificate refused
+  int restarts = 0;                 // pagmo optimizers: fresh populations after a stall
+  int samples_added = 0;            // pagmo optimizers: points of r added where contact was found
+  std::optional<double> violation;  // pagmo optimizers: the best's constraint violation
 
   // The first generation whose best fitness is non-zero.
   std::optional<int> escape_generation() const {
@@ -46,20 +46,20 @@ struct PathReport {                       // step 1
   }
 };
 
-struct DurationReport {                   // step 2
-  double fitness = 0.0;                   // F2 of Eq. 11
-  std::optional<Peaks> peak;              // of the trajectory, when there is one
-  Range feasible;                         // every T in it meets every limit (when a path was found)
-  std::string binding;                    // the limit that sets the shortest feasible T
-  int torque_points_added = 0;            // local torque peaks added to the check grid
-  std::vector<double> history;            // the paper's GA: best fitness of each generation
+struct DurationReport {         // step 2
+  double fitness = 0.0;         // F2 of Eq. 11
+  std::optional<Peaks> peak;    // of the trajectory, when there is one
+  Range feasible;               // every T in it meets every limit (when a path was found)
+  std::string binding;          // the limit that sets the shortest feasible T
+  int torque_points_added = 0;  // local torque peaks added to the check grid
+  std::vector<double> history;  // the paper's GA: best fitness of each generation
   std::optional<Individual> escape, evolved;
 };
 
 struct Certificates {
-  std::optional<double> clearance;        // m, certified lower bound (within 1e-6); none without obstacles
-  long intervals = 0;                     // sub-intervals of r the collision certificate examined
-  bool torque = false;                    // torque proven within its limit for all r
+  std::optional<double> clearance;  // m, certified lower bound (within 1e-6); none without obstacles
+  long intervals = 0;               // sub-intervals of r the collision certificate examined
+  bool torque = false;              // torque proven within its limit for all r
 };
 
 struct Timings {
@@ -67,15 +67,15 @@ struct Timings {
 };
 
 struct Result {
-  std::string problem;                    // the problem's name
+  std::string problem;  // the problem's name
   Status status = Status::no_collision_free_path;
-  Options options;                        // as used
-  std::optional<Trajectory> trajectory;   // present exactly on success
+  Options options;                       // as used
+  std::optional<Trajectory> trajectory;  // present exactly on success
   PathReport path;
   DurationReport duration;
   Certificates certificates;
   Timings timing;
-  bool time_limit_reached = false;        // options.time_limit cut a search short
+  bool time_limit_reached = false;  // options.time_limit cut a search short
 
   bool success() const { return status == Status::success; }
 };

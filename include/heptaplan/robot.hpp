@@ -19,7 +19,7 @@ struct Link {
   double inertia = 0.0;           // kg m^2 about the centre of mass
   double joint_min = 0.0;         // rad, relative joint angle
   double joint_max = 2.0 * std::numbers::pi;
-  double radius = 0.0;            // m; 0 = a line segment, > 0 = a capsule
+  double radius = 0.0;  // m; 0 = a line segment, > 0 = a capsule
 };
 
 struct Robot {

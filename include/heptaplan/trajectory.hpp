@@ -10,13 +10,13 @@
 namespace heptaplan {
 
 struct State {
-  double time = 0.0;                  // s
-  std::vector<double> angle;          // rad, relative joint angles
-  std::vector<double> velocity;       // rad/s
-  std::vector<double> acceleration;   // rad/s^2
-  std::vector<double> jerk;           // rad/s^3
-  std::vector<double> torque;         // N m, inverse dynamics with the robot's gravity
-  Vec2 tip = Vec2::Zero();            // m, the end of the last link
+  double time = 0.0;                 // s
+  std::vector<double> angle;         // rad, relative joint angles
+  std::vector<double> velocity;      // rad/s
+  std::vector<double> acceleration;  // rad/s^2
+  std::vector<double> jerk;          // rad/s^3
+  std::vector<double> torque;        // N m, inverse dynamics with the robot's gravity
+  Vec2 tip = Vec2::Zero();           // m, the end of the last link
 };
 
 class Trajectory {

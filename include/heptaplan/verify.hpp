@@ -12,9 +12,9 @@
 namespace heptaplan {
 
 struct Check {
-  std::string name;        // e.g. "velocity joint 2"
-  double measured = 0.0;   // what was measured
-  double limit = 0.0;      // what it is compared with
+  std::string name;             // e.g. "velocity joint 2"
+  double measured = 0.0;        // what was measured
+  double limit = 0.0;           // what it is compared with
   const char* relation = "<=";  // what must hold: "<=", ">=" or ">" (measured relation limit)
   bool passed = false;
   std::string detail;

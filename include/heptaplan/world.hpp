@@ -18,8 +18,7 @@ struct World {
 // Clearance of each link at joint angles theta: distance to the nearest obstacle minus the
 // link's radius (<= 0 means collision; the obstacles' boundaries are solid).
 // out.size() must be robot.dof().
-void link_clearances(const Robot& robot, const World& world, std::span<const double> theta,
-                     std::span<double> out);
+void link_clearances(const Robot& robot, const World& world, std::span<const double> theta, std::span<double> out);
 
 // Smallest link clearance at theta; +infinity when the world is empty.
 double arm_clearance(const Robot& robot, const World& world, std::span<const double> theta);

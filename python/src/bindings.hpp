@@ -43,8 +43,7 @@ struct EnumInfo<DurationSearch> {
 template <>
 struct EnumInfo<Status> {
   static constexpr const char* name = "Status";
-  static constexpr std::array values = {Status::success, Status::no_collision_free_path,
-                                        Status::no_feasible_duration};
+  static constexpr std::array values = {Status::success, Status::no_collision_free_path, Status::no_feasible_duration};
 };
 template <>
 struct EnumInfo<Elbow> {
@@ -65,8 +64,8 @@ void bind_enum(py::module_& m, const char* doc) {
     for (char& c : member) c = c == '-' ? '_' : c;
     members.append(py::make_tuple(member, to_string(e)));
   }
-  py::object type = py::module_::import("enum").attr("StrEnum")(EnumInfo<E>::name, members,
-                                                                 py::arg("module") = "heptaplan");
+  py::object type =
+      py::module_::import("enum").attr("StrEnum")(EnumInfo<E>::name, members, py::arg("module") = "heptaplan");
   type.attr("__doc__") = doc;
   m.attr(EnumInfo<E>::name) = type;
   enum_class<E> = type.release().ptr();
@@ -212,8 +211,8 @@ class PlainData {
     const std::string what = name_ + "." + name;
     cls_.def_property(
         name, [member](T& t) -> S& { return t.*member; },
-        [member, what](T& t, py::handle v) { t.*member = to_struct<S>(v, what); }, py::return_value_policy::reference_internal,
-        doc);
+        [member, what](T& t, py::handle v) { t.*member = to_struct<S>(v, what); },
+        py::return_value_policy::reference_internal, doc);
     fields_.push_back(name);
     return *this;
   }
@@ -259,7 +258,8 @@ class PlainData {
              "nested field also takes a dict of its fields.");
     cls_.def("__repr__", [](py::handle self) { return repr_of(self); });
     cls_.def("__copy__", [](const T& t) { return t; });
-    cls_.def("__deepcopy__", [](const T& t, py::handle) { return t; }, py::arg("memo"));
+    cls_.def(
+        "__deepcopy__", [](const T& t, py::handle) { return t; }, py::arg("memo"));
     cls_.def(py::pickle([](py::handle self) { return state_of(self); },
                         [](const py::dict& state) {
                           T value;

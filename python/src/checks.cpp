@@ -27,9 +27,12 @@ void require(bool ok, const std::string& what, const std::string& rule, double v
 }
 
 void check_link(const Link& link, const std::string& what) {
-  const std::pair<const char*, double> positive[] = {
-      {"length", link.length},         {"mass", link.mass},         {"max_velocity", link.max_velocity},
-      {"max_acceleration", link.max_acceleration}, {"max_jerk", link.max_jerk}, {"max_torque", link.max_torque}};
+  const std::pair<const char*, double> positive[] = {{"length", link.length},
+                                                     {"mass", link.mass},
+                                                     {"max_velocity", link.max_velocity},
+                                                     {"max_acceleration", link.max_acceleration},
+                                                     {"max_jerk", link.max_jerk},
+                                                     {"max_torque", link.max_torque}};
   for (const auto& [name, v] : positive) require(v > 0, what + "." + name, "must be > 0", v);
   require(link.com >= 0 && link.com <= 1, what + ".com", "must be in [0, 1]", link.com);
   require(link.inertia >= 0, what + ".inertia", "must be >= 0", link.inertia);
@@ -74,7 +77,8 @@ void check_problem(const Problem& p) {
 void check_options(const Options& o) {
   auto whole = [](long v, long min, long max, const std::string& what) {
     if (v < min || v > max)
-      fail(what, "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(v));
+      fail(what, "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                     std::to_string(v));
   };
   auto fraction = [](double v, const std::string& what) { require(v >= 0 && v <= 1, what, "must be in [0, 1]", v); };
   whole(o.ga.population, 2, 100'000, "Options.ga.population");
@@ -86,7 +90,8 @@ void check_options(const Options& o) {
   if (kept < 1 || kept > o.ga.population - 1)
     fail("Options.ga.selection_rate", "keeps " + show(kept) + " of " + std::to_string(o.ga.population) +
                                           " individuals; must keep at least 1 and at most population - 1");
-  if (o.duration.range.min < 0) fail("Options.duration.range", "the lower end must be >= 0, got " + show(o.duration.range.min));
+  if (o.duration.range.min < 0)
+    fail("Options.duration.range", "the lower end must be >= 0, got " + show(o.duration.range.min));
   fraction(o.duration.torque_weight, "Options.duration.torque_weight");
   whole(o.samples, 3, 1'000'001, "Options.samples");
   whole(o.path.evaluations, 0, 1L << 40, "Options.path.evaluations");

@@ -20,8 +20,8 @@ Scene load(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) {
     py::object error = py::module_::import("builtins")
-                           .attr("FileNotFoundError")(ENOENT, file.string() + ": cannot read: No such file or directory",
-                                                      file.string());
+                           .attr("FileNotFoundError")(
+                               ENOENT, file.string() + ": cannot read: No such file or directory", file.string());
     PyErr_SetObject(PyExc_FileNotFoundError, error.ptr());
     throw py::error_already_set();
   }
@@ -43,7 +43,8 @@ void bind_scene(py::module_& m) {
 
 void bind_result_files(py::module_& m) {
   m.def(
-      "to_json", [](const Result& r) { return to_json(r); }, py::arg("result"), "result.json's text (= Result.to_json).");
+      "to_json", [](const Result& r) { return to_json(r); }, py::arg("result"),
+      "result.json's text (= Result.to_json).");
   m.def(
       "from_json",
       [](std::string_view text, const Problem& problem, const std::string& source) {
@@ -57,8 +58,7 @@ void bind_result_files(py::module_& m) {
         check_problem(problem);
         return read_result(file, problem);
       },
-      py::arg("path"), py::arg("problem"),
-        "A Result from a result.json file, for `problem`. Raises ResultError.");
+      py::arg("path"), py::arg("problem"), "A Result from a result.json file, for `problem`. Raises ResultError.");
   m.def(
       "trajectory_csv",
       [](const Trajectory& trajectory, int rows) {
@@ -73,7 +73,8 @@ void bind_result_files(py::module_& m) {
         write_outputs(folder, result);
       },
       py::arg("folder"), py::arg("result"),
-      "result.json and (on success) trajectory.csv into folder (created if missing), each written whole or not at all.");
+      "result.json and (on success) trajectory.csv into folder (created if missing), each written whole or not at "
+      "all.");
   m.def("settings_text", &settings_text, py::arg("options"),
         "The settings of options as result.json writes them: (key, value text) pairs in key order.");
 }
@@ -81,10 +82,14 @@ void bind_result_files(py::module_& m) {
 void bind_study_rows(py::module_& m) {
   m.def("study_csv_header", &study_csv_header, py::arg("dof"), "study.csv's header line for a dof-link arm.");
   m.def(
-      "study_csv_row", [](std::uint64_t seed, const Result& result) { return study_csv_row({seed, result}); },
+      "study_csv_row",
+      [](std::uint64_t seed, const Result& result) {
+        return study_csv_row({seed, result});
+      },
       py::arg("seed"), py::arg("result"), "study.csv's line of one run.");
   m.def(
-      "study_table", [](const std::vector<std::pair<std::uint64_t, Result>>& runs) { return study_table(study_runs(runs)); },
+      "study_table",
+      [](const std::vector<std::pair<std::uint64_t, Result>>& runs) { return study_table(study_runs(runs)); },
       py::arg("runs"), "heptaplan study's terminal table of (seed, Result) pairs: a row per run, then the medians.");
 }
 

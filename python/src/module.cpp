@@ -61,7 +61,8 @@ py::array_t<double, py::array::c_style> to_array(py::handle value, const std::st
   }
   const char kind = raw.dtype().kind();
   if (kind != 'f' && kind != 'i' && kind != 'u')
-    throw py::type_error(what + ": expected numbers, got an array of dtype " + py::str(raw.dtype()).cast<std::string>());
+    throw py::type_error(what + ": expected numbers, got an array of dtype " +
+                         py::str(raw.dtype()).cast<std::string>());
   auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
   const double* data = out.data();
   for (py::ssize_t i = 0; i < out.size(); ++i)
@@ -89,7 +90,8 @@ std::vector<double> to_vector(py::handle value, const std::string& what) {
 
 Vec2 to_vec2(py::handle value, const std::string& what) {
   const auto a = to_array(value, what);
-  if (a.ndim() != 1 || a.size() != 2) throw py::value_error(what + ": expected a point [x, y], got shape " + shape_text(a));
+  if (a.ndim() != 1 || a.size() != 2)
+    throw py::value_error(what + ": expected a point [x, y], got shape " + shape_text(a));
   return {a.data()[0], a.data()[1]};
 }
 
@@ -104,7 +106,8 @@ std::vector<Vec2> to_points(py::handle value, const std::string& what) {
 
 Range to_range(py::handle value, const std::string& what) {
   const std::vector<double> ends = to_vector(value, what);
-  if (ends.size() != 2) throw py::value_error(what + ": expected a range (lo, hi), got " + std::to_string(ends.size()) + " values");
+  if (ends.size() != 2)
+    throw py::value_error(what + ": expected a range (lo, hi), got " + std::to_string(ends.size()) + " values");
   if (!(ends[0] < ends[1]))
     throw py::value_error(what + ": the lower end must be below the upper end, got (" + std::to_string(ends[0]) + ", " +
                           std::to_string(ends[1]) + ")");
@@ -134,11 +137,13 @@ void assign_fields(py::handle self, const py::dict& fields) {
   for (auto [key, value] : fields) {
     if (!known.contains(key))
       throw py::type_error(type.attr("__name__").cast<std::string>() + "() got an unexpected keyword argument " +
-                           py::repr(key).cast<std::string>() + " (fields: " +
-                           py::str(", ").attr("join")(known).cast<std::string>() + ")");
+                           py::repr(key).cast<std::string>() +
+                           " (fields: " + py::str(", ").attr("join")(known).cast<std::string>() + ")");
     const py::object current = self.attr(key);
-    if (py::isinstance<py::dict>(value) && py::hasattr(current, "_fields")) assign_fields(current, value.cast<py::dict>());
-    else self.attr(key) = value;
+    if (py::isinstance<py::dict>(value) && py::hasattr(current, "_fields"))
+      assign_fields(current, value.cast<py::dict>());
+    else
+      self.attr(key) = value;
   }
 }
 
@@ -150,7 +155,8 @@ py::dict fields_given(const py::tuple& fields, const char* type, const py::args&
   for (std::size_t i = 0; i < args.size(); ++i) given[fields[i]] = args[i];
   for (auto [key, value] : kwargs) {
     if (given.contains(key))
-      throw py::type_error(std::string(type) + "() got multiple values for argument " + py::repr(key).cast<std::string>());
+      throw py::type_error(std::string(type) + "() got multiple values for argument " +
+                           py::repr(key).cast<std::string>());
     given[key] = value;
   }
   return given;

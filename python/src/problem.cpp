@@ -31,8 +31,7 @@ void bind_geometry(py::module_& m) {
   PlainData<Polygon> polygon(m, "Polygon", "A simple polygon obstacle (convex or not, either winding); solid.");
   polygon.field(
       "vertices", [](const Polygon& p) { return array_of(p.vertices); },
-      [](Polygon& p, py::handle v) { p.vertices = to_points(v, "Polygon.vertices"); },
-      "(n, 2) array of vertices, m");
+      [](Polygon& p, py::handle v) { p.vertices = to_points(v, "Polygon.vertices"); }, "(n, 2) array of vertices, m");
   polygon.finish();
   m.def(
       "polygon_defect", [](const Polygon& polygon) { return polygon_defect(polygon); }, py::arg("polygon"),
@@ -97,29 +96,35 @@ void bind_options(py::module_& m) {
       .finish();
 
   PlainData<PathOptions> path(m, "PathOptions", "Step 1: the joint path.");
-  path.choice("optimizer", &PathOptions::optimizer, "an Optimizer (or its name): 'sade' by default, 'paper-ga' the paper's")
+  path.choice("optimizer", &PathOptions::optimizer,
+              "an Optimizer (or its name): 'sade' by default, 'paper-ga' the paper's")
       .integer("generations", &PathOptions::generations, 0, kIntMax, "of the paper's GA, >= 1")
       .range("coefficients", &PathOptions::coefficients, "(lo, hi) of a6 and a7 of every joint")
       .integer("evaluations", &PathOptions::evaluations, 0, kLongMax, "of a pagmo optimizer; 0 = its default budget")
       .integer("population", &PathOptions::population, 0, kIntMax, "of a pagmo optimizer; 0 = its default, else >= 7")
-      .integer("lanes", &PathOptions::lanes, 0, kIntMax, "independent restart chains sharing the evaluations, 1 .. 1024")
+      .integer("lanes", &PathOptions::lanes, 0, kIntMax,
+               "independent restart chains sharing the evaluations, 1 .. 1024")
       .number("min_clearance", &PathOptions::min_clearance, "m: the certified clearance a success must keep, >= 0")
       .finish();
 
   PlainData<DurationOptions> duration(m, "DurationOptions", "Step 2: the total time T.");
-  duration.choice("search", &DurationOptions::search, "a DurationSearch (or its name): 'exact' by default, 'ga' the paper's")
+  duration
+      .choice("search", &DurationOptions::search,
+              "a DurationSearch (or its name): 'exact' by default, 'ga' the paper's")
       .integer("generations", &DurationOptions::generations, 0, kIntMax, "of the paper's GA, >= 1")
       .range("range", &DurationOptions::range, "(lo, hi), s, searched for T; 0 <= lo")
       .number("torque_weight", &DurationOptions::torque_weight, "the weighting factor a of Eq. 11, in [0, 1]")
       .finish();
 
-  PlainData<Options> options(m, "Options",
-                             "How to plan. Defaults are the paper's settings where it has them; "
-                             "Options(path={'optimizer': 'paper-ga'}, duration={'search': 'ga'}) is the paper's method.");
+  PlainData<Options> options(
+      m, "Options",
+      "How to plan. Defaults are the paper's settings where it has them; "
+      "Options(path={'optimizer': 'paper-ga'}, duration={'search': 'ga'}) is the paper's method.");
   options
       .field(
           "seed", [](const Options& o) { return o.seed; },
-          [](Options& o, py::handle v) { o.seed = to_seed(v, "Options.seed"); }, "random seed, an unsigned 64-bit integer")
+          [](Options& o, py::handle v) { o.seed = to_seed(v, "Options.seed"); },
+          "random seed, an unsigned 64-bit integer")
       .integer("samples", &Options::samples, 0, kIntMax, "points of r checked along the path while searching, >= 3")
       .number("time_limit", &Options::time_limit, "s of wall time per plan, > 0")
       .nested("ga", &Options::ga, "GeneticOptions")
@@ -162,8 +167,10 @@ void bind_kinematics(py::module_& m) {
         "theta has shape (..., dof); the result has shape (..., dof + 1, 2).");
   m.def(
       "inverse_kinematics",
-      [](const Robot& robot, py::handle position, py::handle orientation, Elbow elbow) -> std::optional<std::vector<double>> {
-        if (robot.dof() != 3) throw py::value_error("inverse_kinematics: needs a 3-link robot, got " + std::to_string(robot.dof()));
+      [](const Robot& robot, py::handle position, py::handle orientation,
+         Elbow elbow) -> std::optional<std::vector<double>> {
+        if (robot.dof() != 3)
+          throw py::value_error("inverse_kinematics: needs a 3-link robot, got " + std::to_string(robot.dof()));
         const Pose pose{to_vec2(position, "inverse_kinematics: position"),
                         to_number(orientation, "inverse_kinematics: orientation"), elbow};
         const auto theta = inverse_kinematics(robot, pose);

@@ -27,7 +27,8 @@ void bind_report(py::module_& m) {
       },
       py::arg("problem"), py::arg("result"), "report.html's text: one self-contained page.");
   m.def(
-      "study_svg", [](const std::vector<std::pair<std::uint64_t, Result>>& runs) { return study_svg(study_runs(runs)); },
+      "study_svg",
+      [](const std::vector<std::pair<std::uint64_t, Result>>& runs) { return study_svg(study_runs(runs)); },
       py::arg("runs"), "study.svg's text for (seed, Result) pairs.");
 }
 

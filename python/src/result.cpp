@@ -52,7 +52,8 @@ Samples sample(const Trajectory& trajectory, py::handle times) {
 void check_joint(const JointPath& path, int joint, int derivative) {
   if (joint < 0 || joint >= path.dof())
     throw py::index_error("joint " + std::to_string(joint) + " of a " + std::to_string(path.dof()) + "-joint path");
-  if (derivative < 0 || derivative > 7) throw py::value_error("derivative must be in 0 .. 7, got " + std::to_string(derivative));
+  if (derivative < 0 || derivative > 7)
+    throw py::value_error("derivative must be in 0 .. 7, got " + std::to_string(derivative));
 }
 
 py::array_t<double> coefficients_of(const JointPath& path) {
@@ -82,11 +83,13 @@ void bind_joint_path(py::module_& m) {
       .def_static(
           "from_genes",
           [](py::handle start, py::handle goal, py::handle genes) {
-            const auto s = to_vector(start, "JointPath.from_genes: start"), g = to_vector(goal, "JointPath.from_genes: goal"),
+            const auto s = to_vector(start, "JointPath.from_genes: start"),
+                       g = to_vector(goal, "JointPath.from_genes: goal"),
                        x = to_vector(genes, "JointPath.from_genes: genes");
             if (g.size() != s.size() || x.size() != 2 * s.size())
-              throw py::value_error("JointPath.from_genes: start and goal need one angle per joint and genes two "
-                                    "numbers (a6, a7) per joint");
+              throw py::value_error(
+                  "JointPath.from_genes: start and goal need one angle per joint and genes two "
+                  "numbers (a6, a7) per joint");
             return JointPath::from_genes(s, g, x);
           },
           py::arg("start"), py::arg("goal"), py::arg("genes"),
@@ -134,12 +137,18 @@ void bind_joint_path(py::module_& m) {
 void bind_trajectory(py::module_& m) {
   py::class_<State>(m, "State", "The arm at one instant.")
       .def_readonly("time", &State::time, "s")
-      .def_property_readonly("angle", [](const State& s) { return array_of(s.angle); }, "rad, relative joint angles")
-      .def_property_readonly("velocity", [](const State& s) { return array_of(s.velocity); }, "rad/s")
-      .def_property_readonly("acceleration", [](const State& s) { return array_of(s.acceleration); }, "rad/s^2")
-      .def_property_readonly("jerk", [](const State& s) { return array_of(s.jerk); }, "rad/s^3")
-      .def_property_readonly("torque", [](const State& s) { return array_of(s.torque); }, "N m, inverse dynamics")
-      .def_property_readonly("tip", [](const State& s) { return array_of(s.tip); }, "m, the end of the last link")
+      .def_property_readonly(
+          "angle", [](const State& s) { return array_of(s.angle); }, "rad, relative joint angles")
+      .def_property_readonly(
+          "velocity", [](const State& s) { return array_of(s.velocity); }, "rad/s")
+      .def_property_readonly(
+          "acceleration", [](const State& s) { return array_of(s.acceleration); }, "rad/s^2")
+      .def_property_readonly(
+          "jerk", [](const State& s) { return array_of(s.jerk); }, "rad/s^3")
+      .def_property_readonly(
+          "torque", [](const State& s) { return array_of(s.torque); }, "N m, inverse dynamics")
+      .def_property_readonly(
+          "tip", [](const State& s) { return array_of(s.tip); }, "m, the end of the last link")
       .def("__repr__", [](const State& s) { return "State(time=" + std::to_string(s.time) + ")"; });
 
   py::class_<Samples>(m, "Samples",
@@ -156,7 +165,8 @@ void bind_trajectory(py::module_& m) {
         return "Samples(shape=" + py::repr(s.time.attr("shape")).cast<std::string>() + ")";
       });
 
-  py::class_<Trajectory>(m, "Trajectory", "The motion in time: a joint path followed at constant speed along r = t / T.")
+  py::class_<Trajectory>(m, "Trajectory",
+                         "The motion in time: a joint path followed at constant speed along r = t / T.")
       .def(py::init<Robot, JointPath, double>(), py::arg("robot"), py::arg("path"), py::arg("duration"))
       .def_property_readonly("robot", &Trajectory::robot, py::return_value_policy::copy, "the Robot (a copy)")
       .def_property_readonly("path", &Trajectory::path, py::return_value_policy::copy, "the JointPath (a copy)")
@@ -179,7 +189,8 @@ auto numbers(std::vector<V> T::*member) {
 }
 
 void bind_reports(py::module_& m) {
-  py::class_<Individual>(m, "Individual", "A GA's best individual and the generation (1-based) it first was the best in.")
+  py::class_<Individual>(m, "Individual",
+                         "A GA's best individual and the generation (1-based) it first was the best in.")
       .def_property_readonly("genes", numbers(&Individual::genes))
       .def_readonly("fitness", &Individual::fitness)
       .def_readonly("generation", &Individual::generation)
@@ -211,11 +222,13 @@ void bind_reports(py::module_& m) {
   py::class_<DurationReport>(m, "DurationReport", "Step 2: the duration search.")
       .def_readonly("fitness", &DurationReport::fitness, "F2 of Eq. 11")
       .def_readonly("peak", &DurationReport::peak, "Peaks of the trajectory, or None")
-      .def_property_readonly("feasible", [](const DurationReport& d) { return tuple_of(d.feasible); },
-                             "(lo, hi), s: every T in it meets every limit")
+      .def_property_readonly(
+          "feasible", [](const DurationReport& d) { return tuple_of(d.feasible); },
+          "(lo, hi), s: every T in it meets every limit")
       .def_readonly("binding", &DurationReport::binding, "the limit that sets the shortest feasible T")
       .def_readonly("torque_points_added", &DurationReport::torque_points_added)
-      .def_property_readonly("history", numbers(&DurationReport::history), "the paper's GA: best fitness per generation")
+      .def_property_readonly("history", numbers(&DurationReport::history),
+                             "the paper's GA: best fitness per generation")
       .def_readonly("escape", &DurationReport::escape)
       .def_readonly("evolved", &DurationReport::evolved);
 
@@ -238,7 +251,8 @@ std::string result_repr(const Result& r) {
 }
 
 void bind_result_class(py::module_& m) {
-  py::class_<Result>(m, "Result", "What plan() returns: the status, the certified trajectory and the record of both searches.")
+  py::class_<Result>(m, "Result",
+                     "What plan() returns: the status, the certified trajectory and the record of both searches.")
       .def_readonly("problem", &Result::problem, "the problem's name")
       .def_readonly("status", &Result::status, "a Status")
       .def_property_readonly("success", &Result::success, "True when there is a certified trajectory")
@@ -249,7 +263,8 @@ void bind_result_class(py::module_& m) {
       .def_readonly("certificates", &Result::certificates, "Certificates")
       .def_readonly("timing", &Result::timing, "Timings")
       .def_readonly("time_limit_reached", &Result::time_limit_reached, "options.time_limit cut a search short")
-      .def("to_json", [](const Result& r) { return to_json(r); }, "result.json's text.")
+      .def(
+          "to_json", [](const Result& r) { return to_json(r); }, "result.json's text.")
       .def_static(
           "from_json",
           [](std::string_view text, const Problem& problem, const std::string& source) {
@@ -267,12 +282,13 @@ void bind_verify(py::module_& m) {
       .def_readonly("name", &Check::name)
       .def_readonly("measured", &Check::measured)
       .def_readonly("limit", &Check::limit)
-      .def_property_readonly("relation", [](const Check& c) { return std::string(c.relation); }, "'<=', '>=' or '>'")
+      .def_property_readonly(
+          "relation", [](const Check& c) { return std::string(c.relation); }, "'<=', '>=' or '>'")
       .def_readonly("passed", &Check::passed)
       .def_readonly("detail", &Check::detail)
       .def("__repr__", [](const Check& c) {
-        return std::string(c.passed ? "pass " : "FAIL ") + c.name + ": " + std::to_string(c.measured) + " " + c.relation +
-               " " + std::to_string(c.limit);
+        return std::string(c.passed ? "pass " : "FAIL ") + c.name + ": " + std::to_string(c.measured) + " " +
+               c.relation + " " + std::to_string(c.limit);
       });
   py::class_<Verification>(m, "Verification", "The checks of verify(); passed when all passed.")
       .def_readonly("checks", &Verification::checks)

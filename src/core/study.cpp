@@ -33,8 +33,7 @@ std::string table_cell(const std::optional<Individual>& i, bool with_duration) {
 }  // namespace
 
 std::vector<StudyRun> run_study(const Problem& problem, const Options& options, int runs, std::uint64_t first_seed,
-                                const std::function<void(const StudyRun&)>& on_run,
-                                const std::function<bool()>& stop) {
+                                const std::function<void(const StudyRun&)>& on_run, const std::function<bool()>& stop) {
   std::vector<StudyRun> out;
   Options o = options;
   for (int i = 0; i < runs && !(stop && stop()); ++i) {
@@ -72,8 +71,8 @@ std::string study_csv_row(const StudyRun& run) {
 std::string study_table(const std::vector<StudyRun>& runs) {
   std::ostringstream out;
   char line[320];
-  std::snprintf(line, sizeof line, "%6s  %-18s  %-18s  %-26s  %-26s  %9s\n", "seed", "path escape",
-                "path evolved", "duration escape", "duration evolved", "time ms");
+  std::snprintf(line, sizeof line, "%6s  %-18s  %-18s  %-26s  %-26s  %9s\n", "seed", "path escape", "path evolved",
+                "duration escape", "duration evolved", "time ms");
   out << line;
   std::vector<double> path_fitness, trajectory_fitness, seconds;
   int successes = 0;
@@ -91,11 +90,11 @@ std::string study_table(const std::vector<StudyRun>& runs) {
       trajectory_fitness.push_back(r.duration.fitness);
     }
   }
-  std::snprintf(line, sizeof line,
-                "success %d/%zu (%.0f%%); median over successes: path fitness %.5f, F2 %.5f; median wall time %.2f ms\n",
-                successes, runs.size(), runs.empty() ? 0.0 : 100.0 * successes / runs.size(),
-                statistics::median(path_fitness), statistics::median(trajectory_fitness),
-                1e3 * statistics::median(seconds));
+  std::snprintf(
+      line, sizeof line,
+      "success %d/%zu (%.0f%%); median over successes: path fitness %.5f, F2 %.5f; median wall time %.2f ms\n",
+      successes, runs.size(), runs.empty() ? 0.0 : 100.0 * successes / runs.size(), statistics::median(path_fitness),
+      statistics::median(trajectory_fitness), 1e3 * statistics::median(seconds));
   out << line;
   return out.str();
 }

@@ -1,8 +1,8 @@
 #include "io/atomic_file.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace heptaplan {
 
@@ -12,8 +12,8 @@ std::filesystem::path write_temporary(const std::filesystem::path& file, const s
   const std::filesystem::path tmp = file.parent_path() / std::string(".").append(name);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
-                  std::fflush(f) == 0 && (!sync || ::fsync(::fileno(f)) == 0);
+  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0 &&
+                  (!sync || ::fsync(::fileno(f)) == 0);
   if (std::fclose(f) != 0 || !ok) {
     std::filesystem::remove(tmp);
     throw std::runtime_error(tmp.string() + ": write failed");

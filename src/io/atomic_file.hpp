@@ -7,8 +7,7 @@
 namespace heptaplan {
 
 // `content` in a temporary file beside `file` (flushed to disk when `sync`); returns its path.
-std::filesystem::path write_temporary(const std::filesystem::path& file, const std::string& content,
-                                      bool sync = true);
+std::filesystem::path write_temporary(const std::filesystem::path& file, const std::string& content, bool sync = true);
 
 // Writes `content` to `file` by way of a temporary file and a rename. Files that can be redrawn
 // from result.json (the figures) pass sync = false: still atomic, just not flushed.

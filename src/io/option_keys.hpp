@@ -16,17 +16,17 @@ inline constexpr int kMaxSamples = 1'000'001;
 inline constexpr int kMaxLanes = 1024;  // parallel restart chains, each with its own population
 
 // What values a key takes (the field's type says how it is written).
-struct Seed {};                  // any unsigned 64-bit integer
-struct Whole {                   // an integer in [min, max]
+struct Seed {};  // any unsigned 64-bit integer
+struct Whole {   // an integer in [min, max]
   int min = 0, max = std::numeric_limits<int>::max();
 };
-struct Fraction {};              // in [0, 1]
-struct SelectionRate {};         // in [0, 1], and keeps 1 .. population - 1 individuals
+struct Fraction {};       // in [0, 1]
+struct SelectionRate {};  // in [0, 1], and keeps 1 .. population - 1 individuals
 struct Positive {};
 struct NonNegative {};
-struct AnyRange {};              // [lo, hi], lo < hi
-struct RangeFromZero {};         // [lo, hi], 0 <= lo < hi
-struct Choice {};                // one of an enum's names (names_of)
+struct AnyRange {};       // [lo, hi], lo < hi
+struct RangeFromZero {};  // [lo, hi], 0 <= lo < hi
+struct Choice {};         // one of an enum's names (names_of)
 
 // An enum's values in the order its names are listed in messages.
 inline constexpr std::array kOptimizers = {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso,

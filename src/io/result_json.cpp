@@ -38,17 +38,21 @@ json settings_json(const Options& options) {
   json out = json::object();
   option_keys::for_each(options, [&](const char* name, const auto& field, auto) {
     using Field = std::decay_t<decltype(field)>;
-    if constexpr (std::is_same_v<Field, Range>) out[name] = {field.min, field.max};
-    else if constexpr (std::is_enum_v<Field>) out[name] = to_string(field);
-    else out[name] = field;
+    if constexpr (std::is_same_v<Field, Range>)
+      out[name] = {field.min, field.max};
+    else if constexpr (std::is_enum_v<Field>)
+      out[name] = to_string(field);
+    else
+      out[name] = field;
   });
   return out;
 }
 
 json path_json(const Result& r) {
   const PathReport& p = r.path;
-  json out = p.path ? json{{"coefficients", rows_json(*p.path)}, {"fitness", p.fitness}, {"joint_distance", p.joint_distance}}
-                    : json{{"coefficients", nullptr}, {"fitness", 0.0}, {"joint_distance", nullptr}};
+  json out =
+      p.path ? json{{"coefficients", rows_json(*p.path)}, {"fitness", p.fitness}, {"joint_distance", p.joint_distance}}
+             : json{{"coefficients", nullptr}, {"fitness", 0.0}, {"joint_distance", nullptr}};
   out["escape_generation"] = p.escape_generation() ? json(*p.escape_generation()) : json(nullptr);
   out["history"] = p.history;
   out["escape"] = individual_json(p.escape);
@@ -165,10 +169,12 @@ struct SettingReader {
     const json* v = in.find(settings, name);
     if (!v) return;
     const std::string key = std::string("settings.") + name;
-    if constexpr (std::is_same_v<Field, std::uint64_t>) field = in.seed(*v, key);
+    if constexpr (std::is_same_v<Field, std::uint64_t>)
+      field = in.seed(*v, key);
     else if constexpr (std::is_same_v<Field, int> || std::is_same_v<Field, long>)
       field = in.integer<Field>(*v, key, std::numeric_limits<Field>::min(), std::numeric_limits<Field>::max());
-    else if constexpr (std::is_same_v<Field, double>) field = in.number(*v, key);
+    else if constexpr (std::is_same_v<Field, double>)
+      field = in.number(*v, key);
     else if constexpr (std::is_same_v<Field, Range>) {
       const std::vector<double> ends = in.numbers(*v, key);
       if (ends.size() != 2) in.fail(key, "expected [min, max]");
@@ -218,7 +224,8 @@ void read_path(const JsonReader& in, const json& j, const Problem& problem, Path
   if (const json* rows = in.find(path, "coefficients")) p.path = read_rows(in, *rows, problem);
   p.fitness = std::numeric_limits<double>::quiet_NaN();  // not claimed unless given
   if (const json* v = in.find(path, "fitness")) p.fitness = in.number(*v, "path.fitness");
-  if (const json* v = in.find(path, "joint_distance")) p.joint_distance = per_joint(in, *v, "path.joint_distance", problem);
+  if (const json* v = in.find(path, "joint_distance"))
+    p.joint_distance = per_joint(in, *v, "path.joint_distance", problem);
   if (const json* v = in.find(path, "history")) p.history = in.numbers(*v, "path.history");
   if (const json* v = in.find(path, "escape")) p.escape = in.individual(*v, "path.escape");
   if (const json* g = in.find(path, "escape_generation")) {  // the contract's key; escape has the details
@@ -259,7 +266,8 @@ std::optional<double> read_duration(const JsonReader& in, const json& j, const P
     d.feasible = {x[0], x[1]};
   }
   if (const json* v = in.find(t, "binding")) d.binding = in.text(*v, "trajectory.binding");
-  if (const json* v = in.find(t, "torque_certified")) r.certificates.torque = in.boolean(*v, "trajectory.torque_certified");
+  if (const json* v = in.find(t, "torque_certified"))
+    r.certificates.torque = in.boolean(*v, "trajectory.torque_certified");
   if (const json* v = in.find(t, "torque_points_added"))
     d.torque_points_added = in.integer<int>(*v, "trajectory.torque_points_added", 0, 1 << 30);
   if (const json* v = in.find(t, "history")) d.history = in.numbers(*v, "trajectory.history");
@@ -301,20 +309,21 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
 }  // namespace
 
 std::string to_json(const Result& r) {
-  const json out = {{"scene", r.problem},
-                    {"status", to_string(r.status)},
-                    {"seed", r.options.seed},
-                    {"path", path_json(r)},
-                    {"trajectory", trajectory_json(r)},
-                    {"clearance", optional_number(r.certificates.clearance)},
-                    {"certificate", {{"intervals", r.certificates.intervals},
-                                     {"tolerance", 1e-6},
-                                     {"min_clearance", r.options.path.min_clearance}}},
-                    {"settings", settings_json(r.options)},
-                    {"time_limit_reached", r.time_limit_reached},
-                    {"timing", {{"path_seconds", r.timing.path_seconds},
-                                {"duration_seconds", r.timing.duration_seconds},
-                                {"total_seconds", r.timing.total_seconds}}}};
+  const json out = {
+      {"scene", r.problem},
+      {"status", to_string(r.status)},
+      {"seed", r.options.seed},
+      {"path", path_json(r)},
+      {"trajectory", trajectory_json(r)},
+      {"clearance", optional_number(r.certificates.clearance)},
+      {"certificate",
+       {{"intervals", r.certificates.intervals}, {"tolerance", 1e-6}, {"min_clearance", r.options.path.min_clearance}}},
+      {"settings", settings_json(r.options)},
+      {"time_limit_reached", r.time_limit_reached},
+      {"timing",
+       {{"path_seconds", r.timing.path_seconds},
+        {"duration_seconds", r.timing.duration_seconds},
+        {"total_seconds", r.timing.total_seconds}}}};
   return out.dump(2) + "\n";
 }
 
@@ -340,7 +349,8 @@ Result from_json(std::string_view text, const Problem& problem, const std::strin
   read_rest(in, j, r);
   read_path(in, j, problem, r.path);
   if (r.success() && !r.path.path) in.fail("path.coefficients", "missing");
-  if (const auto duration = read_duration(in, j, problem, r)) r.trajectory.emplace(problem.robot, *r.path.path, *duration);
+  if (const auto duration = read_duration(in, j, problem, r))
+    r.trajectory.emplace(problem.robot, *r.path.path, *duration);
   return r;
 }
 

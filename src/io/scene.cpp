@@ -66,8 +66,8 @@ std::string unknown_key(std::string_view name, const std::vector<std::string_vie
 }
 
 bool is_boolean_word(const std::string& s) {
-  static const std::array<std::string_view, 12> words = {
-      "true", "false", "True", "False", "TRUE", "FALSE", "yes", "no", "on", "off", "Yes", "No"};
+  static const std::array<std::string_view, 12> words = {"true", "false", "True", "False", "TRUE", "FALSE",
+                                                         "yes",  "no",    "on",   "off",   "Yes",  "No"};
   return std::find(words.begin(), words.end(), s) != words.end();
 }
 
@@ -96,8 +96,7 @@ class Reader {
       if (!kv.first.IsScalar()) at(kv.first, path_).fail("a key must be a plain name");
       const std::string& name = kv.first.Scalar();
       const Reader entry = at(kv.first, child(name));
-      if (std::find(known.begin(), known.end(), name) == known.end())
-        entry.fail(unknown_key(name, known));
+      if (std::find(known.begin(), known.end(), name) == known.end()) entry.fail(unknown_key(name, known));
       for (const auto& [other, line] : seen)
         if (other == name) entry.fail("duplicate key (first given on line " + std::to_string(line) + ")");
       seen.emplace_back(name, kv.first.Mark().line + 1);
@@ -158,18 +157,24 @@ class Reader {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     const bool whole = !s.empty() && end == s.data() + s.size();
     if (whole && ec == std::errc::result_out_of_range) fail("number out of range: " + text);
-    const bool yaml_special = s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" ||
-                              s == ".Inf" || s == ".INF" || s == "-.inf" || s == "-.Inf" || s == "-.INF";
-    if ((whole && ec == std::errc() && !std::isfinite(v)) || yaml_special)
-      fail("must be a finite number, got " + text);
+    const bool yaml_special = s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == ".Inf" || s == ".INF" ||
+                              s == "-.inf" || s == "-.Inf" || s == "-.INF";
+    if ((whole && ec == std::errc() && !std::isfinite(v)) || yaml_special) fail("must be a finite number, got " + text);
     if (!whole || ec != std::errc()) fail("expected a number, got " + describe());
     return v;
   }
 
-  double positive() const { return checked(number(), [](double v) { return v > 0; }, "must be positive"); }
-  double non_negative() const { return checked(number(), [](double v) { return v >= 0; }, "must be >= 0"); }
+  double positive() const {
+    return checked(
+        number(), [](double v) { return v > 0; }, "must be positive");
+  }
+  double non_negative() const {
+    return checked(
+        number(), [](double v) { return v >= 0; }, "must be >= 0");
+  }
   double fraction() const {
-    return checked(number(), [](double v) { return v >= 0 && v <= 1; }, "must be in [0, 1]");
+    return checked(
+        number(), [](double v) { return v >= 0 && v <= 1; }, "must be in [0, 1]");
   }
 
   // A whole number in [lo, hi] (written in any notation, so 1e2 is 100 but 2.5 is refused).
@@ -242,8 +247,8 @@ class Reader {
 };
 
 Link read_link(const Reader& r) {
-  r.keys({"length", "mass", "max_velocity", "max_acceleration", "max_jerk", "max_torque", "com",
-          "inertia", "joint_limits", "radius"});
+  r.keys({"length", "mass", "max_velocity", "max_acceleration", "max_jerk", "max_torque", "com", "inertia",
+          "joint_limits", "radius"});
   Link link;
   link.length = r.get("length").positive();
   link.mass = r.get("mass").positive();
@@ -294,9 +299,12 @@ World read_world(const Reader& r) {
     const auto polygon = obstacle.find("polygon");
     const auto circle = obstacle.find("circle");
     if (polygon && circle) circle->fail("an obstacle is a polygon or a circle, not both");
-    if (polygon) world.polygons.push_back(read_polygon(*polygon));
-    else if (circle) world.circles.push_back(read_circle(*circle));
-    else obstacle.fail("expected a polygon or a circle");
+    if (polygon)
+      world.polygons.push_back(read_polygon(*polygon));
+    else if (circle)
+      world.circles.push_back(read_circle(*circle));
+    else
+      obstacle.fail("expected a polygon or a circle");
   }
   return world;
 }
@@ -311,8 +319,8 @@ std::vector<double> read_joints(const Reader& r, const Robot& robot) {
     const double v = items[k].number();
     const Link& link = robot.links[k];
     if (v < link.joint_min || v > link.joint_max)
-      items[k].fail(show(v) + " is outside the joint limits [" + show(link.joint_min) + ", " +
-                    show(link.joint_max) + "]");
+      items[k].fail(show(v) + " is outside the joint limits [" + show(link.joint_min) + ", " + show(link.joint_max) +
+                    "]");
     theta.push_back(v);
   }
   return theta;
@@ -456,8 +464,10 @@ void check_nesting(std::string_view text, const std::string& source) {
     for (; i < n && text[i] != '\n'; ++i) {
       const char c = text[i];
       if (quote) {
-        if (c == '\\' && quote == '"' && i + 1 < n && text[i + 1] != '\n') ++i;
-        else if (c == quote) quote = 0;
+        if (c == '\\' && quote == '"' && i + 1 < n && text[i + 1] != '\n')
+          ++i;
+        else if (c == quote)
+          quote = 0;
         continue;
       }
       const bool token_start = i == 0 || std::string_view(" \t\r\n[{,:").find(text[i - 1]) != std::string_view::npos;
@@ -465,9 +475,12 @@ void check_nesting(std::string_view text, const std::string& source) {
         while (i < n && text[i] != '\n') ++i;
         break;
       }
-      if ((c == '\'' || c == '"') && token_start) quote = c;
-      else if (c == '[' || c == '{') too_deep(++flow + block.size(), line);
-      else if ((c == ']' || c == '}') && flow > 0) --flow;
+      if ((c == '\'' || c == '"') && token_start)
+        quote = c;
+      else if (c == '[' || c == '{')
+        too_deep(++flow + block.size(), line);
+      else if ((c == ']' || c == '}') && flow > 0)
+        --flow;
     }
     too_deep(flow + block.size(), line);
     ++i, ++line;
@@ -512,7 +525,8 @@ class DocumentStarts : public YAML::EventHandler {
 
 [[noreturn]] void not_yaml(const YAML::Mark& mark, std::string why, const std::string& source) {
   // The message may quote raw bytes of a binary file.
-  std::replace_if(why.begin(), why.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }, '?');
+  std::replace_if(
+      why.begin(), why.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }, '?');
   Reader({}, "", mark, source).fail("not valid YAML: " + why);
 }
 
@@ -525,7 +539,8 @@ YAML::Node load_document(std::string_view text, const std::string& source) {
   try {
     std::istringstream in(copy);
     YAML::Parser parser(in);
-    while (parser.HandleNextDocument(documents) && !documents.stalled) {}
+    while (parser.HandleNextDocument(documents) && !documents.stalled) {
+    }
     if (documents.stalled) {
       const YAML::Mark at = documents.starts.back();  // the stalled document's (null) node
       const auto pos = static_cast<std::size_t>(at.pos);

@@ -18,8 +18,10 @@ void write_outputs(const std::filesystem::path& folder, const Result& result) {
       throw;
     }
   }
-  if (!csv_tmp.empty()) std::filesystem::rename(csv_tmp, csv_file);
-  else std::filesystem::remove(csv_file);  // a trajectory of an earlier run would mislead
+  if (!csv_tmp.empty())
+    std::filesystem::rename(csv_tmp, csv_file);
+  else
+    std::filesystem::remove(csv_file);  // a trajectory of an earlier run would mislead
   std::filesystem::rename(json_tmp, json_file);
 }
 

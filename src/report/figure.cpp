@@ -41,8 +41,8 @@ double text_width(const std::string& text, double size) {
   for (unsigned char c : text) {
     if ((c & 0xC0) == 0x80) continue;  // UTF-8 continuation byte
     units += c == ' ' || c == '.' || c == ',' || c == 'i' || c == 'l' || c == '1' ? 0.32
-             : (c >= 'A' && c <= 'Z') || c == 'm' || c == 'w'                       ? 0.72
-                                                                                   : 0.6;
+             : (c >= 'A' && c <= 'Z') || c == 'm' || c == 'w'                     ? 0.72
+                                                                                  : 0.6;
   }
   return units * size;
 }

@@ -59,7 +59,7 @@ struct DotMark {
 };
 enum class Anchor { start, middle, end };
 struct TextMark {
-  Point at;  // the baseline point that `anchor` refers to
+  Point at;          // the baseline point that `anchor` refers to
   std::string text;  // UTF-8
   double size = 12.0;
   Rgb color = rgb(0x222222);
@@ -71,9 +71,9 @@ struct TextMark {
 using Mark = std::variant<PathMark, DotMark, TextMark>;
 
 struct Group {
-  std::string id;     // SVG id (may be empty)
-  std::string role;   // SVG class
-  std::string data;   // SVG data-quantity (e.g. "torque"), for tests and the report's script
+  std::string id;    // SVG id (may be empty)
+  std::string role;  // SVG class
+  std::string data;  // SVG data-quantity (e.g. "torque"), for tests and the report's script
   std::vector<Mark> marks;
 };
 

@@ -1,7 +1,7 @@
 // joints.svg: the paper's panels (b)-(f) of Figs. 5-7 stacked on one time axis, every limit dashed.
+#include "core/certify/torque_certificate.hpp"
 #include "core/model/dynamics.hpp"
 #include "report/figures.hpp"
-#include "core/certify/torque_certificate.hpp"
 
 #include "report/plot.hpp"
 
@@ -62,7 +62,8 @@ std::vector<LimitShare> shares(const Problem& s, const JointPath& path, double t
         peak = path.peak(k, q) / std::pow(t, q);  // exact polynomial extremum
       } else {
         const auto& v = c[4][static_cast<std::size_t>(k)];
-        const auto best = std::max_element(v.begin(), v.end(), [](double x, double y) { return std::abs(x) < std::abs(y); });
+        const auto best =
+            std::max_element(v.begin(), v.end(), [](double x, double y) { return std::abs(x) < std::abs(y); });
         const double r0 = static_cast<double>(best - v.begin()) / (kSamples - 1);
         peak = local_torque_peak(s.robot, path, t, k, r0, 1.0 / (kSamples - 1));
       }
@@ -88,8 +89,10 @@ std::vector<std::pair<double, int>> panel_limits(const Robot& robot, const Quant
   std::vector<std::pair<double, int>> limits;
   for (int k = 0; k < robot.dof(); ++k) {
     const Link& link = robot.links[static_cast<std::size_t>(k)];
-    if (quantity.limit) limits.push_back({link.*quantity.limit, k}), limits.push_back({-(link.*quantity.limit), k});
-    else limits.push_back({link.joint_min, k}), limits.push_back({link.joint_max, k});
+    if (quantity.limit)
+      limits.push_back({link.*quantity.limit, k}), limits.push_back({-(link.*quantity.limit), k});
+    else
+      limits.push_back({link.joint_min, k}), limits.push_back({link.joint_max, k});
   }
   return limits;
 }
@@ -103,7 +106,9 @@ TextMark peak_note(const std::vector<LimitShare>& peaks, const Quantity& quantit
   const double share = worst->share();
   return text({kLeft + kWidth, y},
               "peak " + percent(share) + " of its limit (joint " + std::to_string(worst->joint) + ")" +
-                  (share > 1.0 ? ": OVER" : share > 0.9995 ? ", within it" : ""),
+                  (share > 1.0      ? ": OVER"
+                   : share > 0.9995 ? ", within it"
+                                    : ""),
               kSmall, Anchor::end, share <= 1.0 ? kMuted : kOkabeIto[1], "panel-peak");
 }
 
@@ -159,7 +164,8 @@ Figure joints_figure(const Problem& s, const Result& r) {
   tm.bold = true;
   head.marks.push_back(tm);
   std::vector<LegendEntry> entries;
-  for (int k = 0; k < s.robot.dof(); ++k) entries.push_back({"joint " + std::to_string(k + 1), joint_color(k), {}, 2.0});
+  for (int k = 0; k < s.robot.dof(); ++k)
+    entries.push_back({"joint " + std::to_string(k + 1), joint_color(k), {}, 2.0});
   entries.push_back({"limit (\u00b1)", kMuted, {6, 4}, 1.5});
   const double top = legend(head, kLeft, 42, entries, kLeft + kWidth) + 10;
   f.groups.push_back(std::move(head));

@@ -47,7 +47,7 @@ void draw_arm(Group& g, const Axes& a, const Problem& s, const std::vector<Vec2>
 // The title and the legend, wrapped to the plot's width; *bottom is the legend's last row.
 Group header(const Problem& s, const Result& r, bool has_path, double left, double right, double* bottom) {
   Group head{"motion-legend", "legend", "", {}};
-  const std::string outcome = r.trajectory                                      ? ""
+  const std::string outcome = r.trajectory                                 ? ""
                               : r.status == Status::no_collision_free_path ? ": no collision-free path found"
                               : has_path                                   ? ": a path, but no feasible duration"
                                                                            : std::string(": ") + to_string(r.status);
@@ -58,8 +58,10 @@ Group header(const Problem& s, const Result& r, bool has_path, double left, doub
   if (has_path) {
     char arm_label[64];
     if (r.trajectory)
-      std::snprintf(arm_label, sizeof arm_label, "arm every %.2f s, light to dark", r.trajectory->duration() / (kInstants - 1));
-    else std::snprintf(arm_label, sizeof arm_label, "arm at %d instants", kInstants);
+      std::snprintf(arm_label, sizeof arm_label, "arm every %.2f s, light to dark",
+                    r.trajectory->duration() / (kInstants - 1));
+    else
+      std::snprintf(arm_label, sizeof arm_label, "arm at %d instants", kInstants);
     entries.push_back({arm_label, kDark, {}, 3.0});
     entries.push_back({"end-effector path", kTrace, {}, 2.0});
   } else {
@@ -133,7 +135,10 @@ Figure motion_figure(const Problem& s, const Result& r) {
   }
   const Point base = a.at(s.robot.base.x(), s.robot.base.y());
   arm.marks.push_back(PathMark{{{base.x - 7, base.y + 8}, {base.x + 7, base.y + 8}, {base.x, base.y}},
-                               true, stroke(kInk, 1.0), Fill{kInk}, "base"});
+                               true,
+                               stroke(kInk, 1.0),
+                               Fill{kInk},
+                               "base"});
 
   Group trace{"motion-trace", "trace", "", {}};
   std::vector<Point> tip;

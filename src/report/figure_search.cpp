@@ -21,8 +21,15 @@ Group history_panel(const std::string& id, const std::string& title, double left
   g.marks.push_back(text({left, kTop - 12}, title, 13, Anchor::start, kInk, "panel-title"));
   std::get<TextMark>(g.marks.back()).bold = true;
   if (history.empty()) {  // no generations to plot: say why in a framed box instead of empty axes
-    g.marks.push_back(PathMark{{{left, kTop}, {left + kPanelWidth, kTop}, {left + kPanelWidth, kTop + kPanelHeight},
-                                {left, kTop + kPanelHeight}}, true, stroke(kGrid, 1.0), std::nullopt, "frame", 0});
+    g.marks.push_back(PathMark{{{left, kTop},
+                                {left + kPanelWidth, kTop},
+                                {left + kPanelWidth, kTop + kPanelHeight},
+                                {left, kTop + kPanelHeight}},
+                               true,
+                               stroke(kGrid, 1.0),
+                               std::nullopt,
+                               "frame",
+                               0});
     double y = kTop + kPanelHeight / 2 - 10.0 * (static_cast<double>(empty_note.size()) - 1);
     for (const std::string& line : empty_note)
       g.marks.push_back(text({left + kPanelWidth / 2, y}, line, kFont, Anchor::middle, kMuted, "note")), y += 20;
@@ -71,12 +78,14 @@ Figure search_figure(const Result& r) {
   f.height = kTop + kPanelHeight + 52;
   f.title = "Best fitness per generation of the path and duration searches";
   Group head{"search-legend", "legend", "", {}};
-  TextMark t = text({kLeft, 22}, "Search: " + (r.problem.empty() ? std::string("result") : r.problem) + ", " + to_string(r.status), 14);
+  TextMark t =
+      text({kLeft, 22},
+           "Search: " + (r.problem.empty() ? std::string("result") : r.problem) + ", " + to_string(r.status), 14);
   t.bold = true;
   head.marks.push_back(t);
   f.groups.push_back(std::move(head));
-  f.groups.push_back(history_panel("path-search", "Step 1: path (Eq. 8)", kLeft, r.path.history, r.path.escape_generation(),
-                                   {"no history in the result"}, kOkabeIto[0]));
+  f.groups.push_back(history_panel("path-search", "Step 1: path (Eq. 8)", kLeft, r.path.history,
+                                   r.path.escape_generation(), {"no history in the result"}, kOkabeIto[0]));
   std::vector<std::string> note = {"no history in the result"};
   char buffer[96];
   if (!r.path.path) {

@@ -37,19 +37,23 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
     successes += run.result.success();
   }
   Group head{"study-legend", "legend", "", {}};
-  TextMark t = text({kLeft, 22}, "Study: " + (runs.empty() ? std::string() : runs.front().result.problem + ", ") + std::to_string(successes) + " of " + std::to_string(runs.size()) +
-                                     " runs succeeded", 14);
+  TextMark t = text({kLeft, 22},
+                    "Study: " + (runs.empty() ? std::string() : runs.front().result.problem + ", ") +
+                        std::to_string(successes) + " of " + std::to_string(runs.size()) + " runs succeeded",
+                    14);
   t.bold = true;
   head.marks.push_back(t);
   legend(head, kLeft, 48, {{"escaped", kInk, {}, 2, Key::dot}, {"never escaped", kOkabeIto[1], {}, 2, Key::cross}});
-  legend(head, kLeft2, 48, {{"path (Eq. 8)", kOkabeIto[0], {}, 2, Key::dot},
-                           {"trajectory F2 (Eq. 11)", kOkabeIto[2], {}, 2, Key::square}});
+  legend(
+      head, kLeft2, 48,
+      {{"path (Eq. 8)", kOkabeIto[0], {}, 2, Key::dot}, {"trajectory F2 (Eq. 11)", kOkabeIto[2], {}, 2, Key::square}});
   f.groups.push_back(std::move(head));
 
   const double x0 = first - 0.5, x1 = last + 0.5;
 
   Group escape{"study-escape", "panel", "escape", {}};
-  escape.marks.push_back(text({kLeft, kTop - 12}, "Path search: escape generation", 13, Anchor::start, kInk, "panel-title"));
+  escape.marks.push_back(
+      text({kLeft, kTop - 12}, "Path search: escape generation", 13, Anchor::start, kInk, "panel-title"));
   std::get<TextMark>(escape.marks.back()).bold = true;
   Axes a = make_axes(kLeft, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, generations, 4).second, 6, 4);
   integer_ticks(a);
@@ -65,7 +69,8 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
   Group fitness{"study-fitness", "panel", "fitness", {}};
   fitness.marks.push_back(text({kLeft2, kTop - 12}, "Final fitness", 13, Anchor::start, kInk, "panel-title"));
   std::get<TextMark>(fitness.marks.back()).bold = true;
-  Axes b = make_axes(kLeft2, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, best > 0 ? best * 1.08 : 1, 4).second, 6, 4);
+  Axes b =
+      make_axes(kLeft2, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, best > 0 ? best * 1.08 : 1, 4).second, 6, 4);
   integer_ticks(b);
   draw_axes(fitness, b);
   label_x(fitness, b, "seed");
@@ -75,7 +80,8 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
     const double x = static_cast<double>(run.seed);
     fitness.marks.push_back(marker(Key::dot, b.at(x, run.result.path.fitness), kOkabeIto[0], "path-fitness"));
     if (run.result.success())  // a square, so the two series differ in shape as well as colour
-      fitness.marks.push_back(marker(Key::square, b.at(x, run.result.duration.fitness), kOkabeIto[2], "trajectory-fitness"));
+      fitness.marks.push_back(
+          marker(Key::square, b.at(x, run.result.duration.fitness), kOkabeIto[2], "trajectory-fitness"));
   }
   f.groups.push_back(std::move(escape));
   f.groups.push_back(std::move(fitness));

@@ -2,8 +2,8 @@
 
 namespace heptaplan::plot {
 
-Axes make_axes(double left, double top, double width, double height, double x0, double x1, double y0,
-               double y1, int xticks, int yticks) {
+Axes make_axes(double left, double top, double width, double height, double x0, double x1, double y0, double y1,
+               int xticks, int yticks) {
   Axes a{left, top, width, height, {x0, x1, left, left + width}, {y0, y1, top + height, top}, {}, {}};
   a.xticks = nice_ticks(x0, x1, xticks);
   a.yticks = nice_ticks(y0, y1, yticks);
@@ -43,7 +43,8 @@ void draw_axes(Group& g, const Axes& a, bool x_labels) {
     g.marks.push_back(line({{x, a.top}, {x, a.bottom()}}, kGrid, 1.0, "grid"));
     g.marks.push_back(line({{x, a.bottom()}, {x, a.bottom() + 4}}, kInk, 1.0, "tick"));
     if (x_labels)
-      g.marks.push_back(text({x, a.bottom() + 17}, tick_label(v, a.xticks.step), kSmall, Anchor::middle, kInk, "xtick"));
+      g.marks.push_back(
+          text({x, a.bottom() + 17}, tick_label(v, a.xticks.step), kSmall, Anchor::middle, kInk, "xtick"));
   }
   g.marks.push_back(line({{a.left, a.top}, {a.left, a.bottom()}, {a.right(), a.bottom()}}, kInk, 1.0, "frame"));
 }
@@ -66,7 +67,11 @@ Mark marker(Key key, Point p, const Rgb& color, const std::string& role) {
     case Key::dot: return DotMark{p, r, stroke(rgb(0xffffff), 1.0), Fill{color}, role};
     case Key::square:
       return PathMark{{{p.x - r, p.y - r}, {p.x + r, p.y - r}, {p.x + r, p.y + r}, {p.x - r, p.y + r}},
-                      true, stroke(rgb(0xffffff), 1.0), Fill{color}, role, 0};
+                      true,
+                      stroke(rgb(0xffffff), 1.0),
+                      Fill{color},
+                      role,
+                      0};
     case Key::cross:
       return line({{p.x - r, p.y - r}, {p.x + r, p.y + r}, {p.x, p.y}, {p.x - r, p.y + r}, {p.x + r, p.y - r}}, color,
                   2.0, role);

@@ -21,8 +21,8 @@ struct Axes {
 };
 
 // Axes over [x0, x1] x [y0, y1] exactly (widen the ranges first with nice_range if wanted).
-Axes make_axes(double left, double top, double width, double height, double x0, double x1, double y0,
-               double y1, int xticks = 6, int yticks = 4);
+Axes make_axes(double left, double top, double width, double height, double x0, double x1, double y0, double y1,
+               int xticks = 6, int yticks = 4);
 
 // Grid, frame, tick marks; tick labels on the x axis when `x_labels`.
 void draw_axes(Group& g, const Axes& a, bool x_labels = true);

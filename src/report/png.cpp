@@ -71,9 +71,9 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 // back at exit so leak checkers see a clean process.
 void release_fonts_at_exit() {
   static const bool registered = std::atexit([] {
-    cairo_debug_reset_static_data();
-    FcFini();
-  }) == 0;
+                                   cairo_debug_reset_static_data();
+                                   FcFini();
+                                 }) == 0;
   (void)registered;
 }
 

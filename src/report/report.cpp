@@ -24,8 +24,8 @@ void check_fits(const Problem& problem, const Result& result) {
 
 std::string study_svg(const std::vector<StudyRun>& runs) { return to_svg(study_figure(runs)); }
 
-std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Problem& s,
-                                                const Result& r, bool png) {
+std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Problem& s, const Result& r,
+                                                bool png) {
   check_fits(s, r);
   std::vector<std::pair<std::string, std::string>> files;  // name, content
   const Figure motion = motion_figure(s, r), search = search_figure(r);

@@ -39,7 +39,8 @@ nlohmann::json frames_json(const Problem& s, const Result& r) {
     for (const Vec2& x : p.vertices) v.push_back({rounded(x.x()), rounded(x.y())});
     polygons.push_back(v);
   }
-  for (const Circle& c : s.world.circles) circles.push_back({rounded(c.center.x()), rounded(c.center.y()), rounded(c.radius)});
+  for (const Circle& c : s.world.circles)
+    circles.push_back({rounded(c.center.x()), rounded(c.center.y()), rounded(c.radius)});
   const auto flat = [](const std::vector<Vec2>& p) {
     json out = json::array();
     for (const Vec2& v : p) out.push_back(rounded(v.x())), out.push_back(rounded(v.y()));
@@ -89,8 +90,9 @@ bool within_ranges(const Problem& s, const Result& r, std::string* cells) {
 // The limits table: a row per quantity, a column per joint; each peak against its limit.
 std::string limits_table(const Problem& s, const Result& r, const std::vector<LimitShare>& shares) {
   if (shares.empty()) return "<p class=\"note\">No trajectory: nothing to compare with the limits.</p>\n";
-  std::string out = "<table class=\"limits\"><caption>Peaks over the whole motion, as a share of each limit</caption>\n"
-                    "<thead><tr><th scope=\"col\">quantity</th>";
+  std::string out =
+      "<table class=\"limits\"><caption>Peaks over the whole motion, as a share of each limit</caption>\n"
+      "<thead><tr><th scope=\"col\">quantity</th>";
   for (int k = 1; k <= s.robot.dof(); ++k) out += "<th scope=\"col\">joint " + std::to_string(k) + "</th>";
   out += "</tr></thead><tbody>\n<tr><th scope=\"row\">angle <span class=\"unit\">(rad)</span></th>";
   within_ranges(s, r, &out);
@@ -103,9 +105,10 @@ std::string limits_table(const Problem& s, const Result& r, const std::vector<Li
       if (l.quantity != quantity) continue;
       const double pct = 100.0 * l.share();
       out += "<td class=\"" + std::string(l.share() <= 1.0 ? "ok" : "over") + "\"><span class=\"pct\">" +
-             format("%.1f%%", pct) + "</span><span class=\"bar\"><span style=\"width:" +
-             format("%.1f", std::min(pct, 100.0)) + "%\"></span></span><span class=\"abs\">" + format("%.4g", l.peak) +
-             " of " + format("%g", l.limit) + "</span></td>";
+             format("%.1f%%", pct) +
+             "</span><span class=\"bar\"><span style=\"width:" + format("%.1f", std::min(pct, 100.0)) +
+             "%\"></span></span><span class=\"abs\">" + format("%.4g", l.peak) + " of " + format("%g", l.limit) +
+             "</span></td>";
     }
     out += "</tr>\n";
   }
@@ -124,10 +127,11 @@ std::string verdict(const Problem& s, const Result& r, const std::vector<LimitSh
   const bool holds = worst && worst->share() <= 1.0 && within_ranges(s, r, nullptr);
   return std::string("<p class=\"verdict ") + (holds ? "good" : "bad") + "\" id=\"verdict\">" +
          (holds ? "Every limit holds: every joint within its range, " : "A limit is exceeded: ") +
-         std::to_string(shares.size()) + " peaks, the largest " + worst->quantity + " of joint " + std::to_string(worst->joint) + " at " +
-         format("%.1f%%", 100.0 * worst->share()) + " of its limit." +
+         std::to_string(shares.size()) + " peaks, the largest " + worst->quantity + " of joint " +
+         std::to_string(worst->joint) + " at " + format("%.1f%%", 100.0 * worst->share()) + " of its limit." +
          (r.certificates.clearance ? " Certified clearance " + format("%.3g", 1e3 * *r.certificates.clearance) + " mm."
-                                  : std::string()) + "</p>\n";
+                                   : std::string()) +
+         "</p>\n";
 }
 
 std::string summary_table(const Problem& s, const Result& r) {
@@ -138,7 +142,9 @@ std::string summary_table(const Problem& s, const Result& r) {
   if (has_path) out += row("path fitness (Eq. 8)", format("%.6f", r.path.fitness));
   if (r.trajectory) out += row("trajectory fitness F2 (Eq. 11)", format("%.6f", r.duration.fitness));
   const auto& clearance = r.certificates.clearance;
-  out += row("certified clearance", clearance ? format("%.6f m", *clearance) : s.world.empty() ? "no obstacles" : "none");
+  out += row("certified clearance", clearance         ? format("%.6f m", *clearance)
+                                    : s.world.empty() ? "no obstacles"
+                                                      : "none");
   const auto escape = r.path.escape_generation();
   out += row("path search escape", escape ? "generation " + std::to_string(*escape) : "never escaped zero fitness");
   if (r.duration.escape)
@@ -170,15 +176,16 @@ std::string motion_data(const Problem& s, const Result& r) {
 std::string joints_section(const std::string& joints_svg) {
   if (joints_svg.empty()) return "";
   return "<section class=\"card\" aria-labelledby=\"h-joints\"><h2 id=\"h-joints\">Joints against time</h2>\n"
-         "<figure id=\"joints-figure\">" + joints_svg + "</figure></section>\n";
+         "<figure id=\"joints-figure\">" +
+         joints_svg + "</figure></section>\n";
 }
 
 }  // namespace
 
 namespace detail {
 
-std::string report_page(const Problem& s, const Result& r, const std::string& motion_svg,
-                        const std::string& joints_svg, const std::string& search_svg) {
+std::string report_page(const Problem& s, const Result& r, const std::string& motion_svg, const std::string& joints_svg,
+                        const std::string& search_svg) {
   const std::vector<LimitShare> shares = limit_shares(s, r);
   // The texts built here live until the end of the statement, so until the page is filled.
   return report::fill_placeholders(

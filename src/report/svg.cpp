@@ -36,8 +36,10 @@ void attribute(std::string& out, const char* name, const std::string& value) {
 
 void paint(std::string& out, const std::optional<Stroke>& stroke, const std::optional<Fill>& fill) {
   out += " fill=\"";
-  if (fill) color(out, fill->color);
-  else out += "none";
+  if (fill)
+    color(out, fill->color);
+  else
+    out += "none";
   out += '"';
   if (fill && fill->opacity < 1) out += " fill-opacity=\"", number(out, fill->opacity), out += '"';
   if (!stroke) return;

@@ -40,8 +40,7 @@ class Sweep {
     double joint = 0.0;  // the bound for the joint at the start of link k
     for (int k = 0; k < path_.dof(); ++k) {
       const double taylor =
-          half * (std::abs(velocity_[k]) +
-                  half * (0.5 * std::abs(acceleration_[k]) + half * jerk_[k] / 6));
+          half * (std::abs(velocity_[k]) + half * (0.5 * std::abs(acceleration_[k]) + half * jerk_[k] / 6));
       phi += std::min(speed_[k] * half, taylor);
       out[k] = joint + robot_.links[k].length * std::min(phi, 2.0);
       joint = out[k];
@@ -69,8 +68,7 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
     cert.clearance_lower = cert.clearance_upper = inf;
     return cert;
   }
-  if (path.dof() != robot.dof())
-    throw std::invalid_argument("certify_path: the path and the robot differ in joints");
+  if (path.dof() != robot.dof()) throw std::invalid_argument("certify_path: the path and the robot differ in joints");
 
   Sweep sweep(robot, path);
   std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof());

@@ -11,9 +11,9 @@
 namespace heptaplan {
 
 struct CertificateOptions {
-  int initial_intervals = 100;   // the first partition of [0, 1]
-  double tolerance = 1e-6;       // m: how tight the certified clearance must be
-  double min_width = 1e-9;       // narrowest sub-interval before giving up (undecided)
+  int initial_intervals = 100;  // the first partition of [0, 1]
+  double tolerance = 1e-6;      // m: how tight the certified clearance must be
+  double min_width = 1e-9;      // narrowest sub-interval before giving up (undecided)
   long max_intervals = 2'000'000;
   const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
 };
@@ -27,7 +27,7 @@ struct Certificate {
   double clearance_lower = 0.0;
   double clearance_upper = 0.0;  // smallest clearance actually measured, at r = witness
   double witness = 0.0;
-  long intervals = 0;            // sub-intervals examined
+  long intervals = 0;  // sub-intervals examined
 };
 
 // Bounds how far any point of each link can move within a sub-interval of r (from the exact

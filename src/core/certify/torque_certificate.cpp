@@ -1,8 +1,8 @@
 #include "core/certify/torque_certificate.hpp"
 
 #include "core/certify/torque_enclosure.hpp"
-#include "core/model/dynamics.hpp"
 #include "core/math/bisection.hpp"
+#include "core/model/dynamics.hpp"
 #include "heptaplan/trajectory.hpp"
 
 #include <algorithm>
@@ -36,16 +36,18 @@ struct Sample {
   double r = 0.0, width = 0.0;
   int joint = 0;
   // Violations first, then the larger ratio.
-  bool better_than(const Sample& o) const {
-    return violates != o.violates ? violates : ratio > o.ratio;
-  }
+  bool better_than(const Sample& o) const { return violates != o.violates ? violates : ratio > o.ratio; }
 };
 
 class Certifier {
  public:
   Certifier(const Robot& robot, const JointPath& path, double duration, double margin)
-      : robot_(robot), encloser_(robot, path, duration), n_(static_cast<std::size_t>(robot.dof())),
-        mid_(n_), rate_(n_), value_(n_) {
+      : robot_(robot),
+        encloser_(robot, path, duration),
+        n_(static_cast<std::size_t>(robot.dof())),
+        mid_(n_),
+        rate_(n_),
+        value_(n_) {
     for (const Link& link : robot.links) limit_.push_back(link.max_torque * (1.0 - margin));
   }
 
@@ -65,8 +67,7 @@ class Certifier {
       const double ratio = limit_[k] > 0.0 ? bound / limit_[k] : bound > 0.0 ? inf : 0.0;
       nearest = std::max(nearest, std::isnan(ratio) ? inf : ok ? ratio : std::max(ratio, kAboveOne));
       piece.upper = std::max(piece.upper, std::isnan(bound) ? inf : up(bound / max_torque));
-      const Sample sample{mid_[k].mig() > limit_[k], down(mid_[k].mig() / max_torque), m, b - a,
-                          static_cast<int>(k)};
+      const Sample sample{mid_[k].mig() > limit_[k], down(mid_[k].mig() / max_torque), m, b - a, static_cast<int>(k)};
       if (sample.better_than(worst_)) worst_ = sample;
     }
     piece.key = -nearest;
@@ -93,8 +94,8 @@ double torque_abs(const Trajectory& trajectory, int joint, double r, State& buff
 
 }  // namespace
 
-double local_torque_peak(const Robot& robot, const JointPath& path, double duration, int joint,
-                         double r0, double h, double* r_at) {
+double local_torque_peak(const Robot& robot, const JointPath& path, double duration, int joint, double r0, double h,
+                         double* r_at) {
   const Trajectory trajectory(robot, path, duration);
   State buffer;
   double best_r = r0, best = torque_abs(trajectory, joint, r0, buffer);
@@ -123,8 +124,8 @@ double local_torque_peak(const Robot& robot, const JointPath& path, double durat
   return best;
 }
 
-TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, double duration,
-                                 double margin, const TorqueCertificateOptions& options) {
+TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, double duration, double margin,
+                                 const TorqueCertificateOptions& options) {
   TorqueCertificate out;
   if (robot.dof() == 0) {
     out.verdict = Verdict::proven;

@@ -49,11 +49,21 @@ Interval derivative_over(const std::array<Interval, 8>& c, const std::array<Inte
 }  // namespace
 
 TorqueEncloser::TorqueEncloser(const Robot& robot, const JointPath& path, double duration)
-    : robot_(robot), path_(path), n_(static_cast<std::size_t>(robot.dof())),
-      inv_t_(Interval(1.0) / duration), inv_t2_(sqr(inv_t_)),
-      q_(n_), qd_(n_), qdd_(n_), dq_(n_), dqd_(n_), dqdd_(n_), dtau_(n_), links_(n_), dual_links_(n_) {
-  if (path.dof() != robot.dof())
-    throw std::invalid_argument("certify_torque: the path and the robot differ in joints");
+    : robot_(robot),
+      path_(path),
+      n_(static_cast<std::size_t>(robot.dof())),
+      inv_t_(Interval(1.0) / duration),
+      inv_t2_(sqr(inv_t_)),
+      q_(n_),
+      qd_(n_),
+      qdd_(n_),
+      dq_(n_),
+      dqd_(n_),
+      dqdd_(n_),
+      dtau_(n_),
+      links_(n_),
+      dual_links_(n_) {
+  if (path.dof() != robot.dof()) throw std::invalid_argument("certify_torque: the path and the robot differ in joints");
   if (!(duration > 0.0) || !std::isfinite(duration))
     throw std::invalid_argument("certify_torque: the duration must be positive and finite");
 }

@@ -23,8 +23,7 @@ class TorqueEncloser {
 
   // For r in [a, b] and m the midpoint (as rounded): mid[k] encloses tau_k(m), rate[k]
   // dtau_k/dr and value[k] tau_k(r) over all of [a, b].
-  void enclose(double a, double b, std::span<Interval> mid, std::span<Interval> rate,
-               std::span<Interval> value);
+  void enclose(double a, double b, std::span<Interval> mid, std::span<Interval> rate, std::span<Interval> value);
 
  private:
   using DualInterval = dual::Dual<Interval>;

@@ -1,11 +1,11 @@
-#include "core/model/inflated.hpp"
 #include "heptaplan/verify.hpp"
+#include "core/model/inflated.hpp"
 
 #include "core/certify/certificate.hpp"
+#include "core/certify/torque_certificate.hpp"
 #include "core/model/dynamics.hpp"
 #include "core/path/path_search.hpp"
 #include "core/timing/time_scaling.hpp"
-#include "core/certify/torque_certificate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +41,8 @@ class Checks {
 
  private:
   void add(std::string name, double measured, double limit, const char* relation, bool passed, std::string detail) {
-    v_.checks.push_back({std::move(name), measured, limit, relation, passed && std::isfinite(measured),
-                         std::move(detail)});
+    v_.checks.push_back(
+        {std::move(name), measured, limit, relation, passed && std::isfinite(measured), std::move(detail)});
   }
   Verification v_;
 };
@@ -54,8 +54,7 @@ void check_boundaries(Checks& c, const Problem& s, const JointPath& p) {
   for (int k = 0; k < p.dof(); ++k) {
     const auto i = static_cast<std::size_t>(k);
     worst = std::max({worst, std::abs(p.value(k, 0.0) - s.start[i]), std::abs(p.value(k, 1.0) - s.goal[i])});
-    for (int d = 1; d <= 2; ++d)
-      worst = std::max({worst, std::abs(p.value(k, 0.0, d)), std::abs(p.value(k, 1.0, d))});
+    for (int d = 1; d <= 2; ++d) worst = std::max({worst, std::abs(p.value(k, 0.0, d)), std::abs(p.value(k, 1.0, d))});
   }
   c.at_most("start, goal, rest at both ends", worst, kBoundaryTolerance,
             "largest deviation of angle, velocity or acceleration at r = 0 and r = 1");
@@ -100,8 +99,8 @@ void check_collisions(Checks& c, const Problem& s, const JointPath& p, const Res
   if (margin > 0) {
     // The links grown by the margin must be collision-free: a proof that the clearance exceeds it.
     const Certificate grown = certify_path(inflated(s.robot, margin), s.world, p);
-    c.at_least("continuous certificate with links grown by min_clearance",
-               grown.verdict == Verdict::proven ? 1.0 : 0.0, 1.0,
+    c.at_least("continuous certificate with links grown by min_clearance", grown.verdict == Verdict::proven ? 1.0 : 0.0,
+               1.0,
                "certified clearance above " + std::to_string(margin) + " m: lower bound " +
                    std::to_string(grown.clearance_lower + margin) + " m");
     if (r.certificates.clearance)
@@ -110,8 +109,7 @@ void check_collisions(Checks& c, const Problem& s, const JointPath& p, const Res
   if (const auto& claimed = r.certificates.clearance) {
     // The claim must be a lower bound of the true minimum, and within the tolerance of it.
     c.at_most("claimed clearance is not above the measured", *claimed, sampled + kClaimTolerance);
-    c.at_least("claimed clearance is within 1e-6 m of the certified", *claimed,
-               cert.clearance_lower - kClaimTolerance);
+    c.at_least("claimed clearance is within 1e-6 m of the certified", *claimed, cert.clearance_lower - kClaimTolerance);
   }
 }
 

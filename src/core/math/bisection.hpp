@@ -23,8 +23,8 @@ struct BisectionLeaf {
 
 struct BisectionLimits {
   long max_leaves = std::numeric_limits<long>::max();  // no leaf is split once this many were examined
-  double min_width = 0.0;              // nor a leaf this narrow or without a midpoint strictly inside
-  const Deadline* deadline = nullptr;  // nor any once it expires (read every 256 leaves examined)
+  double min_width = 0.0;                              // nor a leaf this narrow or without a midpoint strictly inside
+  const Deadline* deadline = nullptr;                  // nor any once it expires (read every 256 leaves examined)
 };
 
 // The heap's "less": true when y is examined before x. Leaves of one partition never share a
@@ -50,11 +50,9 @@ struct Bisection {
 // violated there, which ends the search at once. settle(weakest) -> Verdict: proven or
 // violated end the search; undecided splits the leaf, first calling on_split(midpoint), then
 // examining its left half, then its right. The first partition is `pieces` equal leaves.
-template <class Leaf, class Examine, class Settle, class Order = LeftmostOfTheLowest,
-          class OnSplit = NoSplitHook>
-Bisection<Leaf> best_first_bisection(double lo, double hi, int pieces, const BisectionLimits& limits,
-                                     Examine&& examine, Settle&& settle, Order later = {},
-                                     OnSplit&& on_split = {}) {
+template <class Leaf, class Examine, class Settle, class Order = LeftmostOfTheLowest, class OnSplit = NoSplitHook>
+Bisection<Leaf> best_first_bisection(double lo, double hi, int pieces, const BisectionLimits& limits, Examine&& examine,
+                                     Settle&& settle, Order later = {}, OnSplit&& on_split = {}) {
   constexpr long kPollEvery = 256;  // leaves between reads of the clock
   Bisection<Leaf> out;
   std::vector<Leaf>& heap = out.leaves;

@@ -12,24 +12,43 @@ struct Dual {
   T v{}, d{};
 };
 
-template <class T> Dual<T> operator+(const Dual<T>& a, const Dual<T>& b) { return {a.v + b.v, a.d + b.d}; }
-template <class T> Dual<T> operator-(const Dual<T>& a, const Dual<T>& b) { return {a.v - b.v, a.d - b.d}; }
-template <class T> Dual<T> operator-(const Dual<T>& a) { return {-a.v, -a.d}; }
-template <class T> Dual<T> operator-(const Dual<T>& a, double b) { return {a.v - b, a.d}; }
-template <class T> Dual<T> operator*(const Dual<T>& a, const Dual<T>& b) {
+template <class T>
+Dual<T> operator+(const Dual<T>& a, const Dual<T>& b) {
+  return {a.v + b.v, a.d + b.d};
+}
+template <class T>
+Dual<T> operator-(const Dual<T>& a, const Dual<T>& b) {
+  return {a.v - b.v, a.d - b.d};
+}
+template <class T>
+Dual<T> operator-(const Dual<T>& a) {
+  return {-a.v, -a.d};
+}
+template <class T>
+Dual<T> operator-(const Dual<T>& a, double b) {
+  return {a.v - b, a.d};
+}
+template <class T>
+Dual<T> operator*(const Dual<T>& a, const Dual<T>& b) {
   return {a.v * b.v, a.v * b.d + a.d * b.v};
 }
-template <class T> Dual<T> operator*(double a, const Dual<T>& b) { return {a * b.v, a * b.d}; }
-template <class T> Dual<T> sin(const Dual<T>& a) {
+template <class T>
+Dual<T> operator*(double a, const Dual<T>& b) {
+  return {a * b.v, a * b.d};
+}
+template <class T>
+Dual<T> sin(const Dual<T>& a) {
   using std::cos, std::sin;
   return {sin(a.v), cos(a.v) * a.d};
 }
-template <class T> Dual<T> cos(const Dual<T>& a) {
+template <class T>
+Dual<T> cos(const Dual<T>& a) {
   using std::cos, std::sin;
   return {cos(a.v), -(sin(a.v) * a.d)};
 }
 // v's own square where T has one (an interval's is tighter than v * v).
-template <class T> Dual<T> sqr(const Dual<T>& a) {
+template <class T>
+Dual<T> sqr(const Dual<T>& a) {
   if constexpr (requires { sqr(a.v); })
     return {sqr(a.v), 2.0 * (a.v * a.d)};
   else

@@ -29,10 +29,12 @@ Interval periodic(Interval x, double (*f)(double), double at_max, double at_min)
 }  // namespace
 
 Interval sin(Interval x) {
-  return periodic(x, [](double v) { return std::sin(v); }, pi / 2, -pi / 2);
+  return periodic(
+      x, [](double v) { return std::sin(v); }, pi / 2, -pi / 2);
 }
 Interval cos(Interval x) {
-  return periodic(x, [](double v) { return std::cos(v); }, 0.0, pi);
+  return periodic(
+      x, [](double v) { return std::cos(v); }, 0.0, pi);
 }
 
 }  // namespace heptaplan::interval

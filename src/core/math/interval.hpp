@@ -9,12 +9,8 @@
 namespace heptaplan::interval {
 
 // Outward rounding: x - d with d >= ulp(x) rounds (monotonically, to nearest) strictly below x.
-inline double down(double x) {
-  return x - (std::abs(x) * 0x1p-52 + std::numeric_limits<double>::denorm_min());
-}
-inline double up(double x) {
-  return x + (std::abs(x) * 0x1p-52 + std::numeric_limits<double>::denorm_min());
-}
+inline double down(double x) { return x - (std::abs(x) * 0x1p-52 + std::numeric_limits<double>::denorm_min()); }
+inline double up(double x) { return x + (std::abs(x) * 0x1p-52 + std::numeric_limits<double>::denorm_min()); }
 
 // A closed interval [lo, hi].
 struct Interval {

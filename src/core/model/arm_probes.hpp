@@ -21,8 +21,7 @@ namespace heptaplan::probes {
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 
 inline Box bounds_of(const Vec2& a, const Vec2& b) {
-  return {std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
-          std::max(a.y(), b.y())};
+  return {std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())};
 }
 
 inline Box bounds_of(const Polygon& p) {
@@ -46,8 +45,7 @@ inline double polygon_distance(const Probe& l, const Polygon& p, const Box& pbox
   const auto& v = p.vertices;
   for (std::size_t i = 0, n = v.size(); i < n && best > 0; ++i) {
     const Vec2& q = v[(i + 1) % n];
-    if (l.box.gap2(bounds_of(v[i], q)) <= best * best)
-      best = std::min(best, distance(l.s, Segment{v[i], q}));
+    if (l.box.gap2(bounds_of(v[i], q)) <= best * best) best = std::min(best, distance(l.s, Segment{v[i], q}));
   }
   return best > 0 && pbox.has(l.s.a) && contains(p, l.s.a) ? 0.0 : best;
 }
@@ -58,8 +56,7 @@ inline bool polygon_within(const Probe& l, const Polygon& p, const Box& pbox, do
   const auto& v = p.vertices;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     const Vec2& q = v[(i + 1) % n];
-    if (l.box.gap2(bounds_of(v[i], q)) <= r * r && distance(l.s, Segment{v[i], q}) <= r)
-      return true;
+    if (l.box.gap2(bounds_of(v[i], q)) <= r * r && distance(l.s, Segment{v[i], q}) <= r) return true;
   }
   return pbox.has(l.s.a) && contains(p, l.s.a);
 }
@@ -95,8 +92,8 @@ class Links {
 // world.polygons (`Ids`: any range of std::size_t), and a polygon's box as box_of(i).
 
 template <class Ids, class BoxOf>
-bool collides_with(const Robot& robot, const World& world, std::span<const Probe> links,
-                   const Ids& circles, const Ids& polygons, const BoxOf& box_of) {
+bool collides_with(const Robot& robot, const World& world, std::span<const Probe> links, const Ids& circles,
+                   const Ids& polygons, const BoxOf& box_of) {
   for (std::size_t i : circles)
     for (std::size_t k = 0; k < links.size(); ++k)
       if (distance(links[k].s, world.circles[i]) <= robot.links[k].radius) return true;
@@ -141,8 +138,8 @@ ArmDeficit deficit_of(const Robot& robot, const World& world, std::span<const st
 // only for what is nearer than the current minimum (plus the link's radius), in order, as the
 // minimum it returns depends on that order to the last bit.
 template <class BoxOf>
-double polygon_clearance(const Robot& robot, const World& world, std::span<const Probe> links,
-                         double clearance, const BoxOf& box_of) {
+double polygon_clearance(const Robot& robot, const World& world, std::span<const Probe> links, double clearance,
+                         const BoxOf& box_of) {
   for (std::size_t i = 0; i < world.polygons.size(); ++i) {
     const Box pbox = box_of(i);
     for (std::size_t k = 0; k < links.size(); ++k) {

@@ -26,8 +26,8 @@ bool intersect(const Segment& s, const Segment& t) {
   const double d1 = orient(t.a, t.b, s.a), d2 = orient(t.a, t.b, s.b);
   const double d3 = orient(s.a, s.b, t.a), d4 = orient(s.a, s.b, t.b);
   if (opposite(d1, d2) && opposite(d3, d4)) return true;
-  return (d1 == 0 && within(t, s.a)) || (d2 == 0 && within(t, s.b)) ||
-         (d3 == 0 && within(s, t.a)) || (d4 == 0 && within(s, t.b));
+  return (d1 == 0 && within(t, s.a)) || (d2 == 0 && within(t, s.b)) || (d3 == 0 && within(s, t.a)) ||
+         (d4 == 0 && within(s, t.b));
 }
 
 // Squared distance from p to s; one division at most, as this sits in the collision loop.
@@ -42,9 +42,7 @@ double distance2(const Vec2& p, const Segment& s) {
   return c * c / len2;
 }
 
-bool on_boundary(const Segment& edge, const Vec2& p) {
-  return orient(edge.a, edge.b, p) == 0 && within(edge, p);
-}
+bool on_boundary(const Segment& edge, const Vec2& p) { return orient(edge.a, edge.b, p) == 0 && within(edge, p); }
 
 // Whether every vertex lies within tiny_area / |c0 cf| of the line through c0 and the vertex
 // cf farthest from it.
@@ -61,19 +59,15 @@ bool flat(const std::vector<Vec2>& c, double tiny_area) {
 // that folds back over its neighbour (with n >= 4, as flat polygons are caught before) puts a
 // vertex on a non-adjacent edge. Edge i joins c[i] and c[i + 1]; keep maps c's indices to the
 // caller's, for the message.
-std::optional<std::string> self_intersection(const std::vector<Vec2>& c,
-                                             const std::vector<std::size_t>& keep) {
+std::optional<std::string> self_intersection(const std::vector<Vec2>& c, const std::vector<std::size_t>& keep) {
   const std::size_t n = c.size();
   auto edge = [&](std::size_t i) { return Segment{c[i], c[(i + 1) % n]}; };
-  auto name = [&](std::size_t i) {
-    return std::to_string(keep[i]) + "-" + std::to_string(keep[(i + 1) % n]);
-  };
+  auto name = [&](std::size_t i) { return std::to_string(keep[i]) + "-" + std::to_string(keep[(i + 1) % n]); };
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing vertex
       if (intersect(edge(i), edge(j)))
-        return "self-intersecting: edge " + name(i) + " crosses edge " + name(j) +
-               " (0-based vertex indices)";
+        return "self-intersecting: edge " + name(i) + " crosses edge " + name(j) + " (0-based vertex indices)";
     }
   }
   return std::nullopt;
@@ -86,13 +80,10 @@ double distance(const Vec2& p, const Segment& s) { return std::sqrt(distance2(p,
 double distance(const Segment& s, const Segment& t) {
   if (intersect(s, t)) return 0.0;
   // Disjoint segments: the closest pair always involves an endpoint of one of them.
-  return std::sqrt(
-      std::min({distance2(s.a, t), distance2(s.b, t), distance2(t.a, s), distance2(t.b, s)}));
+  return std::sqrt(std::min({distance2(s.a, t), distance2(s.b, t), distance2(t.a, s), distance2(t.b, s)}));
 }
 
-double distance(const Segment& s, const Circle& c) {
-  return std::max(0.0, distance(c.center, s) - c.radius);
-}
+double distance(const Segment& s, const Circle& c) { return std::max(0.0, distance(c.center, s) - c.radius); }
 
 double distance(const Segment& s, const Polygon& p) {
   // A segment that enters the polygon without an endpoint inside must cross an edge, and one
@@ -160,8 +151,10 @@ std::vector<Polygon> triangulate(const Polygon& polygon) {
   if (signed_area(Polygon{v}) < 0) std::reverse(v.begin(), v.end());
   for (std::size_t i = 0; v.size() > 3 && i < v.size();) {
     const std::size_t n = v.size();
-    if (orient(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) == 0) v.erase(v.begin() + static_cast<long>(i)), i = 0;
-    else ++i;
+    if (orient(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) == 0)
+      v.erase(v.begin() + static_cast<long>(i)), i = 0;
+    else
+      ++i;
   }
   std::vector<Polygon> out;
   while (v.size() > 3) {
@@ -170,7 +163,7 @@ std::vector<Polygon> triangulate(const Polygon& polygon) {
     for (std::size_t i = 0; i < n && ear == n; ++i) {
       const Vec2 &a = v[(i + n - 1) % n], &b = v[i], &c = v[(i + 1) % n];
       if (orient(a, b, c) <= 0) continue;  // a reflex corner is no ear
-      bool empty = true;  // no other vertex inside or on the candidate triangle
+      bool empty = true;                   // no other vertex inside or on the candidate triangle
       for (std::size_t j = 0; j < n && empty; ++j) {
         if (j == i || j == (i + 1) % n || j == (i + n - 1) % n) continue;
         empty = !(orient(a, b, v[j]) >= 0 && orient(b, c, v[j]) >= 0 && orient(c, a, v[j]) >= 0);

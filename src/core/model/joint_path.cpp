@@ -69,8 +69,7 @@ void JointPath::evaluate(double r, int d, std::span<double> out) const {
 }
 
 double JointPath::peak(int joint, int d) const {
-  const auto [lo, hi] =
-      extrema(derivative_coefficients(joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
+  const auto [lo, hi] = extrema(derivative_coefficients(joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
   return std::max(std::abs(lo), std::abs(hi));
 }
 

@@ -36,8 +36,7 @@ std::vector<Vec2> joint_positions(const Robot& robot, std::span<const double> th
 }
 
 std::optional<double> shift_into_limits(double angle, double lo, double hi) {
-  if (!std::isfinite(angle) || !std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
-    return std::nullopt;
+  if (!std::isfinite(angle) || !std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return std::nullopt;
   const double mid = 0.5 * lo + 0.5 * hi;
   // angle + 2 pi k rounds, so a shift meant to land exactly on a limit may miss it by a few
   // ulps: accept that and clamp, so the result is always inside [lo, hi].

@@ -37,9 +37,8 @@ S square(const S& x) {
 // (written as the Eigen Vec2 code it replaced evaluated it), even where another grouping of
 // the same sums would give narrower intervals.
 template <class S>
-void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> qd,
-                  std::span<const S> qdd, const Vec2& gravity, std::span<S> tau,
-                  std::span<NewtonEulerLink<S>> links) {
+void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> qd, std::span<const S> qdd,
+                  const Vec2& gravity, std::span<S> tau, std::span<NewtonEulerLink<S>> links) {
   using std::cos, std::sin;
   const std::size_t n = robot.links.size();
 

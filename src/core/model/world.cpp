@@ -1,5 +1,5 @@
-#include "core/model/world_queries.hpp"
 #include "heptaplan/world.hpp"
+#include "core/model/world_queries.hpp"
 
 #include "core/model/arm_probes.hpp"
 #include "core/model/geometry_queries.hpp"
@@ -34,18 +34,15 @@ double distance_to_world(const Segment& segment, const World& world) {
 
 // The loops run obstacle by obstacle so that each polygon's box is computed once per pose.
 
-void link_clearances(const Robot& robot, const World& world, std::span<const double> theta,
-                     std::span<double> out) {
+void link_clearances(const Robot& robot, const World& world, std::span<const double> theta, std::span<double> out) {
   const auto links = Links(robot, theta);
   const auto probes = links.probes();
   std::fill(out.begin(), out.end(), inf);
   for (const Circle& c : world.circles)
-    for (std::size_t k = 0; k < probes.size(); ++k)
-      out[k] = std::min(out[k], distance(probes[k].s, c));
+    for (std::size_t k = 0; k < probes.size(); ++k) out[k] = std::min(out[k], distance(probes[k].s, c));
   for (const Polygon& p : world.polygons) {
     const Box pbox = bounds_of(p);
-    for (std::size_t k = 0; k < probes.size(); ++k)
-      out[k] = polygon_distance(probes[k], p, pbox, out[k]);
+    for (std::size_t k = 0; k < probes.size(); ++k) out[k] = polygon_distance(probes[k], p, pbox, out[k]);
   }
   for (std::size_t k = 0; k < probes.size(); ++k) out[k] -= robot.links[k].radius;
 }
@@ -75,8 +72,8 @@ std::vector<std::vector<Polygon>> convex_pieces(const World& world) {
 ArmDeficit arm_deficit(const Robot& robot, const World& world, std::span<const std::vector<Polygon>> pieces,
                        std::span<const double> theta, double margin) {
   const auto links = Links(robot, theta);
-  return deficit_of(robot, world, pieces, links.probes(), margin, all(world.circles.size()),
-                    all(world.polygons.size()), box_on_the_fly(world));
+  return deficit_of(robot, world, pieces, links.probes(), margin, all(world.circles.size()), all(world.polygons.size()),
+                    box_on_the_fly(world));
 }
 
 }  // namespace heptaplan

@@ -66,8 +66,10 @@ const Near& near_arm(const WorldIndex::Tree& tree, const Robot& robot, std::span
   near.circles.clear();
   near.polygons.clear();
   auto keep = [&](const Entry& e) {
-    if (e.second < tree.circles) near.circles.push_back(e.second);
-    else near.polygons.push_back(e.second - tree.circles);
+    if (e.second < tree.circles)
+      near.circles.push_back(e.second);
+    else
+      near.polygons.push_back(e.second - tree.circles);
   };
   for (std::size_t k = 0; k < links.size(); ++k) {
     const Box& b = links[k].box;
@@ -90,8 +92,10 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
   double best = inf;
   auto visit = boost::make_function_output_iterator([&](const Entry& e) {
     const std::size_t id = e.second;
-    if (id < tree.circles) best = std::min(best, distance(l.s, world.circles[id]));
-    else if (polygons) best = polygon_distance(l, world.polygons[id - tree.circles], tree.polygon_boxes[id - tree.circles], best);
+    if (id < tree.circles)
+      best = std::min(best, distance(l.s, world.circles[id]));
+    else if (polygons)
+      best = polygon_distance(l, world.polygons[id - tree.circles], tree.polygon_boxes[id - tree.circles], best);
   });
   const TreeBox box = tree_box(l.box);
   auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };

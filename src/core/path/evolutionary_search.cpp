@@ -8,6 +8,7 @@
 #include "core/path/feasibility.hpp"
 #include "core/path/path_search.hpp"
 
+#include <tbb/parallel_for.h>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/algorithms/de.hpp>
@@ -15,7 +16,6 @@
 #include <pagmo/algorithms/sade.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <optional>
@@ -24,13 +24,12 @@
 namespace heptaplan {
 namespace {
 
-// Measured on the bundled scenes (docs/benchmarks.md): see docs/method.md.
-constexpr long kDefaultEvaluations = 2500;
-constexpr int kStallGenerations = 15;   // generations without a better champion before a restart
-constexpr double kCollapsed = 1e-9;     // population spread (unit box) that also means a stall
-constexpr int kCertifyEvery = 10;       // generations between certifications of a pending champion
-constexpr int kFruitlessRestarts = 3;   // restarts in a row that improve on no incumbent: converged
-constexpr long kNoPathExtension = 8;    // a lane without a certified path may spend this many budgets
+constexpr long kDefaultEvaluations = 2500;  // the budget docs/method.md chose by measurement
+constexpr int kStallGenerations = 15;       // generations without a better champion before a restart
+constexpr double kCollapsed = 1e-9;         // population spread (unit box) that also means a stall
+constexpr int kCertifyEvery = 10;           // generations between certifications of a pending champion
+constexpr int kFruitlessRestarts = 3;       // restarts in a row that improve on no incumbent: converged
+constexpr long kNoPathExtension = 8;        // a lane without a certified path may spend this many budgets
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser: well-spread seeds from small inputs
   x += 0x9E3779B97F4A7C15ull;
@@ -48,8 +47,7 @@ pagmo::algorithm make_algorithm(Optimizer kind, unsigned seed) {
       return pagmo::algorithm(pagmo::cmaes(1, -1, -1, -1, -1, 0.3, 1e-12, 1e-12, true, true, seed));
     case Optimizer::sade: return pagmo::algorithm(pagmo::sade(1, 2, 1, 1e-12, 1e-12, true, seed));
     case Optimizer::de: return pagmo::algorithm(pagmo::de(1, 0.8, 0.9, 2, 1e-12, 1e-12, seed));
-    case Optimizer::pso:
-      return pagmo::algorithm(pagmo::pso(1, 0.7298, 2.05, 2.05, 0.5, 5, 2, 4, true, seed));
+    case Optimizer::pso: return pagmo::algorithm(pagmo::pso(1, 0.7298, 2.05, 2.05, 0.5, 5, 2, 4, true, seed));
     case Optimizer::paper_ga: break;
   }
   throw std::invalid_argument("evolutionary_search: not a pagmo optimizer");
@@ -94,7 +92,11 @@ struct LaneResult {
 class Lane {
  public:
   Lane(const Problem& problem, const Options& options, int index, long budget, const Deadline& deadline)
-      : problem_(problem), options_(options), deadline_(deadline), evaluator_(problem, options), budget_(budget),
+      : problem_(problem),
+        options_(options),
+        deadline_(deadline),
+        evaluator_(problem, options),
+        budget_(budget),
         seed_(mix(options.seed ^ mix(static_cast<std::uint64_t>(index) + 1))),
         kind_(options.path.optimizer),
         size_(options.path.population > 0 ? options.path.population : default_population(kind_)),
@@ -108,12 +110,15 @@ class Lane {
       if (deadline_.expired()) break;  // the single place where the deadline stops the search
       population_ = algorithm_.evolve(population_);
       const double f = population_.champion_f()[0];
-      if (f < last_champion_ * (1 - 1e-12)) last_champion_ = f, stalled_ = 0;
-      else ++stalled_;
+      if (f < last_champion_ * (1 - 1e-12))
+        last_champion_ = f, stalled_ = 0;
+      else
+        ++stalled_;
       if (f < out_.least_objective) {
         out_.least_objective = f;
         out_.violation = 0.0;  // the offsets ascend: the last one below f is its tier's
-        for (double offset : {evaluator_.infeasible_offset(), evaluator_.coarse_offset(), evaluator_.out_of_range_offset()})
+        for (double offset :
+             {evaluator_.infeasible_offset(), evaluator_.coarse_offset(), evaluator_.out_of_range_offset()})
           if (f >= offset) out_.violation = f - offset;
       }
       if (f < evaluator_.infeasible_offset() && (!out_.best || f < out_.best->distance))
@@ -166,8 +171,8 @@ class Lane {
   // becomes the incumbent; else the r where it fails is checked from now on.
   void consider() {
     const Incumbent candidate = *std::exchange(pending_, std::nullopt);
-    const CandidateCheck check =
-        certify_candidate(problem_, evaluator_.world_index(), options_, chromosome::decode(problem_, candidate.genes), deadline_);
+    const CandidateCheck check = certify_candidate(problem_, evaluator_.world_index(), options_,
+                                                   chromosome::decode(problem_, candidate.genes), deadline_);
     if (check.certified) {
       out_.best = candidate;
       if (!out_.first) out_.first = out_.best;
@@ -205,7 +210,7 @@ class Lane {
   long used_ = 0;
   double last_champion_ = 0.0;
   int stalled_ = 0;
-  int fruitless_ = 0;                 // restarts in a row after which the incumbent stayed the same
+  int fruitless_ = 0;  // restarts in a row after which the incumbent stayed the same
   double distance_at_restart_ = 0.0;
   std::optional<Incumbent> pending_;  // the shortest feasible at the checked points, not yet certified
   LaneResult out_;
@@ -218,7 +223,9 @@ PathSearchResult evolutionary_search(const Problem& problem, const Options& opti
   const long total = options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations;
   const long budget = (total + lanes - 1) / lanes;
   std::vector<LaneResult> results(static_cast<std::size_t>(lanes));
-  tbb::parallel_for(0, lanes, [&](int i) { results[static_cast<std::size_t>(i)] = Lane(problem, options, i, budget, deadline).run(); });
+  tbb::parallel_for(0, lanes, [&](int i) {
+    results[static_cast<std::size_t>(i)] = Lane(problem, options, i, budget, deadline).run();
+  });
 
   // Lanes in index order, so ties go to the lower index whatever finished first.
   PathSearchResult out;
@@ -239,7 +246,8 @@ PathSearchResult evolutionary_search(const Problem& problem, const Options& opti
   out.ga.history.assign(generations, 0.0);
   for (const LaneResult& r : results)
     for (std::size_t g = 0; g < generations; ++g)
-      if (!r.history.empty()) out.ga.history[g] = std::max(out.ga.history[g], r.history[std::min(g, r.history.size() - 1)]);
+      if (!r.history.empty())
+        out.ga.history[g] = std::max(out.ga.history[g], r.history[std::min(g, r.history.size() - 1)]);
   for (const LaneResult& r : results)
     if (r.first && (!out.ga.escape || r.first->generation < out.ga.escape->generation))
       out.ga.escape = Individual{r.first->genes, 1.0 / r.first->distance, r.first->generation};

@@ -1,8 +1,8 @@
 #include "core/path/feasibility.hpp"
 
+#include "core/model/geometry_queries.hpp"
 #include "core/path/chromosome.hpp"
 #include "core/path/path_search.hpp"
-#include "core/model/geometry_queries.hpp"
 #include "heptaplan/world.hpp"
 
 #include <algorithm>
@@ -51,9 +51,14 @@ double deficit_bound(const Problem& s, const Options& o) {
 }  // namespace
 
 PathEvaluator::PathEvaluator(const Problem& problem, const Options& options)
-    : problem_(problem), options_(options), samples_(static_cast<std::size_t>(std::max(2, options.samples))), index_(problem.world),
-      pieces_(convex_pieces(problem.world)), intervals_(simpson_intervals(options.samples)),
-      offset_(distance_bound(problem, options)), coarse_offset_(offset_ + deficit_bound(problem, options)),
+    : problem_(problem),
+      options_(options),
+      samples_(static_cast<std::size_t>(std::max(2, options.samples))),
+      index_(problem.world),
+      pieces_(convex_pieces(problem.world)),
+      intervals_(simpson_intervals(options.samples)),
+      offset_(distance_bound(problem, options)),
+      coarse_offset_(offset_ + deficit_bound(problem, options)),
       out_of_range_offset_(coarse_offset_ + deficit_bound(problem, options)) {
   const int n = std::max(2, options.samples);
   for (int i = 0; i < n; ++i) {
@@ -99,7 +104,8 @@ PathEvaluation PathEvaluator::operator()(std::span<const double> genes) const {
   auto pass = [&](bool coarse) {
     for (std::size_t i = 0; i < basis_.size(); ++i) {
       if ((i % kCoarse == 0 && i < samples_) != coarse) continue;
-      const ArmDeficit d = arm_deficit(robot, index_, pieces_, std::span<const double>(theta.data() + i * n, n), margin);
+      const ArmDeficit d =
+          arm_deficit(robot, index_, pieces_, std::span<const double>(theta.data() + i * n, n), margin);
       deficit += d.deficit;
       contact = contact || d.collides;
       ++counted;

@@ -2,16 +2,16 @@
 // violates the constraints, and a ranking in which any feasible path beats any infeasible one,
 // less violation wins among infeasible paths and higher fitness (Eq. 8) among feasible ones.
 // The joint ranges come first: a path that leaves them at a checked point ranks below every
-// path that keeps them, and only then are collisions measured. The joint pass costs a tenth of
-// the collision pass and rejects most random chromosomes (84-96% on the bundled scenes).
+// path that keeps them, and only then are collisions measured. The joint pass is the cheap one,
+// and it rejects most random chromosomes (docs/method.md has the numbers).
 // Collisions are then measured coarse to fine: at every kCoarse-th of the `samples` points
 // first, and at all checked points only for a path clear at those; a path clear at the coarse
 // points ranks above every path that is not.
 #pragma once
 
 #include "core/model/world_index.hpp"
-#include "heptaplan/joint_path.hpp"
 #include "core/path/chromosome.hpp"
+#include "heptaplan/joint_path.hpp"
 #include "heptaplan/options.hpp"
 #include "heptaplan/problem.hpp"
 
@@ -22,13 +22,13 @@
 namespace heptaplan {
 
 struct PathEvaluation {
-  bool feasible = false;   // at every checked r: joints in range, no contact, clearance >= margin
-  bool in_range = false;   // at every checked r: joints in range
-  bool fine = false;       // in range and clear at the coarse points: measured at all of them
+  bool feasible = false;  // at every checked r: joints in range, no contact, clearance >= margin
+  bool in_range = false;  // at every checked r: joints in range
+  bool fine = false;      // in range and clear at the coarse points: measured at all of them
   // Mean over the checked r of the joint-limit excess (rad) when !in_range, else mean over
   // the coarse (!fine) or all (fine) checked points of the clearance deficit (m); 0 when feasible.
   double violation = 0.0;
-  double distance = 0.0;   // f_1 + ... + f_N of Eq. 9 (computed for feasible paths only)
+  double distance = 0.0;  // f_1 + ... + f_N of Eq. 9 (computed for feasible paths only)
   double fitness() const { return feasible ? 1.0 / distance : 0.0; }  // Eq. 8
 };
 
@@ -73,7 +73,7 @@ class PathEvaluator {
   std::vector<std::vector<Polygon>> pieces_;
   std::vector<double> r_;
   std::vector<chromosome::Basis> basis_;  // at each checked point
-  int intervals_;                              // Simpson intervals of Eq. 9, from options.samples
+  int intervals_;                         // Simpson intervals of Eq. 9, from options.samples
   double offset_, coarse_offset_, out_of_range_offset_;
 };
 

@@ -30,9 +30,12 @@ class Random {
 class Ga {
  public:
   Ga(int genes, const GaOptions& o, const Fitness& f, const Certify& c)
-      : genes_(genes), options_(o), fitness_(f), certify_(c), random_(o.seed),
-        keep_(std::clamp(static_cast<int>(std::lround(o.selection_rate * o.population)), 1,
-                         o.population - 1)) {}
+      : genes_(genes),
+        options_(o),
+        fitness_(f),
+        certify_(c),
+        random_(o.seed),
+        keep_(std::clamp(static_cast<int>(std::lround(o.selection_rate * o.population)), 1, o.population - 1)) {}
 
   GaResult run() {
     population_.resize(static_cast<std::size_t>(options_.population));
@@ -92,12 +95,10 @@ class Ga {
   // Uniform re-draws of randomly chosen genes of anyone but the best.
   void mutate() {
     const int n = options_.population;
-    const auto count = static_cast<long>(
-        std::ceil(options_.mutation_rate * (n - 1) * genes_ - 1e-9));
+    const auto count = static_cast<long>(std::ceil(options_.mutation_rate * (n - 1) * genes_ - 1e-9));
     for (long i = 0; i < count; ++i) {
       Member& m = population_[static_cast<std::size_t>(1 + random_.below(n - 1))];
-      m.genes[static_cast<std::size_t>(random_.below(genes_))] =
-          random_.uniform(options_.gene_min, options_.gene_max);
+      m.genes[static_cast<std::size_t>(random_.below(genes_))] = random_.uniform(options_.gene_min, options_.gene_max);
       m.evaluated = m.certified = false;
     }
   }
@@ -131,8 +132,7 @@ class Ga {
   void record(int generation) {
     const Member& top = population_[0];
     result_.history.push_back(top.fitness);
-    if (generation == 1 || top.fitness > result_.best.fitness)
-      result_.best = {top.genes, top.fitness, generation};
+    if (generation == 1 || top.fitness > result_.best.fitness) result_.best = {top.genes, top.fitness, generation};
     if (!result_.escape && top.fitness > 0.0) result_.escape = result_.best;
   }
 
@@ -148,10 +148,8 @@ class Ga {
 
 }  // namespace
 
-GaResult run_genetic_algorithm(int genes, const GaOptions& options, const Fitness& fitness,
-                               const Certify& certify) {
-  if (genes < 1 || options.population < 2 || options.generations < 1 ||
-      !(options.gene_min < options.gene_max))
+GaResult run_genetic_algorithm(int genes, const GaOptions& options, const Fitness& fitness, const Certify& certify) {
+  if (genes < 1 || options.population < 2 || options.generations < 1 || !(options.gene_min < options.gene_max))
     throw std::invalid_argument("run_genetic_algorithm: invalid options");
   return Ga(genes, options, fitness, certify).run();
 }

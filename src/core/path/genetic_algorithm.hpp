@@ -15,22 +15,21 @@ namespace heptaplan {
 
 struct GaOptions {
   int population = 20;
-  int generations = 100;         // generation 1 is the random initial population
+  int generations = 100;  // generation 1 is the random initial population
   double mutation_rate = 0.3;
-  double selection_rate = 0.5;   // fraction of the population kept each generation (elitist)
+  double selection_rate = 0.5;  // fraction of the population kept each generation (elitist)
   double gene_min = -100.0;
   double gene_max = 100.0;
   std::uint64_t seed = 1;
   const Deadline* deadline = nullptr;  // checked before each generation after the first
 };
 
-
 struct GaResult {
-  Individual best;                    // the best at the end (fitness 0 if none escaped)
-  std::optional<Individual> escape;   // the first best with non-zero fitness
-  std::vector<double> history;          // best fitness of each generation
-  long evaluations = 0;                 // fitness calls made
-  long rejected = 0;                    // best candidates that failed `certify`
+  Individual best;                   // the best at the end (fitness 0 if none escaped)
+  std::optional<Individual> escape;  // the first best with non-zero fitness
+  std::vector<double> history;       // best fitness of each generation
+  long evaluations = 0;              // fitness calls made
+  long rejected = 0;                 // best candidates that failed `certify`
 };
 
 using Fitness = std::function<double(std::span<const double> genes)>;

@@ -1,5 +1,5 @@
-#include "core/model/inflated.hpp"
 #include "core/path/path_search.hpp"
+#include "core/model/inflated.hpp"
 
 #include "core/math/polynomial.hpp"
 #include "heptaplan/world.hpp"
@@ -121,7 +121,8 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
   const WorldIndex world(problem.world);
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = chromosome::decode(problem, genes);
-    return within_joint_limits(problem.robot, p) && certify_path(robot, world, p, certify_options).verdict == Verdict::proven;
+    return within_joint_limits(problem.robot, p) &&
+           certify_path(robot, world, p, certify_options).verdict == Verdict::proven;
   };
 
   PathSearchResult out;
@@ -136,8 +137,9 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
 }  // namespace
 
 PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline) {
-  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga ? paper_ga(problem, options, deadline)
-                                                                        : evolutionary_search(problem, options, deadline);
+  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga
+                             ? paper_ga(problem, options, deadline)
+                             : evolutionary_search(problem, options, deadline);
   if (!out.found) return out;
   const int intervals = simpson_intervals(options.samples);
   out.joint_distance.clear();

@@ -37,16 +37,16 @@ class PathFitness {
 };
 
 struct PathSearchResult {
-  bool found = false;                // a path passed the samples and the continuous certificate
-  JointPath path;                    // the best path (certified when found)
-  double fitness = 0.0;              // Eq. 8
+  bool found = false;                  // a path passed the samples and the continuous certificate
+  JointPath path;                      // the best path (certified when found)
+  double fitness = 0.0;                // Eq. 8
   std::vector<double> joint_distance;  // f_k of Eq. 9
-  GaResult ga;                       // the paper's GA, or the same record of a pagmo optimizer
-  Certificate certificate;           // of `path` with the links grown by min_clearance (when found)
+  GaResult ga;                         // the paper's GA, or the same record of a pagmo optimizer
+  Certificate certificate;             // of `path` with the links grown by min_clearance (when found)
   Optimizer optimizer = Optimizer::paper_ga;
-  int restarts = 0;                  // pagmo optimizers: fresh populations after a stall
-  int samples_added = 0;             // pagmo optimizers: points of r added where a certificate found contact
-  double violation = 0.0;            // feasibility.hpp's measure of the best (0 when found)
+  int restarts = 0;        // pagmo optimizers: fresh populations after a stall
+  int samples_added = 0;   // pagmo optimizers: points of r added where a certificate found contact
+  double violation = 0.0;  // feasibility.hpp's measure of the best (0 when found)
 };
 
 // options.path.optimizer selects the search:
@@ -60,8 +60,7 @@ struct PathSearchResult {
 PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline = {});
 // The pagmo search alone, without the final tight certificate and Eq. 9 distances that
 // search_path adds to whatever either search found.
-PathSearchResult evolutionary_search(const Problem& problem, const Options& options,
-                                     const Deadline& deadline = {});
+PathSearchResult evolutionary_search(const Problem& problem, const Options& options, const Deadline& deadline = {});
 
 // Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
 // of the robot grown by min_clearance. On failure, `witness` is an r where it fails.

@@ -1,8 +1,8 @@
 // The peaks a result claims, computed once from the duration profile of its path.
 #pragma once
 
-#include "heptaplan/result.hpp"
 #include "core/timing/time_scaling.hpp"
+#include "heptaplan/result.hpp"
 
 namespace heptaplan {
 

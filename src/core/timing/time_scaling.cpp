@@ -1,8 +1,8 @@
 #include "core/timing/time_scaling.hpp"
 
-#include "core/model/dynamics.hpp"
 #include "core/certify/torque_certificate.hpp"
 #include "core/math/bisection.hpp"
+#include "core/model/dynamics.hpp"
 
 #include <algorithm>
 #include <array>
@@ -111,8 +111,8 @@ struct UInterval {
 };
 
 // Over torque parts at points r (row-major [j * dof + k]).
-UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inertial,
-                            const std::vector<double>& gravity, const std::vector<double>& r) {
+UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inertial, const std::vector<double>& gravity,
+                            const std::vector<double>& r) {
   UInterval u;
   const auto dof = static_cast<std::size_t>(robot.dof());
   std::size_t binding_j = 0, binding_k = 0;
@@ -211,8 +211,8 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   // The first round runs even after the deadline: a path that certifies quickly still gets a
   // duration, while the certificate itself gives up (undecided) soon after the deadline.
   for (int round = 0; round < kMaxCuttingRounds && (round == 0 || !deadline.expired()); ++round) {
-    DurationResult out = duration_interval(
-        kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
+    DurationResult out =
+        duration_interval(kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
     if (!out.found) return out;
     bool certified = true;
     for (const double t : {out.feasible_min, out.feasible_max}) {
@@ -266,8 +266,7 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
   return out;
 }
 
-DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const Options& o,
-                           const Deadline& deadline) {
+DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const Options& o, const Deadline& deadline) {
   // Eq. 10 at the samples: T meets the kinematic limits and the torque limits at the samples
   // exactly when T >= the kinematic bound and 1/T^2 lies in the samples' torque interval.
   const double kinematic = kinematic_bound(robot, p).duration;

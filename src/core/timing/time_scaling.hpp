@@ -43,13 +43,13 @@ double torque_ratio(const Robot& robot, const DurationProfile& profile, double d
 
 struct DurationResult {
   bool found = false;
-  double duration = 0.0;                     // s
-  double fitness = 0.0;                      // F2 = 1 / duration_cost
+  double duration = 0.0;                          // s
+  double fitness = 0.0;                           // F2 = 1 / duration_cost
   double feasible_min = 0.0, feasible_max = 0.0;  // the feasible set of T (exact solver)
-  std::string binding;                       // which limit sets feasible_min
-  bool torque_certified = false;             // torque proven within its limit for all r, all T in the interval
-  int torque_points_added = 0;               // local torque peaks added to the check grid
-  std::optional<GaResult> ga;                // the paper's GA, when it was used
+  std::string binding;                            // which limit sets feasible_min
+  bool torque_certified = false;                  // torque proven within its limit for all r, all T in the interval
+  int torque_points_added = 0;                    // local torque peaks added to the check grid
+  std::optional<GaResult> ga;                     // the paper's GA, when it was used
 };
 
 // The exact feasible interval of T (feasible_min, feasible_max, binding; found false when
@@ -57,17 +57,17 @@ struct DurationResult {
 // the local peaks between grid points that the torque certificate finds, until every T in
 // the interval is certified for all r (torque_certified). Every solver here gives up, or keeps
 // the best certified answer so far, once `deadline` expires.
-DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile,
-                                  const Options& options, const Deadline& deadline = {});
+DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile, const Options& options,
+                                  const Deadline& deadline = {});
 
 // Global optimum of Eq. 11 over the exactly computed feasible interval of T: branch and bound
 // on T with a rigorous lower bound of the torque term on each sub-interval.
-DurationResult exact_duration(const Robot& robot, const DurationProfile& profile,
-                              const Options& options, const Deadline& deadline = {});
+DurationResult exact_duration(const Robot& robot, const DurationProfile& profile, const Options& options,
+                              const Deadline& deadline = {});
 
 // The paper's GA over T in duration_range with Eq. 10's death penalty (kinematic limits
 // exact, torque at the samples); the best is re-checked on the full torque grid.
-DurationResult ga_duration(const Robot& robot, const DurationProfile& profile,
-                           const Options& options, const Deadline& deadline = {});
+DurationResult ga_duration(const Robot& robot, const DurationProfile& profile, const Options& options,
+                           const Deadline& deadline = {});
 
 }  // namespace heptaplan

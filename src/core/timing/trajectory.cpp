@@ -1,7 +1,7 @@
 #include "heptaplan/trajectory.hpp"
 
-#include "heptaplan/kinematics.hpp"
 #include "core/model/dynamics.hpp"
+#include "heptaplan/kinematics.hpp"
 
 #include <algorithm>
 #include <stdexcept>
