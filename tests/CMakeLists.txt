@@ -126,3 +126,16 @@ add_test(NAME consumer_of_installed_core
     "-DCXX_FLAGS=${consumer_cxx_flags}" "-DLINKER_FLAGS=${consumer_linker_flags}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer.cmake)
 set_tests_properties(consumer_of_installed_core PROPERTIES TIMEOUT 300 LABELS install)
+
+# The code stays in the house style (.clang-format); listed as disabled without clang-format.
+find_program(HEPTAPLAN_CLANG_FORMAT NAMES clang-format clang-format-14)
+file(GLOB_RECURSE heptaplan_formatted CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp ${PROJECT_SOURCE_DIR}/include/*.hpp
+  ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.hpp ${PROJECT_SOURCE_DIR}/examples/*.cpp
+  ${PROJECT_SOURCE_DIR}/python/src/*.cpp ${PROJECT_SOURCE_DIR}/python/src/*.hpp)
+add_test(NAME clang_format COMMAND ${HEPTAPLAN_CLANG_FORMAT} --dry-run --Werror ${heptaplan_formatted})
+set_tests_properties(clang_format PROPERTIES LABELS lint TIMEOUT 120)
+if(NOT HEPTAPLAN_CLANG_FORMAT)
+  set_tests_properties(clang_format PROPERTIES DISABLED TRUE)
+  message(STATUS "clang-format not found: the style check (clang_format) is disabled")
+endif()

@@ -37,7 +37,7 @@ TEST(Deadline, GaStopsAfterTheFirstGenerationOnceExpired) {
   o.deadline = &expired;
   const GaResult cut = run_genetic_algorithm(2, o, f);
   EXPECT_EQ(cut.history.size(), 1u);
-  EXPECT_EQ(cut.evaluations, o.population);
+  EXPECT_EQ(cut.evaluations, o.genetic.population);
   EXPECT_TRUE(expired.reached());
 }
 

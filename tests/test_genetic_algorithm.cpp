@@ -100,7 +100,7 @@ TEST(GeneticAlgorithm, ReevaluatesOnlyNewOrMutatedIndividuals) {
 TEST(GeneticAlgorithm, RefusesInvalidOptions) {
   const Fitness f = [](std::span<const double>) { return 1.0; };
   GaOptions o;
-  o.population = 1;
+  o.genetic.population = 1;
   EXPECT_THROW(run_genetic_algorithm(2, o, f), std::invalid_argument);
   EXPECT_THROW(run_genetic_algorithm(0, GaOptions{}, f), std::invalid_argument);
 }

@@ -35,13 +35,14 @@ class Ga {
         fitness_(f),
         certify_(c),
         random_(o.seed),
-        keep_(std::clamp(static_cast<int>(std::lround(o.selection_rate * o.population)), 1, o.population - 1)) {}
+        keep_(std::clamp(static_cast<int>(std::lround(o.genetic.selection_rate * o.genetic.population)), 1,
+                         o.genetic.population - 1)) {}
 
   GaResult run() {
-    population_.resize(static_cast<std::size_t>(options_.population));
+    population_.resize(static_cast<std::size_t>(options_.genetic.population));
     for (Member& m : population_) {
       m.genes.resize(static_cast<std::size_t>(genes_));
-      for (double& g : m.genes) g = random_.uniform(options_.gene_min, options_.gene_max);
+      for (double& g : m.genes) g = random_.uniform(options_.genes.min, options_.genes.max);
     }
     for (int generation = 1; generation <= options_.generations; ++generation) {
       if (generation > 1 && options_.deadline && options_.deadline->expired()) break;
@@ -56,7 +57,7 @@ class Ga {
  private:
   // Children of rank-weighted parent pairs replace everyone below the kept elite.
   void breed() {
-    const int n = options_.population;
+    const int n = options_.genetic.population;
     std::vector<Member> next(population_.begin(), population_.begin() + keep_);
     while (static_cast<int>(next.size()) < n) {
       const Member& mother = population_[static_cast<std::size_t>(pick_parent())];
@@ -94,11 +95,12 @@ class Ga {
 
   // Uniform re-draws of randomly chosen genes of anyone but the best.
   void mutate() {
-    const int n = options_.population;
-    const auto count = static_cast<long>(std::ceil(options_.mutation_rate * (n - 1) * genes_ - 1e-9));
+    const int n = options_.genetic.population;
+    const auto count = static_cast<long>(std::ceil(options_.genetic.mutation_rate * (n - 1) * genes_ - 1e-9));
     for (long i = 0; i < count; ++i) {
       Member& m = population_[static_cast<std::size_t>(1 + random_.below(n - 1))];
-      m.genes[static_cast<std::size_t>(random_.below(genes_))] = random_.uniform(options_.gene_min, options_.gene_max);
+      m.genes[static_cast<std::size_t>(random_.below(genes_))] =
+          random_.uniform(options_.genes.min, options_.genes.max);
       m.evaluated = m.certified = false;
     }
   }
@@ -149,7 +151,8 @@ class Ga {
 }  // namespace
 
 GaResult run_genetic_algorithm(int genes, const GaOptions& options, const Fitness& fitness, const Certify& certify) {
-  if (genes < 1 || options.population < 2 || options.generations < 1 || !(options.gene_min < options.gene_max))
+  if (genes < 1 || options.genetic.population < 2 || options.generations < 1 ||
+      !(options.genes.min < options.genes.max))
     throw std::invalid_argument("run_genetic_algorithm: invalid options");
   return Ga(genes, options, fitness, certify).run();
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/deadline.hpp"
+#include "heptaplan/options.hpp"
 #include "heptaplan/result.hpp"  // Individual
 
 #include <cstdint>
@@ -14,12 +15,9 @@
 namespace heptaplan {
 
 struct GaOptions {
-  int population = 20;
-  int generations = 100;  // generation 1 is the random initial population
-  double mutation_rate = 0.3;
-  double selection_rate = 0.5;  // fraction of the population kept each generation (elitist)
-  double gene_min = -100.0;
-  double gene_max = 100.0;
+  GeneticOptions genetic;      // population, mutation rate, selection rate (elitist)
+  int generations = 100;       // generation 1 is the random initial population
+  Range genes{-100.0, 100.0};  // every gene's range
   std::uint64_t seed = 1;
   const Deadline* deadline = nullptr;  // checked before each generation after the first
 };

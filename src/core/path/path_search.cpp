@@ -107,12 +107,9 @@ namespace {
 
 PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadline& deadline) {
   const PathFitness fitness(problem, o);
-  const GaOptions ga{.population = o.ga.population,
+  const GaOptions ga{.genetic = o.ga,
                      .generations = o.path.generations,
-                     .mutation_rate = o.ga.mutation_rate,
-                     .selection_rate = o.ga.selection_rate,
-                     .gene_min = o.path.coefficients.min,
-                     .gene_max = o.path.coefficients.max,
+                     .genes = o.path.coefficients,
                      .seed = o.seed,
                      .deadline = &deadline};
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };

@@ -283,12 +283,9 @@ DurationResult ga_duration(const Robot& robot, const DurationProfile& p, const O
     return out.found && genes[0] >= out.feasible_min && genes[0] <= out.feasible_max;
   };
   // A stream of its own, so the duration search does not replay the path search's draws.
-  const GaOptions ga{.population = o.ga.population,
+  const GaOptions ga{.genetic = o.ga,
                      .generations = o.duration.generations,
-                     .mutation_rate = o.ga.mutation_rate,
-                     .selection_rate = o.ga.selection_rate,
-                     .gene_min = o.duration.range.min,
-                     .gene_max = o.duration.range.max,
+                     .genes = o.duration.range,
                      .seed = o.seed ^ 0x9E3779B97F4A7C15ull,
                      .deadline = &deadline};
   out.ga = run_genetic_algorithm(1, ga, fitness, certify);
