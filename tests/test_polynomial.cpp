@@ -29,9 +29,9 @@ std::vector<double> from_roots(const std::vector<double>& roots, double scale = 
 
 TEST(Polynomial, EvaluateAndDerivative) {
   const std::vector<double> p{1.0, -2.0, 3.0};  // 1 - 2x + 3x^2
-  EXPECT_DOUBLE_EQ(evaluate(p, 2.0), 9.0);
-  EXPECT_EQ(derivative(p), (std::vector<double>{-2.0, 6.0}));
-  EXPECT_EQ(derivative(std::vector<double>{5.0}), (std::vector<double>{0.0}));
+  EXPECT_DOUBLE_EQ(polynomial::evaluate(p, 2.0), 9.0);
+  EXPECT_EQ(polynomial::derivative(p), (std::vector<double>{-2.0, 6.0}));
+  EXPECT_EQ(polynomial::derivative(std::vector<double>{5.0}), (std::vector<double>{0.0}));
 }
 
 TEST(Polynomial, FindsKnownSimpleRootsOfRandomPolynomials) {
@@ -49,7 +49,7 @@ TEST(Polynomial, FindsKnownSimpleRootsOfRandomPolynomials) {
     std::vector<double> inside;
     for (double r : roots)
       if (r >= 0.0 && r <= 1.0) inside.push_back(r);
-    const std::vector<double> found = real_roots(p, 0.0, 1.0);
+    const std::vector<double> found = polynomial::real_roots(p, 0.0, 1.0);
     ASSERT_EQ(found.size(), inside.size()) << "trial " << trial;
     for (std::size_t i = 0; i < inside.size(); ++i) EXPECT_NEAR(found[i], inside[i], 1e-9);
   }
@@ -57,21 +57,21 @@ TEST(Polynomial, FindsKnownSimpleRootsOfRandomPolynomials) {
 
 TEST(Polynomial, FindsDoubleRootAndEndpointRoots) {
   const auto p = from_roots({0.3, 0.3, 0.8});  // touches zero at 0.3
-  const auto roots = real_roots(p, 0.0, 1.0);
+  const auto roots = polynomial::real_roots(p, 0.0, 1.0);
   ASSERT_EQ(roots.size(), 2u);
   EXPECT_NEAR(roots[0], 0.3, 1e-7);
   EXPECT_NEAR(roots[1], 0.8, 1e-12);
   const auto q = from_roots({0.0, 1.0, 0.5});
-  const auto ends = real_roots(q, 0.0, 1.0);
+  const auto ends = polynomial::real_roots(q, 0.0, 1.0);
   ASSERT_EQ(ends.size(), 3u);
   EXPECT_DOUBLE_EQ(ends.front(), 0.0);
   EXPECT_DOUBLE_EQ(ends.back(), 1.0);
 }
 
 TEST(Polynomial, NoRootsForConstantsAndRootlessPolynomials) {
-  EXPECT_TRUE(real_roots(std::vector<double>{0.0, 0.0}, 0.0, 1.0).empty());
-  EXPECT_TRUE(real_roots(std::vector<double>{2.0}, 0.0, 1.0).empty());
-  EXPECT_TRUE(real_roots(std::vector<double>{1.0, 0.0, 1.0}, -5.0, 5.0).empty());  // 1 + x^2
+  EXPECT_TRUE(polynomial::real_roots(std::vector<double>{0.0, 0.0}, 0.0, 1.0).empty());
+  EXPECT_TRUE(polynomial::real_roots(std::vector<double>{2.0}, 0.0, 1.0).empty());
+  EXPECT_TRUE(polynomial::real_roots(std::vector<double>{1.0, 0.0, 1.0}, -5.0, 5.0).empty());  // 1 + x^2
 }
 
 TEST(Polynomial, ExtremaMatchDenseSampling) {
@@ -80,10 +80,10 @@ TEST(Polynomial, ExtremaMatchDenseSampling) {
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<double> p(1 + trial % 8);
     for (double& c : p) c = u(rng);
-    const auto [lo, hi] = extrema(p, 0.0, 1.0);
+    const auto [lo, hi] = polynomial::extrema(p, 0.0, 1.0);
     double sampled_lo = INFINITY, sampled_hi = -INFINITY;
     for (int i = 0; i <= 100000; ++i) {
-      const double y = evaluate(p, i / 100000.0);
+      const double y = polynomial::evaluate(p, i / 100000.0);
       sampled_lo = std::min(sampled_lo, y);
       sampled_hi = std::max(sampled_hi, y);
     }

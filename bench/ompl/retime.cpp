@@ -195,10 +195,11 @@ Measures measure(const Robot& robot, const WaypointTrajectory& tr) {
 double joint_travel(const JointPath& path) {
   double total = 0.0;
   for (const Coefficients& c : path.joints) {
-    std::vector<double> r = real_roots(derivative(c), 0.0, 1.0);
+    std::vector<double> r = polynomial::real_roots(polynomial::derivative(c), 0.0, 1.0);
     r.insert(r.begin(), 0.0);
     r.push_back(1.0);
-    for (std::size_t i = 1; i < r.size(); ++i) total += std::abs(evaluate(c, r[i]) - evaluate(c, r[i - 1]));
+    for (std::size_t i = 1; i < r.size(); ++i)
+      total += std::abs(polynomial::evaluate(c, r[i]) - polynomial::evaluate(c, r[i - 1]));
   }
   return total;
 }

@@ -1,11 +1,11 @@
 #include "heptaplan/verify.hpp"
-#include "core/model/inflated.hpp"
 
 #include "core/certify/certificate.hpp"
 #include "core/certify/torque_certificate.hpp"
-#include "core/model/dynamics.hpp"
+#include "core/model/inflated.hpp"
 #include "core/path/path_search.hpp"
 #include "core/timing/time_scaling.hpp"
+#include "heptaplan/trajectory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -113,20 +113,14 @@ void check_collisions(Checks& c, const Problem& s, const JointPath& p, const Res
   }
 }
 
-// Calls f(tau) with the joint torques at `points` evenly spaced values of r, from the
-// real-time derivatives of the path timed to t.
+// Calls f(tau) with the joint torques at `points` evenly spaced values of r of the path timed to t.
 template <class F>
 void for_each_torque(const Robot& robot, const JointPath& p, double t, int points, F&& f) {
-  const auto n = static_cast<std::size_t>(p.dof());
-  std::vector<double> q(n), qd(n), qdd(n), tau(n);
+  const Trajectory trajectory(robot, p, t);
+  State state;
   for (int i = 0; i < points; ++i) {
-    const double r = static_cast<double>(i) / (points - 1);
-    p.evaluate(r, 0, q);
-    p.evaluate(r, 1, qd);
-    p.evaluate(r, 2, qdd);
-    for (std::size_t k = 0; k < n; ++k) qd[k] /= t, qdd[k] /= t * t;
-    inverse_dynamics(robot, q, qd, qdd, robot.gravity, tau);
-    f(std::as_const(tau));
+    trajectory.state_at(static_cast<double>(i) / (points - 1), state);
+    f(std::as_const(state.torque));
   }
 }
 

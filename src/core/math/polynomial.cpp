@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace heptaplan {
+namespace heptaplan::polynomial {
 namespace {
 
 // Drops trailing exact zeros so the degree is the true one.
@@ -103,4 +103,4 @@ std::pair<double, double> extrema(std::span<const double> coefficients, double l
   return {min, max};
 }
 
-}  // namespace heptaplan
+}  // namespace heptaplan::polynomial

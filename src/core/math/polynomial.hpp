@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace heptaplan {
+namespace heptaplan::polynomial {
 
 // p(x) by Horner's rule.
 double evaluate(std::span<const double> coefficients, double x);
@@ -23,4 +23,4 @@ std::vector<double> real_roots(std::span<const double> coefficients, double lo, 
 // ends and at the real roots of p'.
 std::pair<double, double> extrema(std::span<const double> coefficients, double lo, double hi);
 
-}  // namespace heptaplan
+}  // namespace heptaplan::polynomial

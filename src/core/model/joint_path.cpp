@@ -13,7 +13,7 @@ namespace {
 // Coefficients of the d-th derivative of a 7th-degree polynomial (8 - d of them).
 std::vector<double> derivative_coefficients(const Coefficients& c, int d) {
   std::vector<double> out(c.begin(), c.end());
-  for (int i = 0; i < d; ++i) out = derivative(out);
+  for (int i = 0; i < d; ++i) out = polynomial::derivative(out);
   return out;
 }
 
@@ -69,13 +69,14 @@ void JointPath::evaluate(double r, int d, std::span<double> out) const {
 }
 
 double JointPath::peak(int joint, int d) const {
-  const auto [lo, hi] = extrema(derivative_coefficients(joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
+  const auto [lo, hi] =
+      polynomial::extrema(derivative_coefficients(joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
   return std::max(std::abs(lo), std::abs(hi));
 }
 
 std::pair<double, double> JointPath::range(int joint) const {
   const Coefficients& c = joints[static_cast<std::size_t>(joint)];
-  return extrema(std::vector<double>(c.begin(), c.end()), 0.0, 1.0);
+  return polynomial::extrema(std::vector<double>(c.begin(), c.end()), 0.0, 1.0);
 }
 
 }  // namespace heptaplan

@@ -90,7 +90,7 @@ CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world
   for (int k = 0; k < path.dof(); ++k) {
     const Link& link = problem.robot.links[static_cast<std::size_t>(k)];
     const Coefficients& c = path.joints[static_cast<std::size_t>(k)];
-    for (double r : real_roots(derivative(c), 0.0, 1.0)) {
+    for (double r : polynomial::real_roots(polynomial::derivative(c), 0.0, 1.0)) {
       const double q = path.value(k, r), excess = std::max(link.joint_min - q, q - link.joint_max);
       if (excess > worst) worst = excess, out.witness = r;
     }
