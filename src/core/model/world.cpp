@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <ranges>
 #include <vector>
 
 namespace heptaplan {
@@ -15,8 +14,21 @@ using namespace probes;
 
 namespace {
 
-// Every obstacle, in order.
-auto all(std::size_t count) { return std::views::iota(std::size_t{0}, count); }
+// The indices 0 .. count - 1: every obstacle of a kind. (A hand-made range: clang 14, the fuzz
+// build's compiler, cannot use libstdc++ 12's std::views::iota.)
+struct AllIndices {
+  struct Iterator {
+    std::size_t i;
+    std::size_t operator*() const { return i; }
+    Iterator& operator++() { return ++i, *this; }
+    bool operator!=(const Iterator& other) const { return i != other.i; }
+  };
+  std::size_t count;
+  Iterator begin() const { return {0}; }
+  Iterator end() const { return {count}; }
+};
+AllIndices all(std::size_t count) { return {count}; }
+
 // The box of polygon i, computed once per pose.
 auto box_on_the_fly(const World& world) {
   return [&world](std::size_t i) { return bounds_of(world.polygons[i]); };
