@@ -1,11 +1,12 @@
 """Studies of scenes x seeds, in-process or on a dask.distributed cluster.
 
 ``heptaplan.study(scenes, seeds, client=None, out=None)`` plans every (scene, seed) pair and
-gathers the columns of ``heptaplan study``'s study.csv, plus a ``scene`` column first. Each
-finished run is written at once: ``out`` is rewritten whole (to a temporary file, then
-renamed) after every run, so an interrupted study loses nothing, and a study started again
-with the same ``out`` skips the pairs already in it. On a cluster, a task whose worker dies
-is run again elsewhere (the scheduler's own rescheduling, plus ``retries`` for errors).
+gathers the columns of ``heptaplan study``'s study.csv, plus a ``scene`` column first. Runs
+travel to the workers a few seeds of one scene at a time, and are written as soon as their task
+returns: ``out`` is rewritten whole (to a temporary file, then renamed) after every run, so an
+interrupted study keeps every run that came back, and a study started again with the same
+``out`` skips the pairs already in it. On a cluster, a task whose worker dies is run again elsewhere (the
+scheduler's own rescheduling, plus ``retries`` for errors).
 
 From a shell::
 
@@ -29,10 +30,28 @@ from ._heptaplan import Result, load_scene, parse_scene, plan, study_csv_header,
 __all__ = ["study", "main"]
 
 
-def _plan_task(scene_text, source, seed):
-    """One run, where a worker runs it: the scene travels as text, the result as result.json."""
-    scene = parse_scene(scene_text, source)
-    return plan(scene.problem, scene.options, seed=seed).to_json()
+_parsed_scenes = {}  # on a worker: each scene text parsed once, not once per task
+
+
+def _plan_task(scene_text, source, seeds):
+    """A few runs of one scene, where a worker runs them: the scene travels as text, each
+    result back as result.json's text, as (seed, text) pairs."""
+    scene = _parsed_scenes.get((scene_text, source))
+    if scene is None:
+        scene = _parsed_scenes.setdefault((scene_text, source), parse_scene(scene_text, source))
+    return [(seed, plan(scene.problem, scene.options, seed=seed).to_json()) for seed in seeds]
+
+
+def _chunks(tasks, workers):
+    """The (scene, seed) pairs in tasks of a few seeds of one scene each: fewer, longer tasks
+    cost the scheduler less, while four tasks per worker still spread the work."""
+    size = max(1, min(8, len(tasks) // max(1, 4 * workers)))
+    by_scene = {}
+    for scene, seed in tasks:
+        by_scene.setdefault(id(scene), (scene, []))[1].append(seed)
+    for scene, seeds in by_scene.values():
+        for i in range(0, len(seeds), size):
+            yield scene, seeds[i : i + size]
 
 
 class _Scene:
@@ -130,19 +149,24 @@ def _runs_on(client, tasks, retries):
     from distributed import as_completed
 
     token = uuid.uuid4().hex[:8]
+    workers = max(1, len(client.scheduler_info().get("workers", {})))
     futures = {}
-    for scene, seed in tasks:
-        key = f"heptaplan-{os.path.basename(scene.name)}-{seed}-{token}"
-        futures[client.submit(_plan_task, scene.text, scene.name, seed, key=key, pure=False, retries=retries)] = (scene, seed)
+    for scene, seeds in _chunks(tasks, workers):
+        key = f"heptaplan-{os.path.basename(scene.name)}-{seeds[0]}-{len(seeds)}-{token}"
+        futures[client.submit(_plan_task, scene.text, scene.name, seeds, key=key, pure=False, retries=retries)] = (
+            scene,
+            seeds,
+        )
     try:
         for future in as_completed(list(futures)):
-            scene, seed = futures[future]
+            scene, seeds = futures[future]
             try:
-                text = future.result()
-            except Exception as error:  # e.g. KilledWorker: the pair stays missing, a re-run retries it
-                print(f"heptaplan.study: {scene.name} seed {seed} failed: {error!r}", file=sys.stderr)
+                texts = future.result()
+            except Exception as error:  # e.g. KilledWorker: the pairs stay missing, a re-run retries them
+                print(f"heptaplan.study: {scene.name} seeds {seeds} failed: {error!r}", file=sys.stderr)
                 continue
-            yield scene, seed, Result.from_json(text, scene.scene.problem)
+            for seed, text in texts:
+                yield scene, seed, Result.from_json(text, scene.scene.problem)
     finally:
         client.cancel([f for f in futures if not f.done()])
 
