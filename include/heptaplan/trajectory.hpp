@@ -21,7 +21,7 @@ struct State {
 
 class Trajectory {
  public:
-  // Throws std::invalid_argument unless the path has one row per link and duration > 0.
+  // Throws std::invalid_argument unless the path has one row per link and 0 < duration < inf.
   Trajectory(Robot robot, JointPath path, double duration);
 
   const Robot& robot() const { return robot_; }
@@ -33,6 +33,8 @@ class Trajectory {
   State state(double t) const;
   // The state at normalised time r in [0, 1] (t = r T) into `out`, reusing its storage.
   void state_at(double r, State& out) const;
+  // The same but for jerk and tip, which it leaves as they were: what torque checks need.
+  void dynamics_at(double r, State& out) const;
 
  private:
   Robot robot_;

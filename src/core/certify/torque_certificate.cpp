@@ -88,7 +88,7 @@ class Certifier {
 
 // |tau_joint(r; T)| by the ordinary inverse dynamics.
 double torque_abs(const Trajectory& trajectory, int joint, double r, State& buffer) {
-  trajectory.state_at(r, buffer);
+  trajectory.dynamics_at(r, buffer);
   return std::abs(buffer.torque[static_cast<std::size_t>(joint)]);
 }
 

@@ -119,7 +119,7 @@ void for_each_torque(const Robot& robot, const JointPath& p, double t, int point
   const Trajectory trajectory(robot, p, t);
   State state;
   for (int i = 0; i < points; ++i) {
-    trajectory.state_at(static_cast<double>(i) / (points - 1), state);
+    trajectory.dynamics_at(static_cast<double>(i) / (points - 1), state);
     f(std::as_const(state.torque));
   }
 }
