@@ -2,15 +2,12 @@
 
 #include "core/certify/torque_enclosure.hpp"
 #include "core/math/bisection.hpp"
-#include "core/model/dynamics.hpp"
 #include "heptaplan/trajectory.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
 namespace heptaplan {
