@@ -1,7 +1,10 @@
 // The scene file's rules for a Problem and Options built in Python, checked before C++ sees
-// them: the core trusts its inputs (the scene loader is what checks them in C++), and these
-// rules are not public API (src/io), so the bindings state them again here.
+// them: the core trusts its inputs (the scene loader is what checks them in C++). The caps are
+// the scene loader's own (io/option_keys.hpp); 0 keeps its meaning "the default" here, as in
+// Options, where a scene file has no way to write it.
 #include "checks.hpp"
+
+#include "io/option_keys.hpp"
 
 #include <cstdio>
 #include <stdexcept>
@@ -10,7 +13,11 @@
 namespace heptaplan::python {
 namespace {
 
-constexpr std::size_t kMaxLinks = 100, kMaxVertices = 10'000;  // the scene loader's caps
+using option_keys::kMaxLanes;
+using option_keys::kMaxLinks;
+using option_keys::kMaxPopulation;
+using option_keys::kMaxSamples;
+using option_keys::kMaxVertices;
 
 [[noreturn]] void fail(const std::string& what, const std::string& problem) {
   throw std::invalid_argument(what + ": " + problem);
@@ -81,7 +88,7 @@ void check_options(const Options& o) {
                      std::to_string(v));
   };
   auto fraction = [](double v, const std::string& what) { require(v >= 0 && v <= 1, what, "must be in [0, 1]", v); };
-  whole(o.ga.population, 2, 100'000, "Options.ga.population");
+  whole(o.ga.population, 2, kMaxPopulation, "Options.ga.population");
   whole(o.path.generations, 1, 1L << 30, "Options.path.generations");
   whole(o.duration.generations, 1, 1L << 30, "Options.duration.generations");
   fraction(o.ga.mutation_rate, "Options.ga.mutation_rate");
@@ -93,10 +100,10 @@ void check_options(const Options& o) {
   if (o.duration.range.min < 0)
     fail("Options.duration.range", "the lower end must be >= 0, got " + show(o.duration.range.min));
   fraction(o.duration.torque_weight, "Options.duration.torque_weight");
-  whole(o.samples, 3, 1'000'001, "Options.samples");
+  whole(o.samples, 3, kMaxSamples, "Options.samples");
   whole(o.path.evaluations, 0, 1L << 40, "Options.path.evaluations");
-  if (o.path.population != 0) whole(o.path.population, 7, 100'000, "Options.path.population");  // 7: pagmo's sade
-  whole(o.path.lanes, 1, 1024, "Options.path.lanes");
+  if (o.path.population != 0) whole(o.path.population, 7, kMaxPopulation, "Options.path.population");  // 7: sade
+  whole(o.path.lanes, 1, kMaxLanes, "Options.path.lanes");
   require(o.path.min_clearance >= 0, "Options.path.min_clearance", "must be >= 0", o.path.min_clearance);
   require(o.time_limit > 0, "Options.time_limit", "must be > 0", o.time_limit);
 }

@@ -6,11 +6,15 @@
 #include "heptaplan/options.hpp"
 
 #include <array>
+#include <cstddef>
 #include <limits>
 
 namespace heptaplan::option_keys {
 
-// Caps that keep a hostile scene from exhausting memory or time before the deadline applies.
+// Caps that keep a hostile scene from exhausting memory or time before the deadline applies
+// (the Python bindings hold objects built in code to the same).
+inline constexpr std::size_t kMaxLinks = 100;        // step 2's torque profile costs O(links^2) a point
+inline constexpr std::size_t kMaxVertices = 10'000;  // the simplicity check is quadratic in them
 inline constexpr int kMaxPopulation = 100'000;
 inline constexpr int kMaxSamples = 1'000'001;
 inline constexpr int kMaxLanes = 1024;  // parallel restart chains, each with its own population

@@ -30,9 +30,8 @@ namespace {
 
 using Keys = std::initializer_list<std::string_view>;
 
-// Caps that keep a hostile scene from exhausting memory or time before the deadline applies.
-constexpr std::size_t kMaxVertices = 10'000;
-constexpr std::size_t kMaxLinks = 100;
+using option_keys::kMaxLinks;
+using option_keys::kMaxVertices;
 
 std::string show(double v) { return shortest_text(v); }
 
@@ -272,16 +271,14 @@ Robot read_robot(const Reader& r) {
   const Reader links = r.get("links");
   for (const Reader& link : links.items("a list of links")) robot.links.push_back(read_link(link));
   if (robot.links.empty()) links.fail("needs at least one link");
-  if (robot.links.size() > kMaxLinks)  // step 2's torque profile costs O(links^2) per point
-    links.fail("more than " + std::to_string(kMaxLinks) + " links");
+  if (robot.links.size() > kMaxLinks) links.fail("more than " + std::to_string(kMaxLinks) + " links");
   return robot;
 }
 
 Polygon read_polygon(const Reader& r) {
   Polygon polygon;
   const auto vertices = r.items("a list of points [x, y]");
-  if (vertices.size() > kMaxVertices)  // the simplicity check is quadratic in the vertices
-    r.fail("more than " + std::to_string(kMaxVertices) + " vertices");
+  if (vertices.size() > kMaxVertices) r.fail("more than " + std::to_string(kMaxVertices) + " vertices");
   for (const Reader& vertex : vertices) polygon.vertices.push_back(vertex.point());
   if (auto defect = polygon_defect(polygon)) r.fail("not a simple polygon: " + *defect);
   return polygon;
