@@ -525,6 +525,7 @@ TEST(WriteReport, RefusesAResultOfAnotherArmAndWritesNothing) {
   EXPECT_THROW(from_json(to_json(case1().result), five.problem), ResultError);
   // ... and a Result of it is not drawn for it: the trajectory does not fit, nothing is written.
   EXPECT_THROW(write_report(dir, five.problem, case1().file), std::invalid_argument);
+  EXPECT_THROW(report_html(five.problem, case1().file), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir));
   const auto written = write_report(dir, case1().scene.problem, case1().file, true);
   std::set<std::string> names;

@@ -10,23 +10,22 @@
 
 namespace heptaplan {
 
-namespace {
+namespace detail {
 
-// A result drawn over another arm would mislead: refuse it before anything is drawn.
 void check_fits(const Problem& problem, const Result& result) {
   const auto rows = result.path.path ? result.path.path->dof() : problem.robot.dof();
   if (rows != problem.robot.dof())
-    throw std::invalid_argument("write_report: the result's path has " + std::to_string(rows) +
-                                " joints but the problem's arm has " + std::to_string(problem.robot.dof()));
+    throw std::invalid_argument("the result's path has " + std::to_string(rows) + " joints but the problem's arm has " +
+                                std::to_string(problem.robot.dof()));
 }
 
-}  // namespace
+}  // namespace detail
 
 std::string study_svg(const std::vector<StudyRun>& runs) { return to_svg(study_figure(runs)); }
 
 std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Problem& s, const Result& r,
                                                 bool png) {
-  check_fits(s, r);
+  detail::check_fits(s, r);
   std::vector<std::pair<std::string, std::string>> files;  // name, content
   const Figure motion = motion_figure(s, r), search = search_figure(r);
   const bool trajectory = r.trajectory.has_value();

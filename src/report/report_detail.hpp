@@ -5,6 +5,10 @@
 
 namespace heptaplan::detail {
 
+// A result drawn over another arm would mislead: throws std::invalid_argument, before anything
+// is drawn, when the result's path has another number of joints than the problem's arm.
+void check_fits(const Problem& problem, const Result& result);
+
 std::string report_page(const Problem& scene, const Result& result, const std::string& motion_svg,
                         const std::string& joints_svg, const std::string& search_svg);
 

@@ -210,6 +210,7 @@ std::string report_page(const Problem& s, const Result& r, const std::string& mo
 }  // namespace detail
 
 std::string report_html(const Problem& s, const Result& r) {
+  detail::check_fits(s, r);
   const bool trajectory = r.trajectory.has_value();
   return detail::report_page(s, r, to_svg(motion_figure(s, r)), trajectory ? to_svg(joints_figure(s, r)) : "",
                              to_svg(search_figure(r)));

@@ -15,6 +15,7 @@ namespace heptaplan {
 // motion.svg, joints.svg (when there is a trajectory; a stale one is removed), search.svg and
 // report.html into `folder`, each written atomically; their PNGs (motion, joints, search) too
 // when `png`. Everything is drawn before the first file is written. Returns the files written.
+// Both this and report_html throw std::invalid_argument for a result of an arm with other joints.
 std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Problem& problem,
                                                 const Result& result, bool png = false);
 
