@@ -304,31 +304,123 @@ std::vector<std::string> cells(const Row& r) {
           fixed(r.torque, 0) + " (" + fixed(r.torque_max, 0) + ")"};
 }
 
-void print_table(std::ostream& out, const std::vector<Row>& rows) {
-  std::vector<std::size_t> width(kHeader.size());
-  for (std::size_t c = 0; c < kHeader.size(); ++c) width[c] = kHeader[c].size();
-  for (const Row& r : rows) {
-    const auto cs = cells(r);
+using Table = std::vector<std::vector<std::string>>;  // a header line, then the rows
+
+template <class T, class F>
+Table table(const std::vector<std::string>& header, const std::vector<T>& rows, F cells_of) {
+  Table t = {header};
+  for (const T& r : rows) t.push_back(cells_of(r));
+  return t;
+}
+
+void print_table(std::ostream& out, const Table& t) {
+  std::vector<std::size_t> width(t.front().size());
+  for (const auto& cs : t)
     for (std::size_t c = 0; c < cs.size(); ++c) width[c] = std::max(width[c], cs[c].size());
-  }
-  auto line = [&](const std::vector<std::string>& cs) {
+  for (const auto& cs : t) {
     for (std::size_t c = 0; c < cs.size(); ++c)
       out << (c ? "  " : "") << std::setw(static_cast<int>(width[c])) << std::left << cs[c];
     out << '\n';
-  };
-  line(kHeader);
-  for (const Row& r : rows) line(cells(r));
+  }
 }
 
-void markdown_table(std::ostream& out, const std::vector<Row>& rows) {
-  for (std::size_t c = 0; c < kHeader.size(); ++c) out << "| " << kHeader[c] << ' ';
-  out << "|\n";
-  for (std::size_t c = 0; c < kHeader.size(); ++c) out << (c < 2 ? "|---" : "|---:");
-  out << "|\n";
-  for (const Row& r : rows) {
-    for (const std::string& c : cells(r)) out << "| " << c << ' ';
+// `text_columns` leading columns left-aligned, the numbers right-aligned.
+void markdown_table(std::ostream& out, const Table& t, std::size_t text_columns) {
+  for (std::size_t row = 0; row < t.size(); ++row) {
+    for (const std::string& c : t[row]) out << "| " << c << ' ';
     out << "|\n";
+    if (row == 0) {
+      for (std::size_t c = 0; c < t[row].size(); ++c) out << (c < text_columns ? "|---" : "|---:");
+      out << "|\n";
+    }
   }
+}
+
+// One line per scene, for many scenes at once: heptaplan's whole plan against RRTConnect +
+// simplifyMax's geometric path (the issue's ratio), and T against OMPL + smooth7's under the
+// same limits.
+struct SceneSummary {
+  std::string scene;
+  int links = 0, obstacles = 0;
+  double heptaplan_success = 0, ompl_success = 0, ompl_certified = kNan;  // %; certified: of OMPL's paths
+  double heptaplan_ms = kNan, ompl_path_ms = kNan, smooth_ms = kNan;      // medians over all runs
+  double heptaplan_t = kNan, smooth_t = kNan;                             // medians over the runs with one
+};
+
+double success_share(const Method& m) {
+  double ok = 0;
+  for (const Run& r : m.runs) ok += r.trajectory;
+  return m.runs.empty() ? kNan : 100.0 * ok / static_cast<double>(m.runs.size());
+}
+
+SceneSummary summarise_scene(const std::string& scene, const Problem& p, const std::vector<Method>& m) {
+  SceneSummary s{scene, p.robot.dof(), static_cast<int>(p.world.polygons.size() + p.world.circles.size())};
+  const Method &h = m[0], &trapezoid = m[1], &smooth = m[2];
+  s.heptaplan_success = success_share(h);
+  s.ompl_success = success_share(trapezoid);  // every OMPL solution has a trapezoid timing
+  const std::vector<double> certified = column(trapezoid, [](const Run& r) { return r.certified ? 100.0 : 0.0; });
+  if (!certified.empty()) {
+    double sum = 0;
+    for (double c : certified) sum += c;
+    s.ompl_certified = sum / static_cast<double>(certified.size());
+  }
+  auto median_ms = [](const Method& method, double Run::*field) {
+    return 1e3 * quantile(column(
+                              method, [field](const Run& r) { return r.*field; }, false),
+                          0.5);
+  };
+  s.heptaplan_ms = median_ms(h, &Run::seconds);
+  s.ompl_path_ms = median_ms(trapezoid, &Run::path_seconds);
+  s.smooth_ms = median_ms(smooth, &Run::seconds);
+  s.heptaplan_t = quantile(column(h, [](const Run& r) { return r.m.duration; }), 0.5);
+  s.smooth_t = quantile(column(smooth, [](const Run& r) { return r.m.duration; }), 0.5);
+  return s;
+}
+
+const std::vector<std::string> kSummaryHeader = {
+    "scene",        "links", "obstacles",  "heptaplan %",     "RRTConnect %",  "OMPL certified %", "heptaplan ms",
+    "OMPL path ms", "ratio", "smooth7 ms", "ratio (smooth7)", "heptaplan T s", "smooth7 T s",      "T ratio"};
+
+// Time ratios only where both found a trajectory on some seed: a ratio of times to give up says nothing.
+double vs_ompl_ratio(const SceneSummary& s, double heptaplan, double other) {
+  return s.heptaplan_success > 0 && s.ompl_success > 0 ? heptaplan / other : kNan;
+}
+
+std::vector<std::string> summary_cells(const SceneSummary& s) {
+  return {s.scene,
+          std::to_string(s.links),
+          std::to_string(s.obstacles),
+          fixed(s.heptaplan_success, 0),
+          fixed(s.ompl_success, 0),
+          fixed(s.ompl_certified, 0),
+          fixed(s.heptaplan_ms, 2),
+          fixed(s.ompl_path_ms, 2),
+          fixed(vs_ompl_ratio(s, s.heptaplan_ms, s.ompl_path_ms), 1),
+          fixed(s.smooth_ms, 2),
+          fixed(vs_ompl_ratio(s, s.heptaplan_ms, s.smooth_ms), 1),
+          fixed(s.heptaplan_t, 3),
+          fixed(s.smooth_t, 3),
+          fixed(s.heptaplan_t / s.smooth_t, 2)};
+}
+
+// Over the scenes: how many each solved at all, and the medians of the per-scene ratios.
+std::string summary_totals(const std::vector<SceneSummary>& scenes) {
+  int both = 0, only_ompl = 0, only_heptaplan = 0, neither = 0;
+  std::vector<double> ratio, smooth_ratio, t_ratio;
+  for (const SceneSummary& s : scenes) {
+    const bool h = s.heptaplan_success > 0, o = s.ompl_success > 0;
+    both += h && o, only_ompl += !h && o, only_heptaplan += h && !o, neither += !h && !o;
+    ratio.push_back(vs_ompl_ratio(s, s.heptaplan_ms, s.ompl_path_ms));
+    smooth_ratio.push_back(vs_ompl_ratio(s, s.heptaplan_ms, s.smooth_ms));
+    t_ratio.push_back(s.heptaplan_t / s.smooth_t);
+  }
+  std::ostringstream out;
+  out << scenes.size() << " scenes: solved (on some seed) by both " << both << ", only RRTConnect " << only_ompl
+      << ", only heptaplan " << only_heptaplan << ", neither " << neither
+      << ". Medians over the scenes both solved: heptaplan / RRTConnect+simplifyMax time "
+      << fixed(quantile(ratio, 0.5), 1) << "x, heptaplan / OMPL+smooth7 time " << fixed(quantile(smooth_ratio, 0.5), 1)
+      << "x, heptaplan T / smooth7 T " << fixed(quantile(t_ratio, 0.5), 2) << ".\n";
+  return out.str();
 }
 
 // Per scene: OMPL paths that provably clip an obstacle, and those the certificate leaves undecided.
@@ -344,8 +436,12 @@ std::string certificate_notes(const std::vector<Row>& rows) {
   return out.str().empty() ? "- none\n" : out.str();
 }
 
-constexpr const char* kBegin = "<!-- heptaplan_vs_ompl: generated from here -->";
-constexpr const char* kEnd = "<!-- heptaplan_vs_ompl: generated up to here -->";
+// The markers of a generated section; a page may hold several, each with its own name.
+std::string marker(const std::string& section, const char* where) {
+  return "<!-- heptaplan_vs_ompl" + (section.empty() ? std::string() : " " + section) + ": generated " + where + " -->";
+}
+std::string begin_marker(const std::string& section) { return marker(section, "from here"); }
+std::string end_marker(const std::string& section) { return marker(section, "up to here"); }
 
 // What the table says, in words: where OMPL is faster, where its trajectories break a limit,
 // which of its paths the certificate rejects.
@@ -375,14 +471,15 @@ std::string findings(const std::vector<Row>& rows) {
   return md.str();
 }
 
-// `file`'s text with the generated part replaced by `section`, or `section` appended.
-std::string spliced(const std::string& file, const std::string& section) {
+// `file`'s text with the generated part named `name` replaced by `section`, or `section` appended.
+std::string spliced(const std::string& file, const std::string& name, const std::string& section) {
   std::ifstream in(file);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t begin = text.find(kBegin), end = text.find(kEnd);
+  const std::string first = begin_marker(name), last = end_marker(name);
+  const std::size_t begin = text.find(first), end = text.find(last);
   if (begin == std::string::npos || end == std::string::npos || end < begin)
     return text + (text.empty() || text.back() == '\n' ? "" : "\n") + section;
-  std::size_t after = end + std::string(kEnd).size();
+  std::size_t after = end + last.size();
   if (after < text.size() && text[after] == '\n') ++after;
   return text.substr(0, begin) + section + text.substr(after);
 }
@@ -507,11 +604,16 @@ void write_log(const fs::path& file, const Problem& scene, const std::vector<Met
 int main(int argc, char** argv) {
   CLI::App app{"heptaplan against OMPL's RRTConnect + simplifier on the same scenes"};
   int runs = 100;
-  std::vector<std::string> scenes, sets;
+  std::vector<std::string> scenes, scene_dirs, sets;
+  bool summary_only = false;
   OmplOptions ompl;
-  std::string markdown, log_dir;
+  std::string markdown, section, log_dir;
   app.add_option("--runs", runs, "seeds 1..N per method")->check(CLI::PositiveNumber);
   app.add_option("--scene", scenes, "scene files (default: examples/*.yaml)");
+  app.add_option("--scenes", scene_dirs,
+                 "folders of scene files: every *.yaml in each, in name order (bench/heptaplan_scenes)")
+      ->check(CLI::ExistingDirectory);
+  app.add_flag("--summary-only", summary_only, "print only the per-scene summary, not the table of every method");
   app.add_option("--set", sets, "override a planner setting of every scene, KEY=VALUE (e.g. optimizer=cmaes)");
   app.add_option("--ompl-time", ompl.time_limit, "RRTConnect time limit per run, s")->check(CLI::PositiveNumber);
   app.add_option("--resolution", ompl.resolution, "OMPL motion check step, fraction of the joint box diagonal")
@@ -522,6 +624,8 @@ int main(int argc, char** argv) {
                  "worker threads for heptaplan's path search (default 1, as OMPL's RRTConnect; 0: all cores)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--markdown", markdown, "write a Markdown section (docs/benchmarks-ompl.md)");
+  app.add_option("--section", section,
+                 "name of the generated section --markdown replaces (default: the bundled scenes' one)");
   app.add_option("--log-dir", log_dir, "write one OMPL benchmark .log per scene into this directory");
   CLI11_PARSE(app, argc, argv);
 #ifdef HEPTAPLAN_HAVE_TBB
@@ -529,16 +633,22 @@ int main(int argc, char** argv) {
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 #endif
 
-  if (scenes.empty()) {
-    for (const auto& f : fs::directory_iterator(fs::path(HEPTAPLAN_SOURCE_DIR) / "examples"))
-      if (f.path().extension() == ".yaml") scenes.push_back(f.path().string());
-    std::sort(scenes.begin(), scenes.end());
+  const std::vector<std::string> given_scenes = scenes;
+  if (scenes.empty() && scene_dirs.empty())
+    scene_dirs.push_back((fs::path(HEPTAPLAN_SOURCE_DIR) / "examples").string());
+  for (const std::string& dir : scene_dirs) {
+    std::vector<std::string> found;
+    for (const auto& f : fs::directory_iterator(dir))
+      if (f.path().extension() == ".yaml") found.push_back(f.path().string());
+    std::sort(found.begin(), found.end());
+    scenes.insert(scenes.end(), found.begin(), found.end());
   }
   const std::string date = utc_now("%Y-%m-%dT%H:%M:%S");
   std::string name = "heptaplan";
   for (const std::string& s : sets) name += " " + s;
 
   std::vector<Row> rows;
+  std::vector<SceneSummary> summary;
   try {
     if (!log_dir.empty()) fs::create_directories(log_dir);
     for (const std::string& file : scenes) {
@@ -551,6 +661,7 @@ int main(int argc, char** argv) {
       const double total = seconds_since(start);
       const std::string stem = fs::path(file).stem().string();
       for (const Method& m : methods) rows.push_back(summarise(stem, m));
+      summary.push_back(summarise_scene(stem, scene.problem, methods));
       if (!log_dir.empty())
         write_log(fs::path(log_dir) / (stem + ".log"), scene.problem, methods, ompl, runs, total, date);
       std::cerr << stem << ": " << total << " s\n";
@@ -559,16 +670,23 @@ int main(int argc, char** argv) {
     std::cerr << "heptaplan_vs_ompl: " << e.what() << '\n';
     return 2;
   }
-  print_table(std::cout, rows);
-  std::cout << '\n' << findings(rows);
+  if (!summary_only) {
+    print_table(std::cout, table(kHeader, rows, cells));
+    std::cout << '\n' << findings(rows) << '\n';
+  }
+  print_table(std::cout, table(kSummaryHeader, summary, summary_cells));
+  std::cout << summary_totals(summary);
 
   if (!markdown.empty()) {
     std::ostringstream md;
-    md << kBegin << "\n### Measured " << utc_now("%Y-%m-%d %H:%M UTC") << "\n\n"
+    md << begin_marker(section) << "\n### Measured " << utc_now("%Y-%m-%d %H:%M UTC") << "\n\n"
        << "`build/bench/heptaplan_vs_ompl --runs " << runs;
+    for (const std::string& s : given_scenes) md << " --scene " << s;
+    for (const std::string& d : scene_dirs) md << " --scenes " << d;
     for (const std::string& s : sets) md << " --set " << s;
     md << " --threads " << threads << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution;
     if (ompl.range > 0.0) md << " --range " << ompl.range;
+    if (!section.empty()) md << " --section '" << section << "'";
     md << " --markdown " << markdown << "` on " << cpu_model() << " (" << std::thread::hardware_concurrency()
        << " hardware threads), "
        << (threads == 1 ? std::string("single-threaded")
@@ -576,10 +694,12 @@ int main(int argc, char** argv) {
                               " threads, OMPL single-threaded")
        << ", " << ompl_version() << ". Medians over seeds 1.." << runs
        << "; times over all runs, the other columns over the runs with a trajectory.\n\n";
-    markdown_table(md, rows);
-    md << "\n" << findings(rows) << kEnd << "\n";
+    markdown_table(md, table(kHeader, rows, cells), 2);
+    md << "\n" << findings(rows) << "\nPer scene:\n\n";
+    markdown_table(md, table(kSummaryHeader, summary, summary_cells), 1);
+    md << "\n" << summary_totals(summary) << end_marker(section) << "\n";
     try {
-      write_atomically(markdown, spliced(markdown, md.str()));
+      write_atomically(markdown, spliced(markdown, section, md.str()));
     } catch (const std::exception& e) {
       std::cerr << "heptaplan_vs_ompl: " << e.what() << '\n';
       return 2;
