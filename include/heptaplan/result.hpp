@@ -15,7 +15,8 @@ namespace heptaplan {
 enum class Status { success, no_collision_free_path, no_feasible_duration };
 const char* to_string(Status status);
 
-// A GA's best individual and the generation (1-based) in which it first was the best.
+// A search's best individual and the step (1-based) in which it first was the best: the
+// generation of a GA or pagmo optimizer, the start of a multi-start search (PathReport::history_unit).
 struct Individual {
   std::vector<double> genes;
   double fitness = 0.0;
@@ -31,16 +32,21 @@ struct PathReport {                    // step 1
   std::optional<JointPath> path;       // the certified path, when one was found
   double fitness = 0.0;                // Eq. 8: 1 / (f_1 + ... + f_N)
   std::vector<double> joint_distance;  // f_k of Eq. 9
-  std::vector<double> history;         // best fitness of each generation
-  std::optional<Individual> escape;    // the first best with non-zero fitness
-  std::optional<Individual> evolved;   // the final best
+  std::vector<double> history;         // best fitness after each step of the search
+  // What one step of `history` (and an Individual's `generation`) is: "generation" for the GA
+  // and the pagmo optimizers; a multi-start search says "start". Tables and figures label
+  // escapes with it.
+  std::string history_unit = "generation";
+  std::optional<Individual> escape;   // the first best with non-zero fitness
+  std::optional<Individual> evolved;  // the final best
   long evaluations = 0;
-  long rejected = 0;                // best candidates the continuous certificate refused
-  int restarts = 0;                 // pagmo optimizers: fresh populations after a stall
-  int samples_added = 0;            // pagmo optimizers: points of r added where contact was found
-  std::optional<double> violation;  // pagmo optimizers: the best's constraint violation
+  std::optional<long> escape_evaluations;  // evaluations spent up to the first certified path, where recorded
+  long rejected = 0;                       // best candidates the continuous certificate refused
+  int restarts = 0;                        // pagmo optimizers: fresh populations after a stall
+  int samples_added = 0;                   // pagmo optimizers: points of r added where contact was found
+  std::optional<double> violation;         // pagmo optimizers: the best's constraint violation
 
-  // The first generation whose best fitness is non-zero.
+  // The first step (generation, start) whose best fitness is non-zero.
   std::optional<int> escape_generation() const {
     return escape ? std::optional<int>(escape->generation) : std::nullopt;
   }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <iomanip>
 #include <sstream>
 
 namespace heptaplan {
@@ -19,7 +21,8 @@ std::string individual_cells(const std::optional<Individual>& i) {
   return out.str();
 }
 
-// "(gen 12, 0.17341)" or "fail", the paper's Table 2 cell.
+// "(12, 0.17341)" or "fail", the paper's Table 2 cell: the step (its unit named in the column's
+// header) and fitness of the individual; a duration's with its T.
 std::string table_cell(const std::optional<Individual>& i, bool with_duration) {
   if (!i) return "fail";
   char buffer[80];
@@ -28,6 +31,49 @@ std::string table_cell(const std::optional<Individual>& i, bool with_duration) {
   else
     std::snprintf(buffer, sizeof buffer, "(%d, %.5f)", i->generation, i->fitness);
   return buffer;
+}
+
+std::string number(const char* format, double x) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, format, x);
+  return buffer;
+}
+
+// A duration search without generations (the exact solver) has no escape: its cell says how it ended.
+std::string exact_cell(const Result& r) {
+  if (!r.path.path) return "not reached";
+  return r.trajectory ? "exact optimum" : "no feasible T";
+}
+
+std::string evaluations_cell(const PathReport& p) {
+  if (!p.escape_evaluations) return std::to_string(p.evaluations);
+  return std::to_string(*p.escape_evaluations) + " of " + std::to_string(p.evaluations);
+}
+
+struct Column {
+  std::string header;
+  std::function<std::string(const Result&)> cell;
+};
+
+// The columns a study's searches have: escape and evolved in the path search's own unit, the
+// duration GA's (the paper's Table 2) or the exact solver's outcome, then T, F2, evaluations.
+std::vector<Column> columns(const Result& first) {
+  const std::string unit = " (" + first.path.history_unit + ")";
+  std::vector<Column> out = {
+      {"path escape" + unit, [](const Result& r) { return table_cell(r.path.escape, false); }},
+      {"path evolved" + unit, [](const Result& r) { return table_cell(r.path.evolved, false); }}};
+  if (first.options.duration.search == DurationSearch::ga) {
+    out.push_back(
+        {"duration escape (generation)", [](const Result& r) { return table_cell(r.duration.escape, true); }});
+    out.push_back(
+        {"duration evolved (generation)", [](const Result& r) { return table_cell(r.duration.evolved, true); }});
+  } else {
+    out.push_back({"duration", exact_cell});
+  }
+  out.push_back({"T s", [](const Result& r) { return r.trajectory ? number("%.4f", r.trajectory->duration()) : "-"; }});
+  out.push_back({"F2", [](const Result& r) { return r.trajectory ? number("%.5f", r.duration.fitness) : "-"; }});
+  out.push_back({"path evaluations", [](const Result& r) { return evaluations_cell(r.path); }});
+  return out;
 }
 
 }  // namespace
@@ -52,7 +98,10 @@ std::string study_csv_header(int dof) {
     out += std::string(",") + step + "_generation," + step + "_fitness," + step + "_genes(" + genes + ")";
   for (const char* step : {"duration_escape", "duration_evolved"})
     out += std::string(",") + step + "_generation," + step + "_fitness," + step + "_T";
-  return out + ",duration,path_seconds,duration_seconds,total_seconds\n";
+  // F2 and the evaluations for every search (the exact solver has no escape or evolved T);
+  // path_escape_evaluations is empty where the search does not record it.
+  return out + ",duration,trajectory_fitness,path_evaluations,path_escape_evaluations,path_seconds,duration_seconds," +
+         "total_seconds\n";
 }
 
 std::string study_csv_row(const StudyRun& run) {
@@ -64,38 +113,52 @@ std::string study_csv_row(const StudyRun& run) {
     out << ',' << individual_cells(*i);
   out << ',';
   if (r.trajectory) out << r.trajectory->duration();
+  out << ',';
+  if (r.trajectory) out << r.duration.fitness;
+  out << ',' << r.path.evaluations << ',';
+  if (r.path.escape_evaluations) out << *r.path.escape_evaluations;
   out << ',' << r.timing.path_seconds << ',' << r.timing.duration_seconds << ',' << r.timing.total_seconds << '\n';
   return out.str();
 }
 
 std::string study_table(const std::vector<StudyRun>& runs) {
-  std::ostringstream out;
-  char line[320];
-  std::snprintf(line, sizeof line, "%6s  %-18s  %-18s  %-26s  %-26s  %9s\n", "seed", "path escape", "path evolved",
-                "duration escape", "duration evolved", "time ms");
-  out << line;
-  std::vector<double> path_fitness, trajectory_fitness, seconds;
+  const std::vector<Column> cols = columns(runs.empty() ? Result{} : runs.front().result);
+  std::vector<std::vector<std::string>> lines = {{"seed"}};
+  for (const Column& c : cols) lines.front().push_back(c.header);
+  lines.front().push_back("time ms");
+  std::vector<double> path_fitness, trajectory_fitness, durations, seconds;
   int successes = 0;
   for (const StudyRun& run : runs) {
     const Result& r = run.result;
-    std::snprintf(line, sizeof line, "%6llu  %-18s  %-18s  %-26s  %-26s  %9.2f\n",
-                  static_cast<unsigned long long>(run.seed), table_cell(r.path.escape, false).c_str(),
-                  table_cell(r.path.evolved, false).c_str(), table_cell(r.duration.escape, true).c_str(),
-                  table_cell(r.duration.evolved, true).c_str(), 1e3 * r.timing.total_seconds);
-    out << line;
+    lines.push_back({std::to_string(run.seed)});
+    for (const Column& c : cols) lines.back().push_back(c.cell(r));
+    lines.back().push_back(number("%.2f", 1e3 * r.timing.total_seconds));
     seconds.push_back(r.timing.total_seconds);
     if (r.success()) {
       ++successes;
       path_fitness.push_back(r.path.fitness);
       trajectory_fitness.push_back(r.duration.fitness);
+      durations.push_back(r.trajectory->duration());
     }
   }
-  std::snprintf(
-      line, sizeof line,
-      "success %d/%zu (%.0f%%); median over successes: path fitness %.5f, F2 %.5f; median wall time %.2f ms\n",
-      successes, runs.size(), runs.empty() ? 0.0 : 100.0 * successes / runs.size(), statistics::median(path_fitness),
-      statistics::median(trajectory_fitness), 1e3 * statistics::median(seconds));
-  out << line;
+  std::vector<std::size_t> width(lines.front().size());
+  for (const auto& line : lines)
+    for (std::size_t c = 0; c < line.size(); ++c) width[c] = std::max(width[c], line[c].size());
+  std::ostringstream out;
+  for (const auto& line : lines) {  // the seed right-aligned, the rest left
+    for (std::size_t c = 0; c < line.size(); ++c)
+      out << (c ? "  " : "") << (c ? std::left : std::right)
+          << std::setw(c + 1 < line.size() ? static_cast<int>(width[c]) : 0) << line[c];  // no trailing blanks
+    out << '\n';
+  }
+  char summary[320];
+  std::snprintf(summary, sizeof summary,
+                "success %d/%zu (%.0f%%); median over successes: path fitness %.5f, F2 %.5f, T %.4f s; median wall "
+                "time %.2f ms\n",
+                successes, runs.size(), runs.empty() ? 0.0 : 100.0 * successes / runs.size(),
+                statistics::median(path_fitness), statistics::median(trajectory_fitness), statistics::median(durations),
+                1e3 * statistics::median(seconds));
+  out << summary;
   return out.str();
 }
 

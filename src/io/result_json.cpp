@@ -58,6 +58,9 @@ json path_json(const Result& r) {
   out["escape"] = individual_json(p.escape);
   out["evolved"] = individual_json(p.evolved);
   out["evaluations"] = p.evaluations;
+  // Written only where they say something: the GA and pagmo results stay as they were.
+  if (p.history_unit != PathReport{}.history_unit) out["history_unit"] = p.history_unit;
+  if (p.escape_evaluations) out["escape_evaluations"] = *p.escape_evaluations;
   out["rejected_by_certificate"] = p.rejected;
   out["optimizer"] = to_string(r.options.path.optimizer);
   out["restarts"] = p.restarts;
@@ -236,6 +239,12 @@ void read_path(const JsonReader& in, const json& j, const Problem& problem, Path
   if (const json* v = in.find(path, "evolved")) p.evolved = in.individual(*v, "path.evolved");
   constexpr long long kMax = std::numeric_limits<long>::max();
   if (const json* v = in.find(path, "evaluations")) p.evaluations = in.integer<long>(*v, "path.evaluations", 0, kMax);
+  if (const json* v = in.find(path, "history_unit")) {
+    p.history_unit = in.text(*v, "path.history_unit");
+    if (p.history_unit.empty()) in.fail("path.history_unit", "must not be empty");
+  }
+  if (const json* v = in.find(path, "escape_evaluations"))
+    p.escape_evaluations = in.integer<long>(*v, "path.escape_evaluations", 0, kMax);
   if (const json* v = in.find(path, "rejected_by_certificate"))
     p.rejected = in.integer<long>(*v, "path.rejected_by_certificate", 0, kMax);
   if (const json* v = in.find(path, "restarts")) p.restarts = in.integer<int>(*v, "path.restarts", 0, 1 << 30);

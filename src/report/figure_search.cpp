@@ -1,5 +1,6 @@
-// search.svg: best fitness per generation of both searches, the escape from zero fitness
-// marked (the paper's Fig. 4).
+// search.svg: best fitness per step of both searches (per generation for the GAs and pagmo
+// optimizers, per start for a multi-start search), the escape from zero fitness marked (the
+// paper's Fig. 4).
 #include "report/figures.hpp"
 
 #include "report/plot.hpp"
@@ -14,9 +15,11 @@ using namespace plot;
 
 constexpr double kPanelWidth = 330, kPanelHeight = 210, kTop = 70, kLeft = 78, kGap = 96;
 
-// One panel: the history as a step line from generation 1, the escape as a dashed line.
+// One panel: the history as a step line from step 1 (`unit`: generation, start), the escape as a
+// dashed line.
 Group history_panel(const std::string& id, const std::string& title, double left, const std::vector<double>& history,
-                    std::optional<int> escape, const std::vector<std::string>& empty_note, const Rgb& color) {
+                    const std::string& unit, std::optional<int> escape, const std::vector<std::string>& empty_note,
+                    const Rgb& color) {
   Group g{id, "panel", id, {}};
   g.marks.push_back(text({left, kTop - 12}, title, 13, Anchor::start, kInk, "panel-title"));
   std::get<TextMark>(g.marks.back()).bold = true;
@@ -40,10 +43,10 @@ Group history_panel(const std::string& id, const std::string& title, double left
   const auto [y0, y1] = nice_range(0.0, top > 0 ? top * 1.08 : 1.0, 4);
   Axes a = make_axes(left, kTop, kPanelWidth, kPanelHeight, 0.0, generations, y0, y1, 5, 4);
   draw_axes(g, a);
-  label_x(g, a, "generation");
+  label_x(g, a, unit);
   label_y(g, a, "best fitness");
   std::vector<Point> pts;
-  for (std::size_t i = 0; i < history.size(); ++i)  // generation i + 1 spans [i, i + 1]; a corner per change
+  for (std::size_t i = 0; i < history.size(); ++i)  // step i + 1 spans [i, i + 1]; a corner per change
     if (i == 0 || history[i] != history[i - 1]) {
       if (i) pts.push_back(a.at(static_cast<double>(i), history[i - 1]));
       pts.push_back(a.at(static_cast<double>(i), history[i]));
@@ -57,7 +60,7 @@ Group history_panel(const std::string& id, const std::string& title, double left
       g.marks.push_back(DotMark{a.at(*escape - 1, history[static_cast<std::size_t>(*escape - 1)]), 4.0,
                                 stroke(kInk, 1.5), Fill{rgb(0xffffff)}, "escape-point"});
     const bool room_right = x + 150 < a.right();
-    g.marks.push_back(text({room_right ? x + 5 : x - 5, a.top + 14}, "escape: generation " + std::to_string(*escape),
+    g.marks.push_back(text({room_right ? x + 5 : x - 5, a.top + 14}, "escape: " + unit + " " + std::to_string(*escape),
                            kSmall, room_right ? Anchor::start : Anchor::end, kInk, "escape-label"));
   } else {
     g.marks.push_back(text({left + kPanelWidth / 2, kTop + kPanelHeight / 2}, "never escaped zero fitness", kFont,
@@ -76,7 +79,7 @@ Figure search_figure(const Result& r) {
   Figure f;
   f.width = kLeft + 2 * kPanelWidth + kGap + 24;
   f.height = kTop + kPanelHeight + 52;
-  f.title = "Best fitness per generation of the path and duration searches";
+  f.title = "Best fitness per " + r.path.history_unit + " of the path and duration searches";
   Group head{"search-legend", "legend", "", {}};
   TextMark t =
       text({kLeft, 22},
@@ -84,7 +87,7 @@ Figure search_figure(const Result& r) {
   t.bold = true;
   head.marks.push_back(t);
   f.groups.push_back(std::move(head));
-  f.groups.push_back(history_panel("path-search", "Step 1: path (Eq. 8)", kLeft, r.path.history,
+  f.groups.push_back(history_panel("path-search", "Step 1: path (Eq. 8)", kLeft, r.path.history, r.path.history_unit,
                                    r.path.escape_generation(), {"no history in the result"}, kOkabeIto[0]));
   std::vector<std::string> note = {"no history in the result"};
   char buffer[96];
@@ -103,7 +106,7 @@ Figure search_figure(const Result& r) {
     }
   }
   f.groups.push_back(history_panel("duration-search", "Step 2: duration (Eq. 11)", kLeft + kPanelWidth + kGap,
-                                   r.duration.history, duration_escape(r), note, kOkabeIto[2]));
+                                   r.duration.history, "generation", duration_escape(r), note, kOkabeIto[2]));
   return f;
 }
 

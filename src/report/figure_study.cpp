@@ -1,4 +1,5 @@
-// study.svg: escape generation and final fitness of every run of a study (Table 2 as a picture).
+// study.svg: escape (generation, or start of a multi-start search) and final fitness of every
+// run of a study (Table 2 as a picture).
 #include "report/figures.hpp"
 
 #include "report/plot.hpp"
@@ -26,13 +27,15 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
   Figure f;
   f.width = kLeft + 2 * kWidth + kGap + 24;
   f.height = kTop + kHeight + 52;
-  f.title = "Escape generation and final fitness across the runs of a study";
+  const std::string unit = runs.empty() ? PathReport{}.history_unit : runs.front().result.path.history_unit;
+  f.title = "Escape " + unit + " and final fitness across the runs of a study";
   const double first = runs.empty() ? 1.0 : static_cast<double>(runs.front().seed);
   const double last = runs.empty() ? 1.0 : static_cast<double>(runs.back().seed);
-  int generations = 1, successes = 0;
+  int steps = 0, successes = 0;  // the most steps any run's path search took
   double best = 0.0;
   for (const StudyRun& run : runs) {
-    generations = std::max(generations, run.result.options.path.generations);
+    steps = std::max(steps, static_cast<int>(run.result.path.history.size()));
+    if (const auto g = run.result.path.escape_generation()) steps = std::max(steps, *g);
     best = std::max({best, run.result.path.fitness, run.result.duration.fitness});
     successes += run.result.success();
   }
@@ -53,15 +56,17 @@ Figure study_figure(const std::vector<StudyRun>& runs) {
 
   Group escape{"study-escape", "panel", "escape", {}};
   escape.marks.push_back(
-      text({kLeft, kTop - 12}, "Path search: escape generation", 13, Anchor::start, kInk, "panel-title"));
+      text({kLeft, kTop - 12}, "Path search: escape " + unit, 13, Anchor::start, kInk, "panel-title"));
   std::get<TextMark>(escape.marks.back()).bold = true;
-  Axes a = make_axes(kLeft, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, generations, 4).second, 6, 4);
+  if (steps == 0) steps = runs.empty() ? 1 : std::max(1, runs.front().result.options.path.generations);
+  Axes a = make_axes(kLeft, kTop, kWidth, kHeight, x0, x1, 0.0, nice_range(0, steps, 4).second, 6, 4);
   integer_ticks(a);
   draw_axes(escape, a);
   label_x(escape, a, "seed");
-  label_y(escape, a, "escape generation");
-  for (const StudyRun& run : runs) {  // a cross on the top edge: never escaped within the generations
+  label_y(escape, a, "escape " + unit);
+  for (const StudyRun& run : runs) {  // a cross on the top edge: never escaped within its steps
     const auto g = run.result.path.escape_generation();
+    if (!g && run.result.path.path) continue;  // a path, but no record of when: nothing to mark
     const Point p = a.at(static_cast<double>(run.seed), g ? *g : a.y.d1);
     escape.marks.push_back(g ? marker(Key::dot, p, kInk, "run") : marker(Key::cross, p, kOkabeIto[1], "run-failed"));
   }

@@ -146,7 +146,14 @@ std::string summary_table(const Problem& s, const Result& r) {
                                     : s.world.empty() ? "no obstacles"
                                                       : "none");
   const auto escape = r.path.escape_generation();
-  out += row("path search escape", escape ? "generation " + std::to_string(*escape) : "never escaped zero fitness");
+  out += row("path search escape", escape        ? html(r.path.history_unit) + " " + std::to_string(*escape)
+                                   : r.path.path ? "not recorded"
+                                                 : "never escaped zero fitness");
+  const std::string evaluations = std::to_string(r.path.evaluations);
+  out += row("path search evaluations", r.path.escape_evaluations
+                                            ? std::to_string(*r.path.escape_evaluations) +
+                                                  " to the first certified path, " + evaluations + " in all"
+                                            : evaluations);
   if (r.duration.escape)
     out += row("duration search escape", "generation " + std::to_string(r.duration.escape->generation));
   const bool exact = r.options.duration.search == DurationSearch::exact;
