@@ -15,6 +15,7 @@ heptaplan_component(core
     path/feasibility.cpp
     path/evolutionary_search.cpp
     path/path_search.cpp
+    path/limit_constraints.cpp
     timing/time_scaling.cpp
     timing/motion_peaks.cpp
     timing/trajectory.cpp
