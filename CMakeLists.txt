@@ -38,6 +38,7 @@ find_package(PkgConfig REQUIRED)
 # PNG figures, confined to src/report/png.cpp (fontconfig only to hand cairo's fonts back at exit)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
+find_package(NLopt REQUIRED)   # local solvers on exact gradients (SLSQP): the structured path search, objective: time
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 # Boost.Geometry's R-tree (header-only, src/core/model/world_index.cpp only): the broad phase that
 # lets the arm-versus-world queries look at the obstacles near the arm, not at all of them.

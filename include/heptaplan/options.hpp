@@ -12,8 +12,13 @@ enum class Optimizer { paper_ga, cmaes, sade, de, pso };
 // The duration search: the paper's GA over T, or the exact optimum over the feasible set of T.
 enum class DurationSearch { ga, exact };
 
+// What a plan minimises: the paper's joint travelling distance (Eq. 9) and then Eq. 11, or the
+// duration T itself (the least T at which every limit holds).
+enum class Objective { length, time };
+
 const char* to_string(Optimizer optimizer);             // "paper-ga", "cmaes", ...
 const char* to_string(DurationSearch duration_search);  // "ga", "exact"
+const char* to_string(Objective objective);             // "length", "time"
 
 struct Range {
   double min = 0.0, max = 0.0;
@@ -47,6 +52,7 @@ struct DurationOptions {
 
 struct Options {
   std::uint64_t seed = 1;
+  Objective objective = Objective::length;
   int samples = 101;         // points of r checked along the path while searching (and Eq. 11's)
   double time_limit = 10.0;  // s of wall time per plan
   GeneticOptions ga;

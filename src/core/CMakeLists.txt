@@ -16,6 +16,7 @@ heptaplan_component(core
     path/evolutionary_search.cpp
     path/path_search.cpp
     path/limit_constraints.cpp
+    path/duration_polish.cpp
     timing/time_scaling.cpp
     timing/motion_peaks.cpp
     timing/trajectory.cpp
@@ -27,6 +28,6 @@ heptaplan_component(core
     result.cpp
     plan.cpp
     study.cpp)
-target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb $<BUILD_INTERFACE:Boost::headers>)
+target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo NLopt::nlopt TBB::tbb $<BUILD_INTERFACE:Boost::headers>)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
   FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)

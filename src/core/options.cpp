@@ -17,4 +17,6 @@ const char* to_string(DurationSearch duration_search) {
   return duration_search == DurationSearch::exact ? "exact" : "ga";
 }
 
+const char* to_string(Objective objective) { return objective == Objective::time ? "time" : "length"; }
+
 }  // namespace heptaplan

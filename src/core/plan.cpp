@@ -2,6 +2,7 @@
 
 #include "core/certify/torque_certificate.hpp"
 #include "core/deadline.hpp"
+#include "core/path/duration_polish.hpp"
 #include "core/path/path_search.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
@@ -16,10 +17,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-void check_problem(const Problem& problem) {
+void check_input(const Problem& problem, const Options& options) {
   const auto n = static_cast<std::size_t>(problem.robot.dof());
   if (problem.start.size() != n || problem.goal.size() != n)
     throw std::invalid_argument("plan: the start and the goal need one angle per link");
+  if (options.objective == Objective::time && options.duration.search != DurationSearch::exact)
+    throw std::invalid_argument("plan: objective time needs the exact duration search");
 }
 
 void record_path_search(const PathSearchResult& step1, const Options& options, PathReport& out) {
@@ -48,10 +51,38 @@ void record_duration_search(const DurationResult& step2, DurationReport& out) {
   out.torque_points_added = step2.torque_points_added;
 }
 
+// objective: time takes the least feasible T rather than Eq. 11's optimum (scene.cpp makes
+// sure the exact solver computed the feasible set).
+DurationResult least_duration(const DurationProfile& profile, const Options& options, DurationResult step2) {
+  if (!step2.found) return step2;
+  step2.duration = step2.feasible_min;
+  step2.fitness = 1.0 / duration_cost(profile, step2.duration, options.duration.torque_weight);
+  return step2;
+}
+
+// objective: time. The path search's shortest path, reshaped for the least duration; the
+// polished path replaces it only when certified and faster (duration_polish.hpp).
+PathSearchResult polish_for_time(const Problem& problem, const Options& options, PathSearchResult step1,
+                                 const Deadline& deadline) {
+  std::vector<double> points;
+  for (int i = 0; i < options.samples; ++i) points.push_back(static_cast<double>(i) / (options.samples - 1));
+  const DurationPolish polish = polish_duration(problem, options, step1.ga.best.genes, points, {}, deadline);
+  if (!polish.improved) return step1;
+  PathSearchResult out = step1;
+  out.path = JointPath::from_genes(problem.start, problem.goal, polish.genes);
+  out.ga.best.genes = polish.genes;
+  finish_path(problem, options, out, deadline);
+  if (!out.found) return step1;
+  out.fitness = 0.0;
+  for (double f : out.joint_distance) out.fitness += f;
+  out.fitness = 1.0 / out.fitness;
+  return out;
+}
+
 }  // namespace
 
 Result plan(const Problem& problem, const Options& options) {
-  check_problem(problem);
+  check_input(problem, options);
   const auto start = Clock::now();
   const Deadline deadline(options.time_limit);
   Result result;
@@ -64,7 +95,8 @@ Result plan(const Problem& problem, const Options& options) {
     return result;
   };
 
-  const PathSearchResult step1 = search_path(problem, options, deadline);
+  PathSearchResult step1 = search_path(problem, options, deadline);
+  if (step1.found && options.objective == Objective::time) step1 = polish_for_time(problem, options, step1, deadline);
   result.timing.path_seconds = seconds_since(start);
   record_path_search(step1, options, result.path);
   if (!step1.found) return finish(Status::no_collision_free_path);
@@ -75,9 +107,11 @@ Result plan(const Problem& problem, const Options& options) {
 
   const auto step2_start = Clock::now();
   const DurationProfile profile = duration_profile(problem.robot, step1.path, options.samples);
-  const DurationResult step2 = options.duration.search == DurationSearch::exact
-                                   ? exact_duration(problem.robot, profile, options, deadline)
-                                   : ga_duration(problem.robot, profile, options, deadline);
+  const DurationResult step2 =
+      options.duration.search == DurationSearch::ga ? ga_duration(problem.robot, profile, options, deadline)
+      : options.objective == Objective::time
+          ? least_duration(profile, options, feasible_durations(problem.robot, profile, options, deadline))
+          : exact_duration(problem.robot, profile, options, deadline);
   result.timing.duration_seconds = seconds_since(step2_start);
   record_duration_search(step2, result.duration);
   result.certificates.torque = step2.torque_certified;

@@ -36,7 +36,9 @@ struct Choice {};         // one of an enum's names (names_of)
 inline constexpr std::array kOptimizers = {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso,
                                            Optimizer::paper_ga};
 inline constexpr std::array kDurationSearches = {DurationSearch::ga, DurationSearch::exact};
+inline constexpr std::array kObjectives = {Objective::length, Objective::time};
 inline constexpr const auto& values_of(Optimizer) { return kOptimizers; }
+inline constexpr const auto& values_of(Objective) { return kObjectives; }
 inline constexpr const auto& values_of(DurationSearch) { return kDurationSearches; }
 
 // Calls visit(name, field, rule) for every key, in the order the scene reader checks them.
@@ -60,6 +62,7 @@ void for_each(O& o, Visit&& visit) {
   visit("lanes", o.path.lanes, Whole{1, kMaxLanes});
   visit("min_clearance", o.path.min_clearance, NonNegative{});
   visit("time_limit", o.time_limit, Positive{});
+  visit("objective", o.objective, Choice{});  // after duration_search: `time` needs the exact one
 }
 
 }  // namespace heptaplan::option_keys

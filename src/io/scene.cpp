@@ -404,6 +404,9 @@ Options read_planner(const Reader& r) {
   option_keys::for_each(o, [&](std::string_view name, auto&, auto) { known.push_back(name); });
   r.keys(known);
   option_keys::for_each(o, PlannerKeyReader{r, o});
+  // The least feasible T is the exact solver's to find; the paper's GA over T maximises Eq. 11.
+  if (o.objective == Objective::time && o.duration.search != DurationSearch::exact)
+    r.get("objective").fail("'time' needs duration_search: exact (the GA over T maximises Eq. 11 instead)");
   return o;
 }
 

@@ -137,7 +137,11 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
   PathSearchResult out = options.path.optimizer == Optimizer::paper_ga
                              ? paper_ga(problem, options, deadline)
                              : evolutionary_search(problem, options, deadline);
-  if (!out.found) return out;
+  if (out.found) finish_path(problem, options, out, deadline);
+  return out;
+}
+
+void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline) {
   const int intervals = simpson_intervals(options.samples);
   out.joint_distance.clear();
   for (const Coefficients& c : out.path.joints) out.joint_distance.push_back(travel_distance(c, intervals));
@@ -148,7 +152,6 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
   // confirm the path then.
   if (out.certificate.verdict != Verdict::proven) out.found = false;
-  return out;
 }
 
 }  // namespace heptaplan

@@ -62,6 +62,10 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
 // search_path adds to whatever either search found.
 PathSearchResult evolutionary_search(const Problem& problem, const Options& options, const Deadline& deadline = {});
 
+// What search_path adds to a found path: Eq. 9's distances and the tight final certificate
+// (found becomes false when that certificate cannot prove the path).
+void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline);
+
 // Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
 // of the robot grown by min_clearance. On failure, `witness` is an r where it fails.
 struct CandidateCheck {

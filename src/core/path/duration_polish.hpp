@@ -1,0 +1,40 @@
+// planner.objective: time. From a certified path, a local search over the genes and T for the
+// least duration at which every limit holds: minimise T subject to step 2's limits
+// (limit_constraints.hpp), the joint ranges and the clearance at the checked points of r, with
+// NLopt's SLSQP on exact gradients. The answer is kept only if it is certified (joint ranges
+// exact, continuous collision certificate) and its exact least duration (step 2's feasible
+// set) is shorter than the path's it started from.
+#pragma once
+
+#include "core/deadline.hpp"
+#include "core/path/path_search.hpp"
+#include "heptaplan/options.hpp"
+#include "heptaplan/problem.hpp"
+
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace heptaplan {
+
+// More constraints on the genes at the checked points, each value <= 0 where it holds, with
+// the gradient row-major [c * genes.size() + v] (the path search's clearance constraints).
+struct GeneConstraints {
+  std::size_t size = 0;
+  std::function<void(std::span<const double> genes, std::span<double> values, std::span<double> gradient)> evaluate;
+};
+
+struct DurationPolish {
+  bool improved = false;
+  std::vector<double> genes;  // the shorter path's (when improved)
+  double duration = 0.0;      // its exact least duration (when improved), else the start's
+  double start_duration = 0.0;
+  long evaluations = 0;  // objective and constraint evaluations of the solver
+};
+
+// `genes` is a certified path's chromosome, `points` the checked points of r.
+DurationPolish polish_duration(const Problem& problem, const Options& options, std::span<const double> genes,
+                               std::span<const double> points, const GeneConstraints& clearance,
+                               const Deadline& deadline = {});
+
+}  // namespace heptaplan
