@@ -34,6 +34,7 @@ from ._heptaplan import (
     Individual,
     JointPath,
     Link,
+    Objective,
     Optimizer,
     Options,
     PathOptions,

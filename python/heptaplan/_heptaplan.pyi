@@ -24,6 +24,10 @@ class DurationSearch(enum.StrEnum):
     ga = "ga"
     exact = "exact"
 
+class Objective(enum.StrEnum):
+    length = "length"
+    time = "time"
+
 class Status(enum.StrEnum):
     success = "success"
     no_collision_free_path = "no_collision_free_path"
@@ -129,10 +133,11 @@ class Options:
     seed: int
     samples: int
     time_limit: float
+    objective: Objective
     ga: GeneticOptions
     path: PathOptions
     duration: DurationOptions
-    def __init__(self, seed: int = ..., samples: int = ..., time_limit: float = ...,
+    def __init__(self, seed: int = ..., samples: int = ..., time_limit: float = ..., objective: Objective | str = ...,
                  ga: GeneticOptions | Mapping[str, Any] = ..., path: PathOptions | Mapping[str, Any] = ...,
                  duration: DurationOptions | Mapping[str, Any] = ...) -> None: ...
 

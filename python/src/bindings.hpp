@@ -41,6 +41,11 @@ struct EnumInfo<DurationSearch> {
   static constexpr std::array values = {DurationSearch::ga, DurationSearch::exact};
 };
 template <>
+struct EnumInfo<Objective> {
+  static constexpr const char* name = "Objective";
+  static constexpr std::array values = {Objective::length, Objective::time};
+};
+template <>
 struct EnumInfo<Status> {
   static constexpr const char* name = "Status";
   static constexpr std::array values = {Status::success, Status::no_collision_free_path, Status::no_feasible_duration};
@@ -309,6 +314,8 @@ template <>
 struct type_caster<heptaplan::Optimizer> : heptaplan::python::StrEnumCaster<heptaplan::Optimizer> {};
 template <>
 struct type_caster<heptaplan::DurationSearch> : heptaplan::python::StrEnumCaster<heptaplan::DurationSearch> {};
+template <>
+struct type_caster<heptaplan::Objective> : heptaplan::python::StrEnumCaster<heptaplan::Objective> {};
 template <>
 struct type_caster<heptaplan::Status> : heptaplan::python::StrEnumCaster<heptaplan::Status> {};
 template <>

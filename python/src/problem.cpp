@@ -127,6 +127,8 @@ void bind_options(py::module_& m) {
           "random seed, an unsigned 64-bit integer")
       .integer("samples", &Options::samples, 0, kIntMax, "points of r checked along the path while searching, >= 3")
       .number("time_limit", &Options::time_limit, "s of wall time per plan, > 0")
+      .choice("objective", &Options::objective,
+              "an Objective (or its name): 'length' by default, 'time' the least T (needs the exact duration search)")
       .nested("ga", &Options::ga, "GeneticOptions")
       .nested("path", &Options::path, "PathOptions")
       .nested("duration", &Options::duration, "DurationOptions")

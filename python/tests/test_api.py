@@ -9,6 +9,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 import heptaplan
 from conftest import ROOT, scene_path
@@ -43,6 +44,19 @@ def test_enums_are_str():
     assert heptaplan.Optimizer.paper_ga == "paper-ga" and str(heptaplan.Status.success) == "success"
     assert [e.value for e in heptaplan.DurationSearch] == ["ga", "exact"]
     assert heptaplan.Options(duration={"search": heptaplan.DurationSearch.ga}).duration.search == "ga"
+    assert [e.value for e in heptaplan.Objective] == ["length", "time"]
+    assert heptaplan.Options().objective is heptaplan.Objective.length
+
+
+def test_objective_time_is_never_slower_than_length():
+    scene = heptaplan.load_scene(scene_path("free_space"))
+    length = heptaplan.plan(scene.problem, scene.options)
+    scene.options.objective = "time"
+    time = heptaplan.plan(scene.problem, scene.options)
+    assert time.success and time.trajectory.duration < length.trajectory.duration
+    scene.options.duration.search = "ga"
+    with pytest.raises(ValueError, match="objective time needs the exact duration search"):
+        heptaplan.plan(scene.problem, scene.options)
 
 
 def test_scenes_from_paths_and_text():
