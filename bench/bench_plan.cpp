@@ -4,6 +4,7 @@
 #include "core/certify/torque_certificate.hpp"
 #include "core/path/feasibility.hpp"
 #include "core/path/path_search.hpp"
+#include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 using namespace heptaplan;
 
@@ -151,6 +153,29 @@ void DurationExact(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(exact_duration(s.problem.robot, p, s.options));
 }
 BENCHMARK(DurationExact)->Unit(benchmark::kMicrosecond);
+
+// Step 2 as plan() runs it in the default mode (duration_search: exact): the profile of the
+// path, the solver and the claimed peaks, on the path the scene's own default plan finds.
+constexpr TorqueChecks kChecks = TorqueChecks::samples_only;  // as plan() profiles for the exact solver
+
+void DurationStep(benchmark::State& state, const char* scene) {
+  Scene s = load_scene(std::string(HEPTAPLAN_SOURCE_DIR "/examples/") + scene + ".yaml");
+  s.options.duration.search = DurationSearch::exact;
+  const Result r = plan(s.problem, s.options);
+  if (!r.path.path) return state.SkipWithError("the scene's default plan found no path");
+  const Robot& robot = s.problem.robot;
+  for (auto _ : state) {
+    const DurationProfile p = duration_profile(robot, *r.path.path, s.options.samples, kChecks);
+    const DurationResult d = exact_duration(robot, p, s.options);
+    benchmark::DoNotOptimize(motion_peaks(robot, p, d.duration));
+  }
+}
+BENCHMARK_CAPTURE(DurationStep, paper_case_1, "paper_case_1")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DurationStep, paper_case_2, "paper_case_2")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DurationStep, paper_case_3, "paper_case_3")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DurationStep, free_space, "free_space")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DurationStep, vertical_plane, "vertical_plane")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(DurationStep, five_links, "five_links")->Unit(benchmark::kMicrosecond);
 
 void TorqueCertificateAtSolvedDuration(benchmark::State& state) {
   const Scene s = paper_case();

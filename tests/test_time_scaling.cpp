@@ -2,6 +2,7 @@
 // paper's GA, and every returned T re-checked with inverse dynamics directly.
 #include "core/certify/torque_certificate.hpp"
 #include "core/model/dynamics.hpp"
+#include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 
 #include <gtest/gtest.h>
@@ -225,4 +226,165 @@ TEST(TimeScaling, DurationRangeIsRespected) {
   o.duration.range.min = 0.0;
   o.duration.range.max = shortest * 0.9;
   EXPECT_FALSE(exact_duration(robot, prof, o).found);
+}
+
+// ---- The exact solver without the dense grid (TorqueChecks::samples_only, what plan() runs) ----
+
+namespace {
+
+// The paper's robot with every mass, length and limit scaled at random; `gravity` or not.
+Robot random_robot(std::mt19937_64& rng, bool gravity) {
+  std::uniform_real_distribution<double> scale(0.6, 1.6);
+  Robot robot = paper_robot(gravity ? Vec2(0, -9.81) : Vec2::Zero());
+  for (Link& l : robot.links) {
+    l.length *= scale(rng);
+    l.mass *= scale(rng);
+    l.inertia = l.mass * l.length * l.length / 12;
+    l.max_velocity *= scale(rng);
+    l.max_acceleration *= scale(rng);
+    l.max_jerk *= scale(rng);
+    l.max_torque *= (gravity ? 3.0 : 1.0) * scale(rng);  // statically feasible in a vertical plane
+  }
+  return robot;
+}
+
+// Largest |torque_k| per joint over `points` evenly spaced values of r.
+std::vector<double> grid_peaks(const Robot& robot, const JointPath& p, double t, int points) {
+  std::vector<double> peak(3, 0.0);
+  for (int i = 0; i < points; ++i) {
+    const std::vector<double> tau = torque_at(robot, p, i / double(points - 1), t);
+    for (int k = 0; k < 3; ++k) peak[k] = std::max(peak[k], std::abs(tau[k]));
+  }
+  return peak;
+}
+
+// Every limit at T on a 100,001-point torque grid, kinematic limits exact.
+bool feasible_fine(const Robot& robot, const JointPath& p, double t) {
+  for (int k = 0; k < 3; ++k) {
+    const Link& l = robot.links[static_cast<std::size_t>(k)];
+    if (p.peak(k, 1) / t > l.max_velocity || p.peak(k, 2) / (t * t) > l.max_acceleration ||
+        p.peak(k, 3) / (t * t * t) > l.max_jerk)
+      return false;
+  }
+  const std::vector<double> peak = grid_peaks(robot, p, t, 100001);
+  for (int k = 0; k < 3; ++k)
+    if (peak[k] > robot.links[k].max_torque) return false;
+  return true;
+}
+
+DurationProfile sparse_profile(const Robot& robot, const JointPath& p) {
+  return duration_profile(robot, p, 101, TorqueChecks::samples_only);
+}
+
+}  // namespace
+
+TEST(TimeScalingWithoutGrid, ShortestTIsTheBruteForceOptimumOnA100001PointGrid) {
+  // a = 1: T* is the least feasible T. Brute force: bisection on T with the fine grid check, in
+  // a bracket around T* (the fine check is too slow for all of [1e-3, 100]).
+  std::mt19937_64 rng(21);
+  int torque_bound = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    Robot robot = random_robot(rng, trial % 2 == 1);
+    if (trial >= 4)  // torque binds: kinematic limits out of the way
+      for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;
+    const JointPath p = random_path(rng);
+    Options o;
+    o.duration.torque_weight = 1.0;
+    const DurationResult d = exact_duration(robot, sparse_profile(robot, p), o);
+    ASSERT_TRUE(d.found) << trial;
+    EXPECT_TRUE(d.torque_certified);
+    torque_bound += d.binding.rfind("torque", 0) == 0;
+    double lo = d.duration * (1 - 1e-5), hi = d.duration * (1 + 1e-5);
+    ASSERT_FALSE(feasible_fine(robot, p, lo)) << trial;
+    ASSERT_TRUE(feasible_fine(robot, p, hi)) << trial;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (feasible_fine(robot, p, mid) ? hi : lo) = mid;
+    }
+    // Within the solver's margin (1e-9 on torque, so ~5e-10 on T) and the grid's miss.
+    EXPECT_NEAR(d.duration, hi, 2e-9 * hi) << trial << " " << d.binding;
+    EXPECT_EQ(certify_torque(robot, p, d.duration, 0.0).verdict, Verdict::proven) << trial;
+  }
+  EXPECT_GE(torque_bound, 4) << "torque should bind in half the trials";
+}
+
+TEST(TimeScalingWithoutGrid, AgreesWithTheDenseGridSolver) {
+  // The same solver started from the 10,001-point grid (the paper's mode, and the default before
+  // the grid was dropped): the same feasible interval to within the margins, the same optimum.
+  std::mt19937_64 rng(22);
+  for (int trial = 0; trial < 16; ++trial) {
+    Robot robot = random_robot(rng, trial % 2 == 1);
+    if (trial % 4 >= 2)
+      for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;
+    const JointPath p = random_path(rng);
+    Options o;
+    o.duration.torque_weight = std::uniform_real_distribution<double>(0.05, 1.0)(rng);
+    const DurationResult sparse = exact_duration(robot, sparse_profile(robot, p), o);
+    const DurationResult dense = exact_duration(robot, duration_profile(robot, p, 101), o);
+    ASSERT_EQ(sparse.found, dense.found) << trial;
+    if (!sparse.found) continue;
+    EXPECT_TRUE(sparse.torque_certified);
+    EXPECT_NEAR(sparse.feasible_min, dense.feasible_min, 1e-9 * dense.feasible_min) << trial;
+    EXPECT_NEAR(sparse.feasible_max, dense.feasible_max, 1e-9 * dense.feasible_max) << trial;
+    EXPECT_NEAR(sparse.fitness, dense.fitness, 1e-9 * dense.fitness) << trial;
+    EXPECT_NEAR(sparse.duration, dense.duration, 1e-6 * dense.duration) << trial;
+  }
+}
+
+TEST(TimeScalingWithoutGrid, OptimumOfEq11IsTheDenseSamplingOptimum) {
+  // Eq. 11's cost over 100,001 values of T across the feasible interval (and finely around T*):
+  // none beats the solver's T*, which is feasible for every r.
+  std::mt19937_64 rng(23);
+  int interior = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const Robot robot = random_robot(rng, trial % 2 == 1);
+    const JointPath p = random_path(rng);
+    const DurationProfile prof = sparse_profile(robot, p);
+    Options o;
+    o.duration.torque_weight = trial < 6 ? 0.9 : std::uniform_real_distribution<double>(0.001, 0.05)(rng);
+    o.duration.range.max = 20.0;
+    const DurationResult d = exact_duration(robot, prof, o);
+    ASSERT_TRUE(d.found) << trial;
+    ASSERT_GE(d.duration, d.feasible_min);
+    ASSERT_LE(d.duration, d.feasible_max);
+    const double best = duration_cost(prof, d.duration, o.duration.torque_weight);
+    EXPECT_NEAR(d.fitness, 1 / best, 1e-15 / best);
+    for (int i = 0; i <= 100000; ++i) {
+      const double f = i / 100000.0;
+      const double t = d.feasible_min * std::pow(d.feasible_max / d.feasible_min, f);
+      const double near = std::clamp(d.duration * (1 + 1e-3 * (2 * f - 1)), d.feasible_min, d.feasible_max);
+      EXPECT_GE(duration_cost(prof, t, o.duration.torque_weight), best * (1 - 1e-14)) << trial << " T " << t;
+      EXPECT_GE(duration_cost(prof, near, o.duration.torque_weight), best * (1 - 1e-14)) << trial << " T " << near;
+    }
+    interior += d.duration > d.feasible_min && d.duration < d.feasible_max;
+    EXPECT_EQ(certify_torque(robot, p, d.duration, 0.0).verdict, Verdict::proven) << trial;
+  }
+  EXPECT_GE(interior, 3) << "the optimum should be inside the interval in some trials";
+}
+
+TEST(TimeScalingWithoutGrid, TorquePeaksAreThoseOfA100001PointGrid) {
+  // The claimed peak: at least the 1001-point grid's (the least result.json allows) and the
+  // 100,001-point grid's, and certified: no r has a torque above it by more than 1e-9.
+  std::mt19937_64 rng(24);
+  for (int trial = 0; trial < 8; ++trial) {
+    const Robot robot = random_robot(rng, trial % 2 == 1);
+    const JointPath p = random_path(rng);
+    const DurationProfile prof = sparse_profile(robot, p);
+    const DurationResult d = exact_duration(robot, prof, Options{});
+    ASSERT_TRUE(d.found) << trial;
+    const std::vector<double> claimed = motion_peaks(robot, prof, d.duration).torque;
+    const std::vector<double> coarse = grid_peaks(robot, p, d.duration, 1001);
+    const std::vector<double> fine = grid_peaks(robot, p, d.duration, 100001);
+    ASSERT_EQ(claimed.size(), 3u);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(claimed[k], coarse[k]) << trial << " joint " << k;
+      // Refined to the local maximum, it is above the fine grid's by what that grid misses.
+      EXPECT_GE(claimed[k], fine[k] * (1 - 1e-12)) << trial << " joint " << k;
+      EXPECT_LE(claimed[k], fine[k] * (1 + 1e-7)) << trial << " joint " << k;
+      // The certificate with the claimed peak as the limit: nothing above it beyond 1e-9.
+      Robot capped = robot;
+      for (int j = 0; j < 3; ++j) capped.links[j].max_torque = j == k ? claimed[k] * (1 + 1e-9) : 1e9;
+      EXPECT_EQ(certify_torque(capped, p, d.duration, 0.0).verdict, Verdict::proven) << trial << " joint " << k;
+    }
+  }
 }

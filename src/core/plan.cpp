@@ -74,7 +74,10 @@ Result plan(const Problem& problem, const Options& options) {
   result.certificates.intervals = step1.certificate.intervals;
 
   const auto step2_start = Clock::now();
-  const DurationProfile profile = duration_profile(problem.robot, step1.path, options.samples);
+  // The paper's mode checks torque on the dense grid; the exact solver needs none.
+  const TorqueChecks checks =
+      options.duration.search == DurationSearch::ga ? TorqueChecks::dense_grid : TorqueChecks::samples_only;
+  const DurationProfile profile = duration_profile(problem.robot, step1.path, options.samples, checks);
   const DurationResult step2 = options.duration.search == DurationSearch::exact
                                    ? exact_duration(problem.robot, profile, options, deadline)
                                    : ga_duration(problem.robot, profile, options, deadline);

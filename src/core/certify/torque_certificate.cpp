@@ -148,7 +148,8 @@ TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, doub
   // Polish the witness to the nearby local peak: a better cutting plane and lower bound.
   const Sample& worst = certifier.worst();
   double r_peak = worst.r;
-  local_torque_peak(robot, path, duration, worst.joint, worst.r, std::max(worst.width, 1e-9), &r_peak);
+  if (options.polish_proven || !all_proven)
+    local_torque_peak(robot, path, duration, worst.joint, worst.r, std::max(worst.width, 1e-9), &r_peak);
   if (r_peak != worst.r) certifier.evaluate(r_peak, r_peak);
   const Sample& final = certifier.worst();
   out.worst_sampled = std::max(0.0, final.ratio);

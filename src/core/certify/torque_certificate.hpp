@@ -20,6 +20,9 @@ struct TorqueCertificateOptions {
   double min_width = 1e-12;            // narrowest sub-interval of r before giving up (undecided)
   long max_intervals = 1'000'000;      // sub-intervals evaluated before giving up (undecided)
   const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
+  // Polish the witness to its local peak even when proven (worst_sampled then a better lower
+  // bound); a caller that only needs the verdict, or a violation's witness, saves the time.
+  bool polish_proven = true;
 };
 
 struct TorqueCertificate {

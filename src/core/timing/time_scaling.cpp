@@ -1,7 +1,6 @@
 #include "core/timing/time_scaling.hpp"
 
 #include "core/certify/torque_certificate.hpp"
-#include "core/math/bisection.hpp"
 #include "core/model/dynamics.hpp"
 
 #include <algorithm>
@@ -20,8 +19,8 @@ constexpr double kShortestDuration = 1e-3;
 // at max_torque (1 - kLimitMargin) can still be proven, with room for rounding.
 constexpr double kCertifyMargin = 0.5 * kLimitMargin;
 constexpr int kMaxCuttingRounds = 20;
-// Splits of the branch and bound over T before it keeps the best so far.
-constexpr long kMaxSplits = 200'000;
+// The least-cost T is found to this relative width of its bracket (or to the last bit).
+constexpr double kSlopeTolerance = 1e-13;
 
 // Appends the inertial and gravity torque parts at each r to the rows of `inertial`, `gravity`.
 void add_torque_points(const Robot& robot, const JointPath& path, std::span<const double> rs,
@@ -51,32 +50,52 @@ void torque_parts(const Robot& robot, const JointPath& path, int n, std::vector<
   add_torque_points(robot, path, rs, r_out, inertial, gravity);
 }
 
-// min over u in [lo, hi] of |A u + G| for vectors A, G of `dof` elements.
-double min_norm(const double* a, const double* g, int dof, double lo, double hi) {
-  double u = lo;
-  if (hi > lo) {
-    double aa = 0.0, ag = 0.0;
-    for (int k = 0; k < dof; ++k) {
-      aa += a[k] * a[k];
-      ag += a[k] * g[k];
-    }
-    if (aa > 0.0) u = std::clamp(-ag / aa, lo, hi);
-  }
+// |A u + G| for vectors A, G of `dof` elements.
+double torque_norm(const double* a, const double* g, int dof, double u) {
   double s = 0.0;
   for (int k = 0; k < dof; ++k) s += (a[k] * u + g[k]) * (a[k] * u + g[k]);
   return std::sqrt(s);
 }
 
-// Mean over the cost samples of min over u in [lo, hi] of the torque norm: a lower bound of
-// S(T) for every T with 1/T^2 in [lo, hi], and S(T) itself when lo == hi == 1/T^2.
-double torque_term(const DurationProfile& p, double lo, double hi) {
+// S(u): the mean over the cost samples of the torque norm at u = 1/T^2.
+double torque_term(const DurationProfile& p, double u) {
   const std::size_t n = p.cost_inertial.size() / static_cast<std::size_t>(p.dof);
   double sum = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t at = j * static_cast<std::size_t>(p.dof);
-    sum += min_norm(&p.cost_inertial[at], &p.cost_gravity[at], p.dof, lo, hi);
+    sum += torque_norm(&p.cost_inertial[at], &p.cost_gravity[at], p.dof, u);
   }
   return sum / static_cast<double>(n);
+}
+
+// The points the torque constraints start from: the dense grid, or the samples without one.
+struct TorquePoints {
+  const std::vector<double>&r, &inertial, &gravity;
+};
+
+TorquePoints torque_points(const DurationProfile& p) {
+  if (p.check_r.empty()) return {p.cost_r, p.cost_inertial, p.cost_gravity};
+  return {p.check_r, p.check_inertial, p.check_gravity};
+}
+
+// The derivative in u = 1/T^2 of Eq. 11's cost a u^(-1/2) + (1 - a) S(u). The cost is convex in
+// u: u^(-1/2) is, and S is a mean of norms of the affine functions A_j u + G_j (where one
+// vanishes, 0 stands for its subgradient).
+double cost_slope(const DurationProfile& p, double u, double a) {
+  const std::size_t n = p.cost_inertial.size() / static_cast<std::size_t>(p.dof);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double* inertial = &p.cost_inertial[j * static_cast<std::size_t>(p.dof)];
+    const double* gravity = &p.cost_gravity[j * static_cast<std::size_t>(p.dof)];
+    double along = 0.0, squares = 0.0;  // A . (A u + G) and |A u + G|^2
+    for (int k = 0; k < p.dof; ++k) {
+      const double tau = inertial[k] * u + gravity[k];
+      along += inertial[k] * tau;
+      squares += tau * tau;
+    }
+    if (squares > 0.0) sum += along / std::sqrt(squares);
+  }
+  return -0.5 * a / (u * std::sqrt(u)) + (1.0 - a) * sum / static_cast<double>(n);
 }
 
 struct KinematicBound {
@@ -163,7 +182,7 @@ DurationResult duration_interval(const KinematicBound& kin, UInterval u, const O
 
 }  // namespace
 
-DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples) {
+DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples, TorqueChecks checks) {
   DurationProfile p;
   p.dof = robot.dof();
   p.path = path;
@@ -172,21 +191,23 @@ DurationProfile duration_profile(const Robot& robot, const JointPath& path, int 
     p.peak_acceleration.push_back(path.peak(k, 2));
     p.peak_jerk.push_back(path.peak(k, 3));
   }
-  torque_parts(robot, path, kTorqueGrid, p.check_r, p.check_inertial, p.check_gravity);
+  if (checks == TorqueChecks::dense_grid)
+    torque_parts(robot, path, kTorqueGrid, p.check_r, p.check_inertial, p.check_gravity);
   torque_parts(robot, path, std::max(2, samples), p.cost_r, p.cost_inertial, p.cost_gravity);
   return p;
 }
 
 double duration_cost(const DurationProfile& p, double duration, double a) {
   const double u = 1.0 / (duration * duration);
-  return a * duration + (1.0 - a) * torque_term(p, u, u);
+  return a * duration + (1.0 - a) * torque_term(p, u);
 }
 
 double torque_ratio(const Robot& robot, const DurationProfile& p, double duration) {
   const double u = 1.0 / (duration * duration);
+  const TorquePoints points = torque_points(p);
   double worst = 0.0;
-  for (std::size_t at = 0; at < p.check_inertial.size(); ++at) {
-    const double tau = p.check_inertial[at] * u + p.check_gravity[at];
+  for (std::size_t at = 0; at < points.inertial.size(); ++at) {
+    const double tau = points.inertial[at] * u + points.gravity[at];
     worst = std::max(worst, std::abs(tau) / robot.links[at % static_cast<std::size_t>(p.dof)].max_torque);
   }
   return worst;
@@ -205,9 +226,13 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   };
   TorqueCertificateOptions certificate;
   certificate.deadline = &deadline;
+  certificate.polish_proven = false;  // only a violation's witness is used
+  // Without gravity |tau| = |A| u grows with u: the shortest T (the largest u) proven, so is the longest.
+  const bool no_gravity = robot.gravity.squaredNorm() == 0.0;
   const KinematicBound kin = kinematic_bound(robot, p);
-  const UInterval grid = torque_feasible_u(robot, p.check_inertial, p.check_gravity, p.check_r);
-  std::vector<double> extra_r, extra_inertial, extra_gravity;
+  const TorquePoints points = torque_points(p);
+  const UInterval grid = torque_feasible_u(robot, points.inertial, points.gravity, points.r);
+  std::vector<double> extra_r, extra_inertial, extra_gravity, proven;
   // The first round runs even after the deadline: a path that certifies quickly still gets a
   // duration, while the certificate itself gives up (undecided) soon after the deadline.
   for (int round = 0; round < kMaxCuttingRounds && (round == 0 || !deadline.expired()); ++round) {
@@ -216,8 +241,14 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
     if (!out.found) return out;
     bool certified = true;
     for (const double t : {out.feasible_min, out.feasible_max}) {
+      if (t == out.feasible_max && no_gravity && certified) continue;
+      // An end that a cut did not move was proven in an earlier round: the same proof again.
+      if (std::find(proven.begin(), proven.end(), t) != proven.end()) continue;
       const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin, certificate);
-      if (c.verdict == Verdict::proven) continue;
+      if (c.verdict == Verdict::proven) {
+        proven.push_back(t);
+        continue;
+      }
       certified = false;
       // Never seen: a limit met exactly to within rounding.
       if (c.verdict == Verdict::undecided) return uncertified();
@@ -236,33 +267,22 @@ DurationResult exact_duration(const Robot& robot, const DurationProfile& p, cons
                               const Deadline& deadline) {
   DurationResult out = feasible_durations(robot, p, o, deadline);
   if (!out.found) return out;
-  const double t_lo = out.feasible_min, t_hi = out.feasible_max;
-
-  // Best-first branch and bound on [t_lo, t_hi]; a T + (1 - a) S(T) >= a t1 + (1 - a) min S.
   const double a = o.duration.torque_weight;
-  auto cost = [&](double t) { return duration_cost(p, t, a); };
-  auto bound = [&](double t1, double t2) {
-    return a * t1 + (1.0 - a) * torque_term(p, 1.0 / (t2 * t2), 1.0 / (t1 * t1));
-  };
-  double best_t = t_lo, best = cost(t_lo);
-  auto consider = [&](double t) {  // the ends and every split point
-    if (const double c = cost(t); c < best) best = c, best_t = t;
-  };
-  consider(t_hi);
-  auto examine = [&](double t1, double t2) -> std::optional<BisectionLeaf> {
-    return BisectionLeaf{t1, t2, bound(t1, t2)};
-  };
-  // Proven optimal once no leaf can beat the best by more than 1e-12 of it.
-  auto settle = [&](const BisectionLeaf& weakest) {
-    return weakest.key >= best - 1e-12 * best ? Verdict::proven : Verdict::undecided;
-  };
-  // Equal bounds in the heap's own order, as this search has always taken them.
-  auto later = [](const BisectionLeaf& x, const BisectionLeaf& y) { return x.key > y.key; };
-  // The first leaf and two a split. Stopped undecided, best_t is still feasible: keep it.
-  const BisectionLimits limits{1 + 2 * kMaxSplits, 0.0, &deadline};
-  best_first_bisection<BisectionLeaf>(t_lo, t_hi, 1, limits, examine, settle, later, consider);
-  out.duration = best_t;
-  out.fitness = 1.0 / best;
+  // The cost is convex in u = 1/T^2, so its slope in u falls as T grows: the least cost is at the
+  // shortest T if the slope there is <= 0, at the longest if it is >= 0 there, else where it is 0.
+  auto slope = [&](double t) { return cost_slope(p, 1.0 / (t * t), a); };
+  double t1 = out.feasible_min, t2 = out.feasible_max;
+  if (slope(t1) <= 0.0) {
+    out.duration = t1;
+  } else if (slope(t2) >= 0.0) {
+    out.duration = t2;
+  } else {
+    // Bisection on T keeps slope(t1) > 0 > slope(t2), to the last bit or kSlopeTolerance.
+    for (double mid = 0.5 * (t1 + t2); t1 < mid && mid < t2 && t2 - t1 > kSlopeTolerance * t2; mid = 0.5 * (t1 + t2))
+      (slope(mid) > 0.0 ? t1 : t2) = mid;
+    out.duration = duration_cost(p, t1, a) <= duration_cost(p, t2, a) ? t1 : t2;
+  }
+  out.fitness = 1.0 / duration_cost(p, out.duration, a);
   return out;
 }
 

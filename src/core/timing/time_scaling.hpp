@@ -16,8 +16,13 @@
 namespace heptaplan {
 
 // Torques are checked on this many evenly spaced points of r (a superset of 11, 101, 1001,
-// 2001 and 5001 evenly spaced points).
+// 2001 and 5001 evenly spaced points) by the paper's mode.
 inline constexpr int kTorqueGrid = 10001;
+
+// Where the feasible interval of T starts its torque constraints: the paper's mode on the dense
+// grid (as it always has); the exact solver on the `samples` points alone, the certificate's
+// cutting planes adding the peaks between them, so that no grid is needed at all.
+enum class TorqueChecks { dense_grid, samples_only };
 // Limits are met with this relative margin, so a result survives rounding in any checker.
 inline constexpr double kLimitMargin = 1e-9;
 
@@ -29,16 +34,17 @@ struct DurationProfile {
   std::vector<double> peak_acceleration;  // exact max |d2theta_k/dr2|
   std::vector<double> peak_jerk;          // exact max |d3theta_k/dr3|
   // Torque parts at points r_j, row-major [j * dof + k].
-  std::vector<double> check_r, check_inertial, check_gravity;  // the kTorqueGrid points
+  std::vector<double> check_r, check_inertial, check_gravity;  // the kTorqueGrid points; empty: samples_only
   std::vector<double> cost_r, cost_inertial, cost_gravity;     // the `samples` points (Eq. 11)
 };
 
-DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples);
+DurationProfile duration_profile(const Robot& robot, const JointPath& path, int samples,
+                                 TorqueChecks checks = TorqueChecks::dense_grid);
 
 // Eq. 11's denominator a T + (1 - a) S(T), S the mean torque-vector norm over the samples.
 double duration_cost(const DurationProfile& profile, double duration, double torque_weight);
 
-// Largest |torque_k| / max_torque_k over the check grid at duration T.
+// Largest |torque_k| / max_torque_k over the check grid (or the samples, samples_only) at duration T.
 double torque_ratio(const Robot& robot, const DurationProfile& profile, double duration);
 
 struct DurationResult {
@@ -53,15 +59,15 @@ struct DurationResult {
 };
 
 // The exact feasible interval of T (feasible_min, feasible_max, binding; found false when
-// empty): every kinematic limit exactly, duration_range, and torque on the check grid plus
-// the local peaks between grid points that the torque certificate finds, until every T in
-// the interval is certified for all r (torque_certified). Every solver here gives up, or keeps
+// empty): every kinematic limit exactly, duration_range, and torque on the check grid (or the
+// samples) plus the local peaks between them that the torque certificate finds, until every T
+// in the interval is certified for all r (torque_certified). Every solver here gives up, or keeps
 // the best certified answer so far, once `deadline` expires.
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile, const Options& options,
                                   const Deadline& deadline = {});
 
-// Global optimum of Eq. 11 over the exactly computed feasible interval of T: branch and bound
-// on T with a rigorous lower bound of the torque term on each sub-interval.
+// Global optimum of Eq. 11 over the exactly computed feasible interval of T: the cost is convex
+// in u = 1/T^2, so the optimum is an end of the interval or the root of its slope (bisection).
 DurationResult exact_duration(const Robot& robot, const DurationProfile& profile, const Options& options,
                               const Deadline& deadline = {});
 
