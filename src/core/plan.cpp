@@ -106,7 +106,10 @@ Result plan(const Problem& problem, const Options& options) {
   result.certificates.intervals = step1.certificate.intervals;
 
   const auto step2_start = Clock::now();
-  const DurationProfile profile = duration_profile(problem.robot, step1.path, options.samples);
+  // The paper's mode checks torque on the dense grid; the exact solver needs none.
+  const TorqueChecks checks =
+      options.duration.search == DurationSearch::ga ? TorqueChecks::dense_grid : TorqueChecks::samples_only;
+  const DurationProfile profile = duration_profile(problem.robot, step1.path, options.samples, checks);
   const DurationResult step2 =
       options.duration.search == DurationSearch::ga ? ga_duration(problem.robot, profile, options, deadline)
       : options.objective == Objective::time

@@ -22,7 +22,7 @@ constexpr double kFeasible = 1e-9;  // largest constraint value taken as holding
 
 // The exact least duration of a path (step 2's feasible set), +inf when it has none.
 double least_duration(const Problem& problem, const Options& options, const JointPath& path, const Deadline& deadline) {
-  const DurationProfile profile = duration_profile(problem.robot, path, options.samples);
+  const DurationProfile profile = duration_profile(problem.robot, path, options.samples, TorqueChecks::samples_only);
   const DurationResult d = feasible_durations(problem.robot, profile, options, deadline);
   return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
 }
