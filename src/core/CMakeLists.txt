@@ -8,6 +8,7 @@ heptaplan_component(core
     model/geometry.cpp
     model/world.cpp
     model/world_index.cpp
+    model/clearance_gradient.cpp
     model/kinematics.cpp
     model/dynamics.cpp
     model/joint_path.cpp
@@ -15,6 +16,8 @@ heptaplan_component(core
     path/feasibility.cpp
     path/evolutionary_search.cpp
     path/path_search.cpp
+    path/gene_model.cpp
+    path/travel_gradient.cpp
     timing/time_scaling.cpp
     timing/motion_peaks.cpp
     timing/trajectory.cpp

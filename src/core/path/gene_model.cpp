@@ -1,0 +1,158 @@
+#include "core/path/gene_model.hpp"
+
+#include "core/model/arm_jacobian.hpp"
+#include "core/model/geometry_queries.hpp"
+#include "core/model/world_queries.hpp"
+#include "core/path/path_search.hpp"
+#include "core/path/travel_gradient.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace heptaplan {
+
+GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin)
+    : problem_(problem), pieces_(convex_pieces(problem.world)), intervals_(simpson_intervals(options.samples)) {
+  const Robot& robot = problem.robot;
+  double reach = 0.0, widest = 0.0;
+  for (const Link& link : robot.links) reach += link.length, widest = std::max(widest, link.radius);
+  const double limit = reach + widest + reach_margin;
+  auto keep = [&](Obstacle o) {
+    if ((o.centre - robot.base).norm() - o.bound <= limit) obstacles_.push_back(o);
+  };
+  for (std::size_t i = 0; i < problem.world.circles.size(); ++i) {
+    const Circle& c = problem.world.circles[i];
+    keep({i, 0, true, c.center, c.radius});
+  }
+  for (std::size_t i = 0; i < problem.world.polygons.size(); ++i) {
+    const Box box = bounding_box(problem.world.polygons[i]);
+    const Vec2 centre(0.5 * (box.xlo + box.xhi), 0.5 * (box.ylo + box.yhi));
+    double bound = 0.0;
+    for (const Vec2& v : problem.world.polygons[i].vertices) bound = std::max(bound, (v - centre).norm());
+    keep({0, i, false, centre, bound * (1 + 1e-12)});
+  }
+  const int n = std::max(2, options.samples);
+  for (int i = 0; i < n; ++i) add_sample(static_cast<double>(i) / (n - 1));
+}
+
+bool GeneModel::add_sample(double r) {
+  if (std::find(r_.begin(), r_.end(), r) != r_.end()) return false;
+  r_.push_back(r);
+  basis_.push_back(chromosome::basis_at(r));
+  return true;
+}
+
+std::span<const double> GeneModel::theta_at(std::span<const double> genes, std::size_t sample,
+                                            std::vector<double>& theta) const {
+  theta.resize(dof());
+  for (std::size_t k = 0; k < dof(); ++k) theta[k] = angle(genes, sample, k);
+  return theta;
+}
+
+double GeneModel::lower_bound(const Segment& link, const Obstacle& o) const {
+  return heptaplan::distance(o.centre, link) - o.bound;
+}
+
+ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, const Obstacle& o) const {
+  if (o.is_circle) return clearance_gradient(link, radius, problem_.world.circles[o.circle]);
+  return clearance_gradient(link, radius, pieces_[o.polygon]);
+}
+
+void GeneModel::add_gradient(std::size_t sample, std::span<const Vec2> points, std::size_t k, const Vec2& da,
+                             const Vec2& db, double weight, std::span<double> gradient) const {
+  thread_local std::vector<double> by_angle;
+  by_angle.resize(k);
+  angle_gradient(points, k, da, db, by_angle);
+  const chromosome::Basis& b = basis_[sample];
+  for (std::size_t m = 0; m < k; ++m) {
+    gradient[2 * m] += weight * b.shape6 * by_angle[m];
+    gradient[2 * m + 1] += weight * b.shape7 * by_angle[m];
+  }
+}
+
+void GeneModel::contacts(std::span<const double> genes, double cutoff, std::vector<Contact>& out) const {
+  out.clear();
+  if (obstacles_.empty()) return;
+  thread_local std::vector<double> theta;
+  thread_local std::vector<Vec2> points;
+  points.resize(dof() + 1);
+  for (std::size_t i = 0; i < samples(); ++i) {
+    joint_points(problem_.robot, theta_at(genes, i, theta), points);
+    for (std::size_t k = 1; k <= dof(); ++k) {
+      const Segment link{points[k - 1], points[k]};
+      const double radius = problem_.robot.links[k - 1].radius;
+      for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+        if (lower_bound(link, obstacles_[o]) - radius >= cutoff) continue;
+        const double c = clearance_at(link, radius, obstacles_[o]).clearance;
+        if (c < cutoff) out.push_back({{i, k, o}, c});
+      }
+    }
+  }
+}
+
+double GeneModel::clearance(std::span<const double> genes, const Triple& t, std::span<double> gradient) const {
+  thread_local std::vector<double> theta;
+  thread_local std::vector<Vec2> points;
+  points.resize(dof() + 1);
+  joint_points(problem_.robot, theta_at(genes, t.sample, theta), points);
+  const ClearanceGradient v = clearance_at({points[t.link - 1], points[t.link]},
+                                           problem_.robot.links[t.link - 1].radius, obstacles_[t.obstacle]);
+  std::fill(gradient.begin(), gradient.end(), 0.0);
+  add_gradient(t.sample, points, t.link, v.da, v.db, 1.0, gradient);
+  return v.clearance;
+}
+
+double GeneModel::penalty(std::span<const double> genes, double target, double level, double& worst,
+                          std::span<double> gradient) const {
+  thread_local std::vector<double> theta;
+  thread_local std::vector<Vec2> points;
+  points.resize(dof() + 1);
+  std::fill(gradient.begin(), gradient.end(), 0.0);
+  const bool with_gradient = !gradient.empty();
+  double total = 0.0;
+  worst = 0.0;
+  for (std::size_t i = 0; i < samples(); ++i) {
+    const auto angles = theta_at(genes, i, theta);
+    for (std::size_t k = 0; k < dof(); ++k) {
+      const Link& link = problem_.robot.links[k];
+      const double above = angles[k] - link.joint_max, below = link.joint_min - angles[k];
+      const double excess = above > 0 ? above : below > 0 ? -below : 0.0;  // signed: d(excess^2)/dtheta = 2 excess
+      if (excess == 0.0) continue;
+      total += excess * excess;
+      worst = std::max(worst, std::abs(excess));
+      if (with_gradient) {
+        gradient[2 * k] += 2 * excess * basis_[i].shape6;
+        gradient[2 * k + 1] += 2 * excess * basis_[i].shape7;
+      }
+    }
+    if (obstacles_.empty()) continue;
+    joint_points(problem_.robot, angles, points);
+    for (std::size_t k = 1; k <= dof(); ++k) {
+      const Segment link{points[k - 1], points[k]};
+      const double radius = problem_.robot.links[k - 1].radius;
+      for (const Obstacle& o : obstacles_) {
+        if (lower_bound(link, o) - radius >= target) continue;
+        const ClearanceGradient v = clearance_at(link, radius, o);
+        if (v.clearance < level) worst = std::max(worst, level - v.clearance);
+        const double deficit = target - v.clearance;
+        if (deficit <= 0) continue;
+        total += deficit * deficit;
+        if (with_gradient) add_gradient(i, points, k, v.da, v.db, -2 * deficit, gradient);
+      }
+    }
+  }
+  return total;
+}
+
+double GeneModel::distance(std::span<const double> genes, std::span<double> gradient) const {
+  double total = 0.0;
+  for (std::size_t k = 0; k < dof(); ++k) {
+    const TravelGradient g = travel_distance_gradient(
+        joint_polynomial(problem_.start[k], problem_.goal[k], genes[2 * k], genes[2 * k + 1]), intervals_);
+    total += g.distance;
+    if (!gradient.empty()) gradient[2 * k] = g.d_a6, gradient[2 * k + 1] = g.d_a7;
+  }
+  return total;
+}
+
+}  // namespace heptaplan

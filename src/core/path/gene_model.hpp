@@ -1,0 +1,88 @@
+// The path search's constraints as smooth functions of the genes, with exact gradients: the
+// signed clearance of (sample, link, obstacle) triples (clearance_gradient.hpp through the arm's
+// Jacobian, arm_jacobian.hpp, and theta_k(r) = q_k(r) + s6(r) a6_k + s7(r) a7_k, chromosome.hpp),
+// the joint angles at the samples (linear in the genes), a smooth penalty of both, and Eq. 9's
+// total travelling distance (travel_gradient.hpp).
+//
+// A broad phase keeps it cheap: obstacles the arm cannot come within `reach_margin` of (from
+// its base, whatever the angles) are dropped once, and every query skips an obstacle whose
+// bounding disc is farther from a link than the cut-off that query needs.
+#pragma once
+
+#include "core/model/clearance_gradient.hpp"
+#include "core/path/chromosome.hpp"
+#include "heptaplan/options.hpp"
+#include "heptaplan/problem.hpp"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace heptaplan {
+
+class GeneModel {
+ public:
+  // Checks options.samples evenly spaced points of r. Keeps a reference to problem.
+  // Obstacles farther than reach_margin beyond the arm's reach are never looked at.
+  GeneModel(const Problem& problem, const Options& options, double reach_margin);
+
+  // A link's clearance to one obstacle at one checked point. link is 1-based (p_{k-1} p_k);
+  // obstacle indexes circles first, then polygons.
+  struct Triple {
+    std::size_t sample = 0, link = 1, obstacle = 0;
+    bool operator==(const Triple&) const = default;
+  };
+  struct Contact {
+    Triple triple;
+    double clearance = 0.0;
+  };
+  // Every triple whose clearance at genes is below cutoff, in (sample, link, obstacle) order.
+  void contacts(std::span<const double> genes, double cutoff, std::vector<Contact>& out) const;
+  // One triple's clearance, and its gradient over the genes into gradient (2N, overwritten).
+  double clearance(std::span<const double> genes, const Triple& triple, std::span<double> gradient) const;
+
+  // A joint angle at a checked point; its gradient is shape6 at gene 2k and shape7 at 2k + 1.
+  double angle(std::span<const double> genes, std::size_t sample, std::size_t joint) const {
+    return chromosome::angle(basis_[sample], problem_, genes, joint);
+  }
+  const chromosome::Basis& basis(std::size_t sample) const { return basis_[sample]; }
+
+  // sum over checked points, links and obstacles of max(0, target - clearance)^2, plus the
+  // squared joint-range excess of every joint at every checked point; its gradient into
+  // gradient (overwritten) when not empty. `worst` receives the largest of the clearance
+  // deficits below `level` and the joint excesses (0 when every triple keeps `level`).
+  double penalty(std::span<const double> genes, double target, double level, double& worst,
+                 std::span<double> gradient) const;
+
+  // Eq. 9's f_1 + ... + f_N, and its gradient into gradient (overwritten) when not empty.
+  double distance(std::span<const double> genes, std::span<double> gradient) const;
+
+  bool add_sample(double r);  // false when r is checked already
+  std::size_t samples() const { return r_.size(); }
+  std::size_t dof() const { return problem_.start.size(); }
+  std::size_t obstacles() const { return obstacles_.size(); }
+  const Problem& problem() const { return problem_; }
+
+ private:
+  struct Obstacle {
+    std::size_t circle = 0, polygon = 0;  // index into world.circles, or into world.polygons
+    bool is_circle = true;
+    Vec2 centre;  // of a disc that holds the obstacle
+    double bound = 0.0;
+  };
+  std::span<const double> theta_at(std::span<const double> genes, std::size_t sample, std::vector<double>& theta) const;
+  double lower_bound(const Segment& link, const Obstacle& o) const;
+  ClearanceGradient clearance_at(const Segment& link, double radius, const Obstacle& o) const;
+  // Adds weight * d(clearance)/d(genes) of link k at a checked point to gradient.
+  void add_gradient(std::size_t sample, std::span<const Vec2> points, std::size_t k, const Vec2& da, const Vec2& db,
+                    double weight, std::span<double> gradient) const;
+
+  const Problem& problem_;
+  std::vector<Obstacle> obstacles_;
+  std::vector<std::vector<Polygon>> pieces_;  // every polygon's convex pieces
+  std::vector<double> r_;
+  std::vector<chromosome::Basis> basis_;
+  int intervals_;
+};
+
+}  // namespace heptaplan
