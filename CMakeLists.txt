@@ -39,6 +39,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
+find_package(NLopt REQUIRED)   # the structured path search's local solvers (src/core/path/structured_search.cpp only)
 # Boost.Geometry's R-tree (header-only, src/core/model/world_index.cpp only): the broad phase that
 # lets the arm-versus-world queries look at the obstacles near the arm, not at all of them.
 find_package(Boost 1.71 REQUIRED)

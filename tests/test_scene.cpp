@@ -654,8 +654,8 @@ TEST(SceneRefused, EmptyName) {
 }
 
 TEST(SceneRefused, BadOptimizerSettings) {
-  EXPECT_TRUE(
-      planner_refused("optimizer: ga", "optimizer", "must be one of cmaes | sade | de | pso | paper-ga, got 'ga'"));
+  EXPECT_TRUE(planner_refused("optimizer: ga", "optimizer",
+                              "must be one of structured | cmaes | sade | de | pso | paper-ga, got 'ga'"));
   EXPECT_TRUE(planner_refused("evaluations: 0", "evaluations", "must be an integer >= 1, got 0"));
   EXPECT_TRUE(planner_refused("optimizer_population: 6", "optimizer_population", "must be an integer >= 7, got 6"));
   EXPECT_TRUE(planner_refused("lanes: 0", "lanes", "must be an integer >= 1, got 0"));
@@ -672,7 +672,7 @@ TEST(Scene, OptimizerSettingsRead) {
   EXPECT_EQ(s.options.path.population, 12);
   EXPECT_EQ(s.options.path.lanes, 3);
   EXPECT_EQ(s.options.path.min_clearance, 0.02);
-  for (Optimizer k : {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
+  for (Optimizer k : {Optimizer::structured, Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso})
     EXPECT_EQ(parse_scene(std::string(kMinimal) + "planner: {optimizer: " + to_string(k) + "}\n", "x.yaml")
                   .options.path.optimizer,
               k);

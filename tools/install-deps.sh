@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
           libpagmo-dev libtbb-dev  # the path search's optimizers; parallel lanes
+          libnlopt-dev           # the structured path search's local solvers (L-BFGS, SLSQP)
           libboost-dev           # Boost.Geometry (headers): the R-tree of the broad phase
           libompl-dev            # bench/ompl: the OMPL baseline (RRTConnect) heptaplan is compared with
           python3 python3-yaml   # python: the independent checker, tools/check_result.py

@@ -6,9 +6,9 @@
 
 namespace heptaplan {
 
-// The path search: the paper's death-penalty GA, or a pagmo2 optimizer ranking candidates by
-// feasibility rules.
-enum class Optimizer { paper_ga, cmaes, sade, de, pso };
+// The path search: the paper's death-penalty GA, a pagmo2 optimizer ranking candidates by
+// feasibility rules, or the structured search (gradient-based local solves from a few starts).
+enum class Optimizer { paper_ga, cmaes, sade, de, pso, structured };
 // The duration search: the paper's GA over T, or the exact optimum over the feasible set of T.
 enum class DurationSearch { ga, exact };
 

@@ -19,6 +19,7 @@ class Optimizer(enum.StrEnum):
     sade = "sade"
     de = "de"
     pso = "pso"
+    structured = "structured"
 
 class DurationSearch(enum.StrEnum):
     ga = "ga"

@@ -32,8 +32,8 @@ struct EnumInfo;
 template <>
 struct EnumInfo<Optimizer> {
   static constexpr const char* name = "Optimizer";
-  static constexpr std::array values = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de,
-                                        Optimizer::pso};
+  static constexpr std::array values = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade,
+                                        Optimizer::de,       Optimizer::pso,   Optimizer::structured};
 };
 template <>
 struct EnumInfo<DurationSearch> {

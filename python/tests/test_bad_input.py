@@ -94,7 +94,7 @@ def test_values_a_scene_file_refuses_raise_value_error(problem_changes, options,
 
 
 def test_unknown_names_and_seeds():
-    with pytest.raises(ValueError, match="Optimizer must be one of 'paper-ga', 'cmaes', 'sade', 'de', 'pso', got 'ga'"):
+    with pytest.raises(ValueError, match="Optimizer must be one of 'paper-ga', 'cmaes', 'sade', 'de', 'pso', 'structured', got 'ga'"):
         heptaplan.Options(path={"optimizer": "ga"})
     with pytest.raises(ValueError, match="plan: seed: must be an integer in"):
         heptaplan.plan(problem(), seed=-1)

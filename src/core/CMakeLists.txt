@@ -1,6 +1,6 @@
 # heptaplan::core: the method (model, path search, time scaling, certificates, plan, study).
-# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp; Boost's headers
-# (the R-tree) in world_index.cpp, needed only to build it.
+# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp, NLopt in
+# structured_search.cpp; Boost's headers (the R-tree) in world_index.cpp, needed only to build it.
 heptaplan_component(core
   SOURCES
     math/interval.cpp
@@ -17,6 +17,7 @@ heptaplan_component(core
     path/evolutionary_search.cpp
     path/path_search.cpp
     path/gene_model.cpp
+    path/structured_search.cpp
     path/travel_gradient.cpp
     timing/time_scaling.cpp
     timing/motion_peaks.cpp
@@ -29,6 +30,6 @@ heptaplan_component(core
     result.cpp
     plan.cpp
     study.cpp)
-target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb $<BUILD_INTERFACE:Boost::headers>)
+target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb NLopt::nlopt $<BUILD_INTERFACE:Boost::headers>)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
   FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)

@@ -9,6 +9,7 @@ const char* to_string(Optimizer optimizer) {
     case Optimizer::sade: return "sade";
     case Optimizer::de: return "de";
     case Optimizer::pso: return "pso";
+    case Optimizer::structured: return "structured";
   }
   return "unknown";
 }

@@ -33,8 +33,8 @@ struct RangeFromZero {};  // [lo, hi], 0 <= lo < hi
 struct Choice {};         // one of an enum's names (names_of)
 
 // An enum's values in the order its names are listed in messages.
-inline constexpr std::array kOptimizers = {Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso,
-                                           Optimizer::paper_ga};
+inline constexpr std::array kOptimizers = {Optimizer::structured, Optimizer::cmaes, Optimizer::sade,
+                                           Optimizer::de,         Optimizer::pso,   Optimizer::paper_ga};
 inline constexpr std::array kDurationSearches = {DurationSearch::ga, DurationSearch::exact};
 inline constexpr const auto& values_of(Optimizer) { return kOptimizers; }
 inline constexpr const auto& values_of(DurationSearch) { return kDurationSearches; }

@@ -48,7 +48,8 @@ pagmo::algorithm make_algorithm(Optimizer kind, unsigned seed) {
     case Optimizer::sade: return pagmo::algorithm(pagmo::sade(1, 2, 1, 1e-12, 1e-12, true, seed));
     case Optimizer::de: return pagmo::algorithm(pagmo::de(1, 0.8, 0.9, 2, 1e-12, 1e-12, seed));
     case Optimizer::pso: return pagmo::algorithm(pagmo::pso(1, 0.7298, 2.05, 2.05, 0.5, 5, 2, 4, true, seed));
-    case Optimizer::paper_ga: break;
+    case Optimizer::paper_ga:
+    case Optimizer::structured: break;
   }
   throw std::invalid_argument("evolutionary_search: not a pagmo optimizer");
 }

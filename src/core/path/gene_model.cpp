@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace heptaplan {
 
@@ -31,6 +32,16 @@ GeneModel::GeneModel(const Problem& problem, const Options& options, double reac
     for (const Vec2& v : problem.world.polygons[i].vertices) bound = std::max(bound, (v - centre).norm());
     keep({0, i, false, centre, bound * (1 + 1e-12)});
   }
+  for (const auto& pieces : pieces_) {
+    piece_discs_.emplace_back();
+    for (const Polygon& piece : pieces) {
+      const Box box = bounding_box(piece);
+      const Vec2 centre(0.5 * (box.xlo + box.xhi), 0.5 * (box.ylo + box.yhi));
+      double bound = 0.0;
+      for (const Vec2& v : piece.vertices) bound = std::max(bound, (v - centre).norm());
+      piece_discs_.back().push_back({centre, bound * (1 + 1e-12)});
+    }
+  }
   const int n = std::max(2, options.samples);
   for (int i = 0; i < n; ++i) add_sample(static_cast<double>(i) / (n - 1));
 }
@@ -53,9 +64,19 @@ double GeneModel::lower_bound(const Segment& link, const Obstacle& o) const {
   return heptaplan::distance(o.centre, link) - o.bound;
 }
 
-ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, const Obstacle& o) const {
+ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, const Obstacle& o, double cutoff) const {
   if (o.is_circle) return clearance_gradient(link, radius, problem_.world.circles[o.circle]);
-  return clearance_gradient(link, radius, pieces_[o.polygon]);
+  // The least over the pieces, skipping those whose disc shows them no nearer than the best so far.
+  ClearanceGradient best{std::numeric_limits<double>::infinity(), Vec2::Zero(), Vec2::Zero()};
+  const auto& pieces = pieces_[o.polygon];
+  const auto& discs = piece_discs_[o.polygon];
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (heptaplan::distance(discs[i].centre, link) - discs[i].bound - radius >= std::min(cutoff, best.clearance))
+      continue;
+    const ClearanceGradient g = clearance_gradient_convex(link, radius, pieces[i]);
+    if (g.clearance < best.clearance) best = g;
+  }
+  return best;
 }
 
 void GeneModel::add_gradient(std::size_t sample, std::span<const Vec2> points, std::size_t k, const Vec2& da,
@@ -83,7 +104,7 @@ void GeneModel::contacts(std::span<const double> genes, double cutoff, std::vect
       const double radius = problem_.robot.links[k - 1].radius;
       for (std::size_t o = 0; o < obstacles_.size(); ++o) {
         if (lower_bound(link, obstacles_[o]) - radius >= cutoff) continue;
-        const double c = clearance_at(link, radius, obstacles_[o]).clearance;
+        const double c = clearance_at(link, radius, obstacles_[o], cutoff).clearance;
         if (c < cutoff) out.push_back({{i, k, o}, c});
       }
     }
@@ -91,15 +112,31 @@ void GeneModel::contacts(std::span<const double> genes, double cutoff, std::vect
 }
 
 double GeneModel::clearance(std::span<const double> genes, const Triple& t, std::span<double> gradient) const {
+  double value = 0.0;
+  clearances(genes, std::span<const Triple>(&t, 1), std::span<double>(&value, 1), gradient);
+  return value;
+}
+
+void GeneModel::clearances(std::span<const double> genes, std::span<const Triple> triples, std::span<double> values,
+                           std::span<double> gradients) const {
   thread_local std::vector<double> theta;
-  thread_local std::vector<Vec2> points;
-  points.resize(dof() + 1);
-  joint_points(problem_.robot, theta_at(genes, t.sample, theta), points);
-  const ClearanceGradient v = clearance_at({points[t.link - 1], points[t.link]},
-                                           problem_.robot.links[t.link - 1].radius, obstacles_[t.obstacle]);
-  std::fill(gradient.begin(), gradient.end(), 0.0);
-  add_gradient(t.sample, points, t.link, v.da, v.db, 1.0, gradient);
-  return v.clearance;
+  thread_local std::vector<Vec2> points;  // the poses of the checked points used, (dof + 1) each
+  thread_local std::vector<char> posed;
+  const std::size_t n = 2 * dof(), stride = dof() + 1;
+  points.resize(samples() * stride);
+  posed.assign(samples(), 0);
+  for (std::size_t row = 0; row < triples.size(); ++row) {
+    const Triple& t = triples[row];
+    const std::span<Vec2> pose(points.data() + t.sample * stride, stride);
+    if (!posed[t.sample]) joint_points(problem_.robot, theta_at(genes, t.sample, theta), pose), posed[t.sample] = 1;
+    const ClearanceGradient v = clearance_at({pose[t.link - 1], pose[t.link]}, problem_.robot.links[t.link - 1].radius,
+                                             obstacles_[t.obstacle], std::numeric_limits<double>::infinity());
+    values[row] = v.clearance;
+    if (gradients.empty()) continue;
+    const std::span<double> g = gradients.subspan(row * n, n);
+    std::fill(g.begin(), g.end(), 0.0);
+    add_gradient(t.sample, pose, t.link, v.da, v.db, 1.0, g);
+  }
 }
 
 double GeneModel::penalty(std::span<const double> genes, double target, double level, double& worst,
@@ -132,7 +169,7 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
       const double radius = problem_.robot.links[k - 1].radius;
       for (const Obstacle& o : obstacles_) {
         if (lower_bound(link, o) - radius >= target) continue;
-        const ClearanceGradient v = clearance_at(link, radius, o);
+        const ClearanceGradient v = clearance_at(link, radius, o, std::max(target, level));
         if (v.clearance < level) worst = std::max(worst, level - v.clearance);
         const double deficit = target - v.clearance;
         if (deficit <= 0) continue;

@@ -40,6 +40,10 @@ class GeneModel {
   void contacts(std::span<const double> genes, double cutoff, std::vector<Contact>& out) const;
   // One triple's clearance, and its gradient over the genes into gradient (2N, overwritten).
   double clearance(std::span<const double> genes, const Triple& triple, std::span<double> gradient) const;
+  // Many triples' clearances into values, and their gradients as rows of gradients (2N each,
+  // overwritten) when not empty: the arm's pose at each checked point is computed once.
+  void clearances(std::span<const double> genes, std::span<const Triple> triples, std::span<double> values,
+                  std::span<double> gradients) const;
 
   // A joint angle at a checked point; its gradient is shape6 at gene 2k and shape7 at 2k + 1.
   double angle(std::span<const double> genes, std::size_t sample, std::size_t joint) const {
@@ -72,7 +76,8 @@ class GeneModel {
   };
   std::span<const double> theta_at(std::span<const double> genes, std::size_t sample, std::vector<double>& theta) const;
   double lower_bound(const Segment& link, const Obstacle& o) const;
-  ClearanceGradient clearance_at(const Segment& link, double radius, const Obstacle& o) const;
+  // The clearance to o when it is below cutoff (else some value >= cutoff, without gradient).
+  ClearanceGradient clearance_at(const Segment& link, double radius, const Obstacle& o, double cutoff) const;
   // Adds weight * d(clearance)/d(genes) of link k at a checked point to gradient.
   void add_gradient(std::size_t sample, std::span<const Vec2> points, std::size_t k, const Vec2& da, const Vec2& db,
                     double weight, std::span<double> gradient) const;
@@ -80,6 +85,11 @@ class GeneModel {
   const Problem& problem_;
   std::vector<Obstacle> obstacles_;
   std::vector<std::vector<Polygon>> pieces_;  // every polygon's convex pieces
+  struct Disc {
+    Vec2 centre;
+    double bound = 0.0;
+  };
+  std::vector<std::vector<Disc>> piece_discs_;  // a disc holding each piece
   std::vector<double> r_;
   std::vector<chromosome::Basis> basis_;
   int intervals_;

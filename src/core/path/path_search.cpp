@@ -1,5 +1,6 @@
 #include "core/path/path_search.hpp"
 #include "core/model/inflated.hpp"
+#include "core/path/structured_search.hpp"
 
 #include "core/math/polynomial.hpp"
 #include "heptaplan/world.hpp"
@@ -134,8 +135,9 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
 }  // namespace
 
 PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline) {
-  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga
-                             ? paper_ga(problem, options, deadline)
+  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga ? paper_ga(problem, options, deadline)
+                         : options.path.optimizer == Optimizer::structured
+                             ? structured_search(problem, options, deadline)
                              : evolutionary_search(problem, options, deadline);
   if (!out.found) return out;
   const int intervals = simpson_intervals(options.samples);

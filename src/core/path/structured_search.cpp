@@ -1,0 +1,343 @@
+#include "core/path/structured_search.hpp"
+
+#include "core/path/feasibility.hpp"
+#include "core/path/gene_model.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace heptaplan {
+namespace {
+
+constexpr long kDefaultEvaluations = 300;  // objective calls per plan (bench/structured.cpp measured)
+constexpr long kNoPathExtension = 8;       // without a certified path the search may spend this many budgets
+constexpr int kPatience = 3;               // certified starts in a row that improve nothing: converged
+constexpr int kRefinements = 8;            // certify, add the witness, solve again: at most this often
+constexpr int kRounds = 6;                 // phase 2's working-set rounds per refinement
+constexpr int kSolveEvaluations = 400;     // objective calls per NLopt solve
+constexpr double kDelta = 1e-3;            // clearance kept above the margin at the samples, x the arm's reach
+constexpr double kBand = 0.05;             // working-set band above the target, x the arm's reach
+constexpr double kJointBand = 0.2;         // rad: joint bounds within this are in the working set
+// Random starts draw genes from the coefficient range shrunk by these factors, in turn: most
+// full-range genes leave the joint ranges (docs/method.md).
+constexpr double kScales[] = {0.05, 0.1, 0.2, 0.4, 1.0};
+constexpr int kCandidates = 20;  // random draws per start, the least penalty of which starts it
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// An NLopt problem, destroyed with its scope.
+class Solver {
+ public:
+  Solver(nlopt_algorithm algorithm, unsigned n) : opt_(nlopt_create(algorithm, n)) {}
+  ~Solver() { nlopt_destroy(opt_); }
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+  nlopt_opt get() const { return opt_; }
+
+ private:
+  nlopt_opt opt_;
+};
+
+struct Candidate {
+  std::vector<double> genes;
+  double distance = 0.0;
+  int start = 0;
+};
+
+class Search {
+ public:
+  Search(const Problem& problem, const Options& options, const Deadline& deadline)
+      : problem_(problem),
+        options_(options),
+        deadline_(deadline),
+        reach_(arm_reach(problem.robot)),
+        model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_),
+        index_(problem.world),
+        n_(2 * problem.start.size()),
+        budget_(options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations),
+        margin_(options.path.min_clearance) {}
+
+  PathSearchResult run() {
+    PathSearchResult out;
+    out.optimizer = Optimizer::structured;
+    int fruitless = 0;
+    for (int start = 1; !deadline_.expired() && evaluations_ < limit() && fruitless < kPatience; ++start) {
+      std::vector<double> x = start_genes(start);
+      const std::optional<Candidate> found = descend(x, start);
+      if (found && (!best_ || found->distance < best_->distance * (1 - 1e-9))) {
+        best_ = found;
+        fruitless = 0;
+      } else if (found) {
+        ++fruitless;
+      }
+      if (best_ && !first_) first_ = best_;
+      history_.push_back(best_ ? 1.0 / best_->distance : 0.0);
+    }
+    out.ga.evaluations = evaluations_;
+    out.ga.rejected = rejected_;
+    out.ga.history = history_;
+    out.restarts = std::max(0, static_cast<int>(history_.size()) - 1);
+    out.samples_added = samples_added_;
+    if (first_) out.ga.escape = Individual{first_->genes, 1.0 / first_->distance, first_->start};
+    if (!best_) {
+      out.violation = least_violation();
+      return out;
+    }
+    out.found = true;
+    out.ga.best = Individual{best_->genes, 1.0 / best_->distance, best_->start};
+    out.path = chromosome::decode(problem_, best_->genes);
+    out.fitness = out.ga.best.fitness;
+    return out;
+  }
+
+ private:
+  static double arm_reach(const Robot& robot) {
+    double reach = 0.0;
+    for (const Link& link : robot.links) reach += link.length;
+    return std::max(reach, 1e-9);
+  }
+
+  long limit() const { return best_ ? budget_ : kNoPathExtension * budget_; }
+  double delta() const { return delta_scale_ * kDelta * reach_; }
+  double target() const { return margin_ + delta(); }
+  bool out_of_time() const { return deadline_.expired() || evaluations_ >= limit() + kSolveEvaluations; }
+
+  // The straight quintic first; after it, the least penalty of kCandidates seeded random draws
+  // at the scales of kScales in turn (a cheap global layer: local descent from a bad start ends
+  // in one of the penalty's local minima).
+  std::vector<double> start_genes(int start) {
+    std::vector<double> x(n_, 0.0);
+    if (start == 1) return x;  // the straight quintic
+    std::mt19937_64 rng(mix(options_.seed ^ mix(static_cast<std::uint64_t>(start))));
+    const double lo = options_.path.coefficients.min, hi = options_.path.coefficients.max;
+    const double mid = 0.5 * (lo + hi);
+    std::vector<double> best = x, y(n_);
+    double least = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < kCandidates; ++c) {
+      const double half = 0.5 * (hi - lo) * kScales[static_cast<std::size_t>(c) % std::size(kScales)];
+      for (double& g : y) {
+        const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), the same on every library
+        g = std::clamp(mid + half * (2 * u - 1), lo, hi);
+      }
+      double worst = 0.0;
+      ++evaluations_;
+      const double p = model_.penalty(y, margin_ + 2 * delta(), target(), worst, {});
+      if (p < least) least = p, best = y;
+    }
+    return best;
+  }
+
+  // Phases 1 and 2 and certification from x, refined where the certificate finds contact.
+  std::optional<Candidate> descend(std::vector<double>& x, int start) {
+    delta_scale_ = 1.0;
+    for (int refinement = 0; refinement < kRefinements && !out_of_time(); ++refinement) {
+      if (!reach_feasibility(x)) return std::nullopt;
+      optimise(x);
+      const CandidateCheck check =
+          certify_candidate(problem_, index_, options_, chromosome::decode(problem_, x), deadline_);
+      if (check.certified) return Candidate{x, model_.distance(x, {}), start};
+      ++rejected_;
+      if (model_.add_sample(check.witness))
+        ++samples_added_;
+      else
+        delta_scale_ *= 2;
+    }
+    return std::nullopt;
+  }
+
+  // Phase 1. True when x keeps the target at every checked sample (x is then that point).
+  bool reach_feasibility(std::vector<double>& x) {
+    struct Data {
+      Search* self;
+      nlopt_opt opt;
+      std::optional<std::vector<double>> feasible;
+      double least = std::numeric_limits<double>::infinity();
+    };
+    Solver solver(NLOPT_LD_LBFGS, static_cast<unsigned>(n_));
+    Data data{this, solver.get(), std::nullopt};
+    auto f = [](unsigned n, const double* x, double* grad, void* p) {
+      auto& d = *static_cast<Data*>(p);
+      Search& s = *d.self;
+      ++s.evaluations_;
+      double worst = 0.0;
+      const double value =
+          s.model_.penalty({x, n}, s.margin_ + 2 * s.delta(), s.target(), worst, {grad, grad ? n : 0u});
+      if (worst < d.least) {
+        d.least = worst;
+        if (worst < s.least_worst_) s.least_worst_ = worst, s.least_genes_.assign(x, x + n);
+      }
+      if (worst == 0.0) {
+        d.feasible.emplace(x, x + n);
+        nlopt_force_stop(d.opt);
+      } else if (s.out_of_time()) {
+        nlopt_force_stop(d.opt);
+      }
+      return value;
+    };
+    configure(solver.get());
+    nlopt_set_min_objective(solver.get(), f, &data);
+    std::vector<double> y = x;
+    double value = 0.0;
+    nlopt_optimize(solver.get(), y.data(), &value);
+    if (!data.feasible) return false;
+    x = *data.feasible;
+    return true;
+  }
+
+  void configure(nlopt_opt opt) const {
+    nlopt_set_lower_bounds1(opt, options_.path.coefficients.min);
+    nlopt_set_upper_bounds1(opt, options_.path.coefficients.max);
+    nlopt_set_maxeval(opt, kSolveEvaluations);
+    nlopt_set_xtol_rel(opt, 1e-10);
+    nlopt_set_ftol_rel(opt, 1e-12);
+  }
+
+  // A joint bound in the working set: theta_k(r_i) <= max (upper) or >= min.
+  struct JointBound {
+    std::size_t sample = 0, joint = 0;
+    bool upper = true;
+    bool operator==(const JointBound&) const = default;
+  };
+
+  // Phase 2 from a point x that keeps the target at every sample: the shortest path that does,
+  // as far as SLSQP gets; x is left unchanged when the solve ends anywhere else.
+  void optimise(std::vector<double>& x) {
+    std::vector<GeneModel::Triple> triples;
+    std::vector<JointBound> bounds;
+    grow(x, target() + kBand * reach_, kJointBand, triples, bounds);
+    for (int round = 0; round < kRounds && !out_of_time(); ++round) {
+      std::vector<double> y = solve(x, triples, bounds);
+      if (y.empty()) return;
+      const std::size_t before = triples.size() + bounds.size();
+      grow(y, target(), 0.0, triples, bounds);
+      if (triples.size() + bounds.size() == before) {
+        double worst = 0.0;
+        model_.penalty(y, target(), margin_ + 0.5 * delta(), worst, {});
+        if (worst == 0.0) x = std::move(y);
+        return;
+      }
+    }
+  }
+
+  // Adds to the working set the triples below `cutoff` and the joint bounds within `band` at y.
+  void grow(const std::vector<double>& y, double cutoff, double band, std::vector<GeneModel::Triple>& triples,
+            std::vector<JointBound>& bounds) const {
+    thread_local std::vector<GeneModel::Contact> near;
+    model_.contacts(y, cutoff, near);
+    for (const auto& c : near)
+      if (std::find(triples.begin(), triples.end(), c.triple) == triples.end()) triples.push_back(c.triple);
+    for (std::size_t i = 0; i < model_.samples(); ++i)
+      for (std::size_t k = 0; k < model_.dof(); ++k) {
+        const Link& link = problem_.robot.links[k];
+        const double q = model_.angle(y, i, k);
+        for (const bool upper : {false, true}) {
+          const double gap = upper ? link.joint_max - q : q - link.joint_min;
+          const JointBound b{i, k, upper};
+          if (gap < band && std::find(bounds.begin(), bounds.end(), b) == bounds.end()) bounds.push_back(b);
+        }
+      }
+  }
+
+  // One SLSQP solve of phase 2 over the working set; empty when it ends in error.
+  std::vector<double> solve(const std::vector<double>& x, const std::vector<GeneModel::Triple>& triples,
+                            const std::vector<JointBound>& bounds) {
+    struct Data {
+      Search* self;
+      nlopt_opt opt;
+      const std::vector<GeneModel::Triple>* triples;
+      const std::vector<JointBound>* bounds;
+    };
+    Solver solver(NLOPT_LD_SLSQP, static_cast<unsigned>(n_));
+    Data data{this, solver.get(), &triples, &bounds};
+    auto objective = [](unsigned n, const double* x, double* grad, void* p) {
+      auto& d = *static_cast<Data*>(p);
+      ++d.self->evaluations_;
+      if (d.self->out_of_time()) nlopt_force_stop(d.opt);
+      return d.self->model_.distance({x, n}, {grad, grad ? n : 0u});
+    };
+    // c <= 0: target - clearance for the triples, then theta - max or min - theta.
+    auto constraints = [](unsigned m, double* result, unsigned n, const double* x, double* grad, void* p) {
+      auto& d = *static_cast<Data*>(p);
+      const Search& s = *d.self;
+      const std::span<const double> genes(x, n);
+      const std::size_t count = d.triples->size();
+      s.model_.clearances(genes, *d.triples, {result, count}, {grad, grad ? count * n : 0u});
+      for (std::size_t row = 0; row < count; ++row) {
+        result[row] = s.target() - result[row];
+        if (grad)
+          for (unsigned j = 0; j < n; ++j) grad[row * n + j] = -grad[row * n + j];
+      }
+      std::size_t row = count;
+      for (const JointBound& b : *d.bounds) {
+        const Link& link = s.problem_.robot.links[b.joint];
+        const double q = s.model_.angle(genes, b.sample, b.joint);
+        result[row] = b.upper ? q - link.joint_max : link.joint_min - q;
+        if (grad) {
+          std::fill(grad + row * n, grad + (row + 1) * n, 0.0);
+          const chromosome::Basis& basis = s.model_.basis(b.sample);
+          const double sign = b.upper ? 1.0 : -1.0;
+          grad[row * n + 2 * b.joint] = sign * basis.shape6;
+          grad[row * n + 2 * b.joint + 1] = sign * basis.shape7;
+        }
+        ++row;
+      }
+      (void)m;
+    };
+    configure(solver.get());
+    nlopt_set_min_objective(solver.get(), objective, &data);
+    const auto m = static_cast<unsigned>(triples.size() + bounds.size());
+    if (m > 0) {
+      const std::vector<double> tolerance(m, 1e-10);
+      nlopt_add_inequality_mconstraint(solver.get(), m, constraints, &data, tolerance.data());
+    }
+    std::vector<double> y = x;
+    double value = 0.0;
+    const nlopt_result r = nlopt_optimize(solver.get(), y.data(), &value);
+    if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED) return {};
+    return y;
+  }
+
+  // feasibility.hpp's measure of the candidate with the least deficit seen, for a search
+  // without a path.
+  double least_violation() const {
+    if (least_genes_.empty()) return 0.0;
+    return PathEvaluator(problem_, options_)(least_genes_).violation;
+  }
+
+  const Problem& problem_;
+  const Options& options_;
+  const Deadline& deadline_;
+  double reach_;
+  GeneModel model_;
+  WorldIndex index_;
+  std::size_t n_;
+  long budget_;
+  double margin_;
+  double delta_scale_ = 1.0;
+  long evaluations_ = 0, rejected_ = 0;
+  int samples_added_ = 0;
+  std::optional<Candidate> best_, first_;
+  std::vector<double> history_;
+  double least_worst_ = std::numeric_limits<double>::infinity();
+  std::vector<double> least_genes_;
+};
+
+}  // namespace
+
+PathSearchResult structured_search(const Problem& problem, const Options& options, const Deadline& deadline) {
+  return Search(problem, options, deadline).run();
+}
+
+}  // namespace heptaplan
