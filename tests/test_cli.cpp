@@ -291,7 +291,7 @@ TEST_F(Cli, ReportRefusesMalformedResultsAndWritesNothing) {
       {[](auto& j) { j["path"]["coefficients"].erase(2); }, "path.coefficients"},  // 2 rows for 3 joints
       {[](auto& j) { j["trajectory"]["duration"] = -2; }, "trajectory.duration"},
       {[](auto& j) { j["trajectory"]["peak"]["torque"] = {1.0}; }, "trajectory.peak.torque"},
-      {[](auto& j) { j["path"]["history"][4] = nullptr; }, "path.history[4]"},
+      {[](auto& j) { j["path"]["history"][0] = nullptr; }, "path.history[0]"},
       {[](auto& j) { j["path"]["escape"]["generation"] = 1.5; }, "path.escape.generation"},
       // escape_generation is read only where the file has no path.escape (which names it too).
       {[](auto& j) { j["path"].erase("escape"), j["path"]["escape_generation"] = 1.5; }, "path.escape_generation"},

@@ -115,7 +115,7 @@ TEST(ResultIo, HasEveryKeyOfTheContract) {
   EXPECT_FALSE(j["path"]["history"].empty());  // one entry per generation of the search
   for (const char* key : {"optimizer", "evaluations", "restarts", "samples_added", "violation"})
     EXPECT_TRUE(j["path"].contains(key)) << key;
-  EXPECT_EQ(j["settings"]["optimizer"], "sade");
+  EXPECT_EQ(j["settings"]["optimizer"], "structured");  // the default
   EXPECT_EQ(j["settings"]["min_clearance"], 0.0);
 }
 

@@ -201,9 +201,9 @@ TEST(Scene, DefaultsApplied) {
   EXPECT_EQ(p.duration.range.max, 100.0);
   EXPECT_EQ(p.duration.torque_weight, 0.9);
   EXPECT_EQ(p.samples, 101);
-  // heptaplan's own keys: the exact duration and a feasibility-rule optimizer by default.
+  // heptaplan's own keys: the exact duration and the structured path search by default.
   EXPECT_EQ(p.duration.search, DurationSearch::exact);
-  EXPECT_EQ(p.path.optimizer, Optimizer::sade);
+  EXPECT_EQ(p.path.optimizer, Optimizer::structured);
   EXPECT_EQ(p.path.evaluations, 0);
   EXPECT_EQ(p.path.population, 0);
   EXPECT_EQ(p.path.lanes, 1);

@@ -28,7 +28,7 @@ struct GeneticOptions {
 
 // Step 1: the joint path.
 struct PathOptions {
-  Optimizer optimizer = Optimizer::sade;
+  Optimizer optimizer = Optimizer::structured;
   int generations = 100;              // of the paper's GA
   Range coefficients{-100.0, 100.0};  // range of a6 and a7 of every joint
   long evaluations = 0;               // of a pagmo optimizer; 0 = its default budget

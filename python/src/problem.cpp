@@ -97,7 +97,7 @@ void bind_options(py::module_& m) {
 
   PlainData<PathOptions> path(m, "PathOptions", "Step 1: the joint path.");
   path.choice("optimizer", &PathOptions::optimizer,
-              "an Optimizer (or its name): 'sade' by default, 'paper-ga' the paper's")
+              "an Optimizer (or its name): 'structured' by default, 'paper-ga' the paper's")
       .integer("generations", &PathOptions::generations, 0, kIntMax, "of the paper's GA, >= 1")
       .range("coefficients", &PathOptions::coefficients, "(lo, hi) of a6 and a7 of every joint")
       .integer("evaluations", &PathOptions::evaluations, 0, kLongMax, "of a pagmo optimizer; 0 = its default budget")

@@ -250,7 +250,7 @@ class Search {
       }
   }
 
-  // One SLSQP solve of phase 2 over the working set; empty when it ends in error.
+  // One solve of phase 2 over the working set; empty when it ends in error.
   std::vector<double> solve(const std::vector<double>& x, const std::vector<GeneModel::Triple>& triples,
                             const std::vector<JointBound>& bounds) {
     struct Data {
@@ -259,7 +259,10 @@ class Search {
       const std::vector<GeneModel::Triple>* triples;
       const std::vector<JointBound>* bounds;
     };
-    Solver solver(NLOPT_LD_SLSQP, static_cast<unsigned>(n_));
+    // Without constraints in the working set the bounded problem needs no SLSQP (whose dense
+    // quadratic subproblems dominate the time at 100 links): L-BFGS.
+    const auto m = static_cast<unsigned>(triples.size() + bounds.size());
+    Solver solver(m > 0 ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, static_cast<unsigned>(n_));
     Data data{this, solver.get(), &triples, &bounds};
     auto objective = [](unsigned n, const double* x, double* grad, void* p) {
       auto& d = *static_cast<Data*>(p);
@@ -297,7 +300,6 @@ class Search {
     };
     configure(solver.get());
     nlopt_set_min_objective(solver.get(), objective, &data);
-    const auto m = static_cast<unsigned>(triples.size() + bounds.size());
     if (m > 0) {
       const std::vector<double> tolerance(m, 1e-10);
       nlopt_add_inequality_mconstraint(solver.get(), m, constraints, &data, tolerance.data());
