@@ -21,3 +21,7 @@ if(HEPTAPLAN_BUILD_TESTS)
   target_link_libraries(test_scene_generator PRIVATE heptaplan_scene_generator heptaplan::io GTest::gtest GTest::gtest_main)
   gtest_discover_tests(test_scene_generator DISCOVERY_TIMEOUT 30)
 endif()
+# The structured path search against sade: bundled, free-space and random scenes (issue 10).
+add_executable(heptaplan_structured structured.cpp)
+target_link_libraries(heptaplan_structured PRIVATE heptaplan::io heptaplan_internal_headers TBB::tbb)
+target_compile_definitions(heptaplan_structured PRIVATE HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
 # heptaplan::core: the method (model, path search, time scaling, certificates, plan, study).
-# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp; Boost's headers
-# (the R-tree) in world_index.cpp, needed only to build it.
+# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp, NLopt in
+# structured_search.cpp; Boost's headers (the R-tree) in world_index.cpp, needed only to build it.
 heptaplan_component(core
   SOURCES
     math/interval.cpp
@@ -8,6 +8,7 @@ heptaplan_component(core
     model/geometry.cpp
     model/world.cpp
     model/world_index.cpp
+    model/clearance_gradient.cpp
     model/kinematics.cpp
     model/dynamics.cpp
     model/joint_path.cpp
@@ -17,6 +18,9 @@ heptaplan_component(core
     path/path_search.cpp
     path/limit_constraints.cpp
     path/duration_polish.cpp
+    path/gene_model.cpp
+    path/structured_search.cpp
+    path/travel_gradient.cpp
     timing/time_scaling.cpp
     timing/motion_peaks.cpp
     timing/trajectory.cpp
