@@ -37,7 +37,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # PNG figures, confined to src/report/png.cpp (fontconfig only to hand cairo's fonts back at exit)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
-find_package(Pagmo REQUIRED)   # the path search's optimizers (src/core/path/evolutionary_search.cpp only)
+find_package(Pagmo REQUIRED)   # the path search's optimizers: the module heptaplan_pagmo (src/core/CMakeLists.txt)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
 # Boost.Geometry's R-tree (header-only, src/core/model/world_index.cpp only): the broad phase that
 # lets the arm-versus-world queries look at the obstacles near the arm, not at all of them.
@@ -66,6 +66,10 @@ option(HEPTAPLAN_BUILD_PYTHON "Build the Python module (needs pybind11-dev and p
 # of its users, so the installed config finds them, for the components asked for only
 # (cmake/heptaplanConfig.cmake.in).
 set(HEPTAPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)
+# The module heptaplan_pagmo, loaded at run time (src/core/CMakeLists.txt), in lib/heptaplan of
+# the build tree as of the install.
+set(HEPTAPLAN_PAGMO_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/heptaplan)
+set(HEPTAPLAN_PAGMO_BUILD_DIR ${CMAKE_BINARY_DIR}/${HEPTAPLAN_PAGMO_INSTALL_DIR})
 include(cmake/heptaplan_component.cmake)
 add_subdirectory(src/core)
 add_subdirectory(src/io)

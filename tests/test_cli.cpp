@@ -22,8 +22,9 @@ struct Outcome {
   std::string out;  // stdout and stderr together
 };
 
-Outcome run(const std::string& args) {
-  const std::string command = std::string(HEPTAPLAN_CLI) + " " + args + " 2>&1";
+// `environment`: assignments put before the command, e.g. "NAME=value ".
+Outcome run(const std::string& args, const std::string& environment = "") {
+  const std::string command = environment + std::string(HEPTAPLAN_CLI) + " " + args + " 2>&1";
   std::FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buffer[4096];
@@ -324,4 +325,42 @@ TEST_F(Cli, ReportRefusesMalformedResultsAndWritesNothing) {
   }
   EXPECT_EQ(run("report " + scene + " " + (dir_ / "none.json").string()).status, 2);
   EXPECT_EQ(run("report " + scene).status, 2);  // usage
+}
+
+// pagmo runs in the module heptaplan_pagmo, loaded only when a pagmo optimizer is selected.
+TEST_F(Cli, TheCliDoesNotLinkPagmo) {
+  // What ldd does: the dynamic loader lists the libraries the program needs, and stops.
+  const Outcome libraries = run("--help", "LD_TRACE_LOADED_OBJECTS=1 ");
+  ASSERT_EQ(libraries.status, 0) << libraries.out;
+  EXPECT_NE(libraries.out.find("libc.so"), std::string::npos) << libraries.out;  // the listing is there
+  EXPECT_EQ(libraries.out.find("pagmo"), std::string::npos) << libraries.out;
+  EXPECT_EQ(libraries.out.find("boost_serialization"), std::string::npos) << libraries.out;
+}
+
+TEST_F(Cli, APagmoOptimizerWithoutItsModuleFailsNamingWhereItLooked) {
+  const fs::path scene = write("sade.yaml", read(example("paper_case_1.yaml")) + "  optimizer: sade\n");
+  const fs::path missing = dir_ / "nowhere" / "heptaplan_pagmo.so";
+  const Outcome plan = run("plan " + scene.string() + " -o " + (dir_ / "out").string(),
+                           "HEPTAPLAN_PAGMO_MODULE=" + missing.string() + " ");
+  EXPECT_EQ(plan.status, 2) << plan.out;
+  EXPECT_NE(plan.out.find("planner.optimizer sade"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find(missing.string() + " ($HEPTAPLAN_PAGMO_MODULE): no such file"), std::string::npos)
+      << plan.out;
+  EXPECT_NE(plan.out.find("HEPTAPLAN_PAGMO_MODULE"), std::string::npos) << plan.out;
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing is written";
+
+  // A file that loads but is not the module is refused as well.
+  const Outcome other =
+      run("plan " + scene.string() + " -o " + (dir_ / "out").string(), "HEPTAPLAN_PAGMO_MODULE=libm.so.6 ");
+  EXPECT_EQ(other.status, 2) << other.out;
+  EXPECT_NE(other.out.find("libm.so.6 ($HEPTAPLAN_PAGMO_MODULE): no heptaplan_pagmo_entry in it"), std::string::npos)
+      << other.out;
+}
+
+TEST_F(Cli, ThePaperGaNeedsNoModule) {
+  const fs::path scene = write("paper_ga.yaml", read(example("paper_case_1.yaml")) + "  optimizer: paper-ga\n");
+  const Outcome plan = run("plan " + scene.string() + " -q -o " + (dir_ / "out").string(),
+                           "HEPTAPLAN_PAGMO_MODULE=" + (dir_ / "nowhere.so").string() + " ");
+  EXPECT_EQ(plan.status, 0) << plan.out;
+  EXPECT_TRUE(fs::exists(dir_ / "out/result.json"));
 }

@@ -1,6 +1,6 @@
 # heptaplan::core: the method (model, path search, time scaling, certificates, plan, study).
-# Only Eigen is in its interface; pagmo and TBB stay in evolutionary_search.cpp; Boost's headers
-# (the R-tree) in world_index.cpp, needed only to build it.
+# Only Eigen is in its interface; TBB stays in evolutionary_search.cpp; Boost's headers (the
+# R-tree) in world_index.cpp, needed only to build it. pagmo is not linked: see heptaplan_pagmo.
 heptaplan_component(core
   SOURCES
     math/interval.cpp
@@ -14,6 +14,7 @@ heptaplan_component(core
     path/genetic_algorithm.cpp
     path/feasibility.cpp
     path/evolutionary_search.cpp
+    path/pagmo_module.cpp
     path/path_search.cpp
     timing/time_scaling.cpp
     timing/motion_peaks.cpp
@@ -26,6 +27,34 @@ heptaplan_component(core
     result.cpp
     plan.cpp
     study.cpp)
-target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE Pagmo::pagmo TBB::tbb $<BUILD_INTERFACE:Boost::headers>)
+target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb $<BUILD_INTERFACE:Boost::headers>)
+
+# heptaplan_pagmo: one lane of the search by pagmo2's optimizers (path/pagmo_lane.hpp), a module
+# the core loads with dlopen when such an optimizer is selected, so that libpagmo's static
+# initialisers (~9 ms of CPU, ~16 MB of pages) cost nothing to a process that does not use it.
+# It links pagmo alone, not the core (--no-undefined proves it), and exports one symbol.
+add_library(heptaplan_pagmo MODULE path/pagmo_lane.cpp)
+target_link_libraries(heptaplan_pagmo PRIVATE Pagmo::pagmo)
+target_include_directories(heptaplan_pagmo PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+target_compile_features(heptaplan_pagmo PRIVATE cxx_std_20)
+set_target_properties(heptaplan_pagmo PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${HEPTAPLAN_PAGMO_BUILD_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+if(NOT HEPTAPLAN_SANITIZE AND NOT HEPTAPLAN_FUZZ)  # clang's sanitizer runtimes live in the executable
+  target_link_options(heptaplan_pagmo PRIVATE LINKER:--no-undefined)
+endif()
+install(TARGETS heptaplan_pagmo LIBRARY DESTINATION ${HEPTAPLAN_PAGMO_INSTALL_DIR})
+# Whatever links the core finds the module built (a build-order dependency, not a link one).
+add_dependencies(heptaplan_core heptaplan_pagmo)
+# The loader (path/pagmo_module.hpp) takes a module of this build tree only: both sides are
+# compiled with its build id. An installed static core gives its users the installed module's
+# folder as run path, so that a relocated install finds its own.
+if(NOT HEPTAPLAN_BUILD_ID)
+  string(RANDOM LENGTH 16 HEPTAPLAN_BUILD_ID)
+  set(HEPTAPLAN_BUILD_ID ${HEPTAPLAN_BUILD_ID} CACHE INTERNAL "Pairs the core with the heptaplan_pagmo of its build")
+endif()
+target_compile_definitions(heptaplan_pagmo PRIVATE HEPTAPLAN_BUILD_ID="${HEPTAPLAN_BUILD_ID}")
+set_source_files_properties(path/pagmo_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HEPTAPLAN_BUILD_ID=\"${HEPTAPLAN_BUILD_ID}\";HEPTAPLAN_PAGMO_FILE=\"heptaplan_pagmo${CMAKE_SHARED_MODULE_SUFFIX}\";HEPTAPLAN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";HEPTAPLAN_PAGMO_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/heptaplan\"")
+target_link_options(heptaplan_core INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${HEPTAPLAN_PAGMO_INSTALL_DIR}>")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
   FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)

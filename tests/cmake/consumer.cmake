@@ -83,5 +83,7 @@ if(NOT config_dir MATCHES "=${PREFIX}/")
   message(FATAL_ERROR "the consumer found another heptaplan: ${config_dir}")
 endif()
 run("building the consumer" ${CMAKE_COMMAND} --build ${BINARY})
-run("the consumer's plan" ${BINARY}/plan_in_code)
-message(STATUS "the consumer planned its scene through heptaplan::core alone")
+# The installed module, found through the run path the installed core gives its users.
+file(REAL_PATH ${PREFIX} real_prefix)  # as /proc/self/maps names it
+run("the consumer's plan" ${BINARY}/plan_in_code ${real_prefix})
+message(STATUS "the consumer planned its scene through heptaplan::core alone, sade in ${PREFIX}'s module")
