@@ -2,6 +2,7 @@
 
 #include "core/certify/torque_certificate.hpp"
 #include "core/deadline.hpp"
+#include "core/path/pagmo_module.hpp"
 #include "core/path/path_search.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
@@ -52,6 +53,8 @@ void record_duration_search(const DurationResult& step2, DurationReport& out) {
 
 Result plan(const Problem& problem, const Options& options) {
   check_problem(problem);
+  // Loaded (once per process) before the clock starts: neither the plan's time nor its limit.
+  if (runs_in_pagmo_module(options.path.optimizer)) pagmo_module(options.path.optimizer);
   const auto start = Clock::now();
   const Deadline deadline(options.time_limit);
   Result result;

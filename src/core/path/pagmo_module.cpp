@@ -95,6 +95,17 @@ const pagmo_lane::Entry* try_load(const std::string& where, std::string& why) {
 
 }  // namespace
 
+bool runs_in_pagmo_module(Optimizer optimizer) {
+  switch (optimizer) {  // no default: a new optimizer must say where it runs
+    case Optimizer::cmaes:
+    case Optimizer::sade:
+    case Optimizer::de:
+    case Optimizer::pso: return true;
+    case Optimizer::paper_ga: return false;
+  }
+  return false;
+}
+
 const pagmo_lane::Entry& pagmo_module(Optimizer optimizer) {
   static std::mutex mutex;
   static const pagmo_lane::Entry* loaded = nullptr;  // a failure is not kept: the next call looks again

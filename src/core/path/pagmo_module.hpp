@@ -19,4 +19,7 @@ namespace heptaplan {
 // it failed; plan() lets it through, so the CLI exits 2 with that message and writes nothing.
 const pagmo_lane::Entry& pagmo_module(Optimizer optimizer);
 
+// Whether `optimizer` runs in the module (cmaes, sade, de, pso).
+bool runs_in_pagmo_module(Optimizer optimizer);
+
 }  // namespace heptaplan
