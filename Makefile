@@ -36,6 +36,7 @@ figures: build
 
 bench: build
 	$(BUILD)/bench/heptaplan_bench
+	python3 bench/process_start.py --cli $(BUILD)/heptaplan  # the CLI as a whole process
 
 compare: build  # every mode on every bundled scene, 100 seeds, one thread (a few minutes)
 	$(BUILD)/bench/heptaplan_compare --seeds 100 --markdown docs/benchmarks.md
