@@ -1,9 +1,4 @@
 // result.json and trajectory.csv into a folder, both or neither.
-//
-// Atomic (temporary files, then renames) but not flushed to disk: a plan is recomputed byte for
-// byte from its scene and seed, and the two fsyncs cost 5-25 ms on the development machine's
-// disk, as much as the plan itself (docs/benchmarks.md, "Process start"). study.csv, a study's
-// progress, is still flushed before every rename.
 #include "heptaplan/io/result.hpp"
 
 #include "io/atomic_file.hpp"
@@ -13,11 +8,11 @@ namespace heptaplan {
 void write_outputs(const std::filesystem::path& folder, const Result& result) {
   std::filesystem::create_directories(folder);
   const auto json_file = folder / "result.json", csv_file = folder / "trajectory.csv";
-  const auto json_tmp = write_temporary(json_file, to_json(result), /*sync=*/false);
+  const auto json_tmp = write_temporary(json_file, to_json(result));
   std::filesystem::path csv_tmp;
   if (result.trajectory) {
     try {
-      csv_tmp = write_temporary(csv_file, trajectory_csv(*result.trajectory), /*sync=*/false);
+      csv_tmp = write_temporary(csv_file, trajectory_csv(*result.trajectory));
     } catch (...) {
       std::filesystem::remove(json_tmp);
       throw;

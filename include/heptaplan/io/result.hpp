@@ -29,8 +29,7 @@ Result read_result(const std::filesystem::path& file, const Problem& problem);
 std::string trajectory_csv(const Trajectory& trajectory, int rows = 1001);
 
 // result.json and (on success) trajectory.csv into `folder`, created if missing. Both are
-// written to temporary files first; nothing is renamed until both are complete. Not flushed to
-// disk (fsync): a plan is recomputed exactly from its scene and seed.
+// written to temporary files first; nothing is renamed until both are complete.
 void write_outputs(const std::filesystem::path& folder, const Result& result);
 
 // The settings of `options` as result.json writes them: key and value text, in key order.
