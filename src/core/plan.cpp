@@ -65,9 +65,7 @@ DurationResult least_duration(const DurationProfile& profile, const Options& opt
 // polished path replaces it only when certified and faster (duration_polish.hpp).
 PathSearchResult polish_for_time(const Problem& problem, const Options& options, PathSearchResult step1,
                                  const Deadline& deadline) {
-  std::vector<double> points;
-  for (int i = 0; i < options.samples; ++i) points.push_back(static_cast<double>(i) / (options.samples - 1));
-  const DurationPolish polish = polish_duration(problem, options, step1.ga.best.genes, points, {}, deadline);
+  const DurationPolish polish = polish_duration(problem, options, step1.ga.best.genes, deadline);
   if (!polish.improved) return step1;
   PathSearchResult out = step1;
   out.path = JointPath::from_genes(problem.start, problem.goal, polish.genes);

@@ -1,6 +1,7 @@
 #include "core/path/duration_polish.hpp"
 
 #include "core/path/chromosome.hpp"
+#include "core/path/gene_model.hpp"
 #include "core/path/limit_constraints.hpp"
 #include "core/timing/time_scaling.hpp"
 
@@ -8,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <tuple>
 
 namespace heptaplan {
 namespace {
@@ -17,8 +20,13 @@ namespace {
 constexpr int kMaxSolverEvaluations = 400;  // per round
 constexpr double kRestartSlack = 0.01;
 constexpr int kRounds = 4;  // solves, each with the constraints near binding at its start
-constexpr double kLimitBand = 0.3, kJointBand = 0.3, kClearanceBand = 0.02;
-constexpr double kFeasible = 1e-9;  // largest constraint value taken as holding at a checked point
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr int kRefinements = 4;           // certify, add the witness, solve again: at most this often
+constexpr double kLimitBand = 0.3;        // limits at more than 70% of theirs go to the solver
+constexpr double kJointBand = 0.3;        // rad: joint bounds within this go to the solver
+constexpr double kClearanceDelta = 1e-3;  // clearance kept above the margin at the points, x the arm's reach
+constexpr double kClearanceBand = 0.05;   // triples within this above the target go to the solver, x reach
+constexpr double kFeasible = 1e-9;        // largest constraint value taken as holding at a checked point
 
 // The exact least duration of a path (step 2's feasible set), +inf when it has none.
 double least_duration(const Problem& problem, const Options& options, const JointPath& path, const Deadline& deadline) {
@@ -26,6 +34,13 @@ double least_duration(const Problem& problem, const Options& options, const Join
   const DurationResult d = feasible_durations(problem.robot, profile, options, deadline);
   return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
 }
+
+// Constraints on the genes alone at the checked points (the clearance), each value <= 0 where
+// it holds, with the gradient row-major [c * genes.size() + v].
+struct GeneConstraints {
+  std::size_t size = 0;
+  std::function<void(std::span<const double> genes, std::span<double> values, std::span<double> gradient)> evaluate;
+};
 
 // The solver's view: x = (genes / scale, T); every constraint <= 0.
 struct Model {
@@ -126,7 +141,8 @@ std::vector<std::size_t> near_binding(const Model& model, const std::vector<doub
   std::vector<std::size_t> out = before;
   for (std::size_t c = 0; c < values.size(); ++c) {
     // Limits are relative (-1 = idle); joint ranges in rad; clearance in m.
-    const double band = c < limits ? kLimitBand : c < limits + model.joint_constraints() ? kJointBand : kClearanceBand;
+    // Clearance triples were chosen near binding already (ClearanceBlock).
+    const double band = c < limits ? kLimitBand : c < limits + model.joint_constraints() ? kJointBand : kInfinity;
     if (values[c] > -band) out.push_back(c);
   }
   std::sort(out.begin(), out.end());
@@ -134,17 +150,11 @@ std::vector<std::size_t> near_binding(const Model& model, const std::vector<doub
   return out;
 }
 
-}  // namespace
-
-DurationPolish polish_duration(const Problem& problem, const Options& options, std::span<const double> genes,
-                               std::span<const double> points, const GeneConstraints& clearance,
-                               const Deadline& deadline) {
-  DurationPolish out;
-  out.start_duration = least_duration(problem, options, chromosome::decode(problem, genes), deadline);
-  out.duration = out.start_duration;
-  if (!std::isfinite(out.start_duration)) return out;
-
-  const LimitConstraints limits(problem, points);
+// One polish on the given checked points: the genes SLSQP ends at (not yet checked exactly).
+std::vector<double> solve(const Problem& problem, const Options& options, const LimitConstraints& limits,
+                          const GeneConstraints& clearance, std::span<const double> points,
+                          std::span<const double> genes, double start_duration, const Deadline& deadline,
+                          long& evaluations) {
   const double scale =
       std::max({1.0, std::abs(options.path.coefficients.min), std::abs(options.path.coefficients.max)});
   Model model{problem, limits, clearance, {}, scale, deadline, nullptr, 0, {}, {}, {}};
@@ -153,8 +163,8 @@ DurationPolish polish_duration(const Problem& problem, const Options& options, s
   const std::size_t n = genes.size(), vars = n + 1;
   std::vector<double> lower(vars, options.path.coefficients.min / scale),
       upper(vars, options.path.coefficients.max / scale);
-  lower[n] = std::max(options.duration.range.min, 1e-6 * out.start_duration);
-  upper[n] = std::min(options.duration.range.max, out.start_duration);
+  lower[n] = std::max(options.duration.range.min, 1e-6 * start_duration);
+  upper[n] = std::min(options.duration.range.max, start_duration);
   std::vector<double> x(vars);
   for (std::size_t v = 0; v < n; ++v) x[v] = std::clamp(genes[v] / scale, lower[v], upper[v]);
   x[n] = upper[n];
@@ -173,7 +183,7 @@ DurationPolish polish_duration(const Problem& problem, const Options& options, s
     nlopt_set_xtol_rel(solver.get(), 1e-8);
     nlopt_set_maxeval(solver.get(), kMaxSolverEvaluations);
     double least = 0.0;
-    nlopt_optimize(solver.get(), x.data(), &least);  // any stop: the exact checks below decide
+    nlopt_optimize(solver.get(), x.data(), &least);  // any stop: the exact checks decide
     // Constraints the solver did not see may bind at its answer: then solve again with them.
     const std::size_t seen = active.size();
     model.active = near_binding(model, x, model.active);
@@ -182,17 +192,81 @@ DurationPolish polish_duration(const Problem& problem, const Options& options, s
     x[n] = std::min(upper[n], x[n] * (1 + kRestartSlack));
     if (model.active.size() == seen) break;
   }
-  out.evaluations = model.evaluations;
-  if (deadline.expired()) return out;
-  // The exact checks decide, and step 2 computes the duration anew.
-  const std::vector<double> polished = model.genes_of(x.data());
-  const JointPath path = chromosome::decode(problem, polished);
-  if (!certify_candidate(problem, options, path, deadline).certified) return out;
-  const double duration = least_duration(problem, options, path, deadline);
-  if (!(duration < out.start_duration)) return out;
-  out.improved = true;
-  out.genes = polished;
-  out.duration = duration;
+  evaluations += model.evaluations;
+  return model.genes_of(x.data());
+}
+
+// The clearance of every (point, link, obstacle) triple within the band at `genes` or at
+// `also`, kept >= target: value target - clearance, gradient its negative.
+struct ClearanceBlock {
+  const GeneModel& model;
+  double target;
+  std::vector<GeneModel::Triple> triples;
+
+  ClearanceBlock(const GeneModel& m, double target_, double band, std::span<const std::vector<double>> at)
+      : model(m), target(target_) {
+    std::vector<GeneModel::Contact> near;
+    for (const std::vector<double>& genes : at) {
+      model.contacts(genes, target + band, near);
+      for (const GeneModel::Contact& c : near) triples.push_back(c.triple);
+    }
+    std::sort(triples.begin(), triples.end(), [](const GeneModel::Triple& a, const GeneModel::Triple& b) {
+      return std::tie(a.sample, a.link, a.obstacle) < std::tie(b.sample, b.link, b.obstacle);
+    });
+    triples.erase(std::unique(triples.begin(), triples.end()), triples.end());
+  }
+
+  GeneConstraints constraints() const {
+    return {triples.size(),
+            [this](std::span<const double> genes, std::span<double> values, std::span<double> gradient) {
+              model.clearances(genes, triples, values, gradient);
+              for (double& v : values) v = target - v;
+              for (double& g : gradient) g = -g;
+            }};
+  }
+};
+
+double arm_reach(const Robot& robot) {
+  double reach = 0.0;
+  for (const Link& link : robot.links) reach += link.length;
+  return std::max(reach, 1e-9);
+}
+
+}  // namespace
+
+DurationPolish polish_duration(const Problem& problem, const Options& options, std::span<const double> genes,
+                               const Deadline& deadline) {
+  DurationPolish out;
+  out.start_duration = least_duration(problem, options, chromosome::decode(problem, genes), deadline);
+  out.duration = out.start_duration;
+  if (!std::isfinite(out.start_duration)) return out;
+
+  // The clearance is kept a little above the margin at the checked points, so that the path
+  // between them has room; a point where the certificate still finds contact is checked too.
+  const double reach = arm_reach(problem.robot);
+  const double target = options.path.min_clearance + kClearanceDelta * reach, band = kClearanceBand * reach;
+  GeneModel model(problem, options, target + band);
+  std::vector<double> points;
+  for (int i = 0; i < options.samples; ++i) points.push_back(static_cast<double>(i) / (options.samples - 1));
+  std::vector<std::vector<double>> near = {std::vector<double>(genes.begin(), genes.end())};
+  for (int refinement = 0; refinement < kRefinements && !deadline.expired(); ++refinement) {
+    const LimitConstraints limits(problem, points);
+    const ClearanceBlock clearance(model, target, band, near);
+    const std::vector<double> polished = solve(problem, options, limits, clearance.constraints(), points, genes,
+                                               out.start_duration, deadline, out.evaluations);
+    if (deadline.expired()) return out;
+    const JointPath path = chromosome::decode(problem, polished);
+    const CandidateCheck check = certify_candidate(problem, options, path, deadline);
+    if (!check.certified) {
+      if (!model.add_sample(check.witness)) return out;  // nothing new to check: give up
+      points.push_back(check.witness);
+      near.push_back(polished);  // the contacts of the failed answer join the constraints
+      continue;
+    }
+    const double duration = least_duration(problem, options, path, deadline);
+    if (duration < out.start_duration) out.improved = true, out.genes = polished, out.duration = duration;
+    return out;
+  }
   return out;
 }
 

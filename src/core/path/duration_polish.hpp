@@ -11,18 +11,10 @@
 #include "heptaplan/options.hpp"
 #include "heptaplan/problem.hpp"
 
-#include <functional>
 #include <span>
 #include <vector>
 
 namespace heptaplan {
-
-// More constraints on the genes at the checked points, each value <= 0 where it holds, with
-// the gradient row-major [c * genes.size() + v] (the path search's clearance constraints).
-struct GeneConstraints {
-  std::size_t size = 0;
-  std::function<void(std::span<const double> genes, std::span<double> values, std::span<double> gradient)> evaluate;
-};
 
 struct DurationPolish {
   bool improved = false;
@@ -32,9 +24,9 @@ struct DurationPolish {
   long evaluations = 0;  // objective and constraint evaluations of the solver
 };
 
-// `genes` is a certified path's chromosome, `points` the checked points of r.
+// `genes` is a certified path's chromosome; the limits and the clearance are kept at
+// options.samples evenly spaced points of r, and at each r where the certificate found contact.
 DurationPolish polish_duration(const Problem& problem, const Options& options, std::span<const double> genes,
-                               std::span<const double> points, const GeneConstraints& clearance,
                                const Deadline& deadline = {});
 
 }  // namespace heptaplan
