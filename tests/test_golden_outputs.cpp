@@ -31,7 +31,8 @@ namespace {
 const std::string kGolden = std::string(HEPTAPLAN_SOURCE_DIR) + "/tests/golden/outputs.tsv";
 const char* const kScenes[] = {"paper_case_1", "paper_case_2",   "paper_case_3",
                                "free_space",   "vertical_plane", "five_links"};
-const Optimizer kOptimizers[] = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade, Optimizer::de, Optimizer::pso};
+const Optimizer kOptimizers[] = {Optimizer::paper_ga, Optimizer::cmaes, Optimizer::sade,
+                                 Optimizer::de,       Optimizer::pso,   Optimizer::structured};
 const DurationSearch kDurations[] = {DurationSearch::ga, DurationSearch::exact};
 constexpr int kSeeds = 20;
 
@@ -52,9 +53,10 @@ struct Case {
   Optimizer optimizer;
   DurationSearch duration;
   std::uint64_t seed;
-  std::string key() const {
-    return scene + "\t" + to_string(optimizer) + "\t" + (duration == DurationSearch::ga ? "ga" : "exact") + "\t" +
-           std::to_string(seed);
+  Objective objective = Objective::length;
+  std::string key() const {  // objective: time is marked on the optimizer's column
+    return scene + "\t" + to_string(optimizer) + (objective == Objective::time ? "+time" : "") + "\t" +
+           (duration == DurationSearch::ga ? "ga" : "exact") + "\t" + std::to_string(seed);
   }
 };
 
@@ -65,6 +67,9 @@ std::vector<Case> cases() {
     for (Optimizer optimizer : kOptimizers)
       for (DurationSearch duration : kDurations)
         for (int seed = 1; seed <= seeds; ++seed) out.push_back({scene, optimizer, duration, std::uint64_t(seed)});
+  for (const char* scene : kScenes)  // objective: time, on the default searches
+    for (int seed = 1; seed <= seeds; ++seed)
+      out.push_back({scene, Optimizer::structured, DurationSearch::exact, std::uint64_t(seed), Objective::time});
   return out;
 }
 
@@ -74,6 +79,7 @@ std::string outputs(const Case& c) {
   scene.options.seed = c.seed;
   scene.options.path.optimizer = c.optimizer;
   scene.options.duration.search = c.duration;
+  scene.options.objective = c.objective;
   const Result result = plan(scene.problem, scene.options);
   nlohmann::json j = nlohmann::json::parse(to_json(result));
   j.erase("timing");
@@ -135,7 +141,8 @@ TEST(GoldenOutputs, ByteIdenticalToTheRecordedOutputs) {
     GTEST_SKIP() << "wrote " << kGolden;
   }
   const auto golden = read_golden();
-  ASSERT_EQ(golden.size(), std::size_t(std::size(kScenes) * std::size(kOptimizers) * std::size(kDurations) * kSeeds))
+  ASSERT_EQ(golden.size(),
+            std::size_t(std::size(kScenes) * (std::size(kOptimizers) * std::size(kDurations) + 1) * kSeeds))
       << kGolden;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const auto it = golden.find(all[i].key());
