@@ -90,19 +90,27 @@ void PathSearch(benchmark::State& state) {
 }
 BENCHMARK(PathSearch)->Unit(benchmark::kMillisecond);
 
-void WholePlanDefault(benchmark::State& state) {  // sade + exact duration, one lane
+void WholePlanDefault(benchmark::State& state) {  // the default: structured + exact duration, one lane
   const Scene s = paper_case(DurationSearch::exact, Options{}.path.optimizer);
   for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
 }
 BENCHMARK(WholePlanDefault)->Unit(benchmark::kMillisecond);
 
-void PathSearchOptimizer(benchmark::State& state) {  // the feasibility-rule search, by optimizer
+void WholePlanObjectiveTime(benchmark::State& state) {  // the default with objective: time (the path reshaped)
+  Scene s = paper_case(DurationSearch::exact, Options{}.path.optimizer);
+  s.options.objective = Objective::time;
+  for (auto _ : state) benchmark::DoNotOptimize(plan(s.problem, s.options));
+}
+BENCHMARK(WholePlanObjectiveTime)->Unit(benchmark::kMillisecond);
+
+void PathSearchOptimizer(benchmark::State& state) {  // the structured search and the pagmo ones
   const auto optimizer = static_cast<Optimizer>(state.range(0));
   state.SetLabel(to_string(optimizer));
   const Scene s = paper_case(DurationSearch::exact, optimizer);
   for (auto _ : state) benchmark::DoNotOptimize(search_path(s.problem, s.options));
 }
 BENCHMARK(PathSearchOptimizer)
+    ->Arg(static_cast<int>(Optimizer::structured))
     ->Arg(static_cast<int>(Optimizer::sade))
     ->Arg(static_cast<int>(Optimizer::de))
     ->Arg(static_cast<int>(Optimizer::cmaes))

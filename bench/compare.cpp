@@ -1,6 +1,7 @@
 // Every bundled scene, planned by the paper's mode and by every optimizer over many seeds, in
 // one run and on one thread: success rate, planning time (median, 90th percentile), median path
-// fitness and median duration T. Writes docs/benchmarks.md with --markdown.
+// fitness and median duration T. Writes docs/benchmarks.md with --markdown: the table and its
+// header are regenerated, the hand-written text below the marker line is kept.
 //
 //   build/bench/heptaplan_compare [--seeds 100] [--markdown docs/benchmarks.md]
 //
@@ -20,6 +21,7 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -58,7 +60,13 @@ const std::vector<Mode>& modes() {
          o.path.optimizer = Optimizer::paper_ga;
          o.duration.search = DurationSearch::exact;
        }},
-      {"sade (default)", [](Options& o) { o.path.optimizer = Optimizer::sade; }},
+      {"structured (default)", [](Options& o) { o.path.optimizer = Optimizer::structured; }},
+      {"structured + objective: time",
+       [](Options& o) {
+         o.path.optimizer = Optimizer::structured;
+         o.objective = Objective::time;
+       }},
+      {"sade", [](Options& o) { o.path.optimizer = Optimizer::sade; }},
       {"de", [](Options& o) { o.path.optimizer = Optimizer::de; }},
       {"cmaes", [](Options& o) { o.path.optimizer = Optimizer::cmaes; }},
       {"pso", [](Options& o) { o.path.optimizer = Optimizer::pso; }},
@@ -140,6 +148,19 @@ std::string machine() {
   return model + ", " + u.sysname + " " + u.release + " " + u.machine;
 }
 
+// The page's text below this line is written by hand and kept when the table is regenerated.
+const char* const kHandWritten = "<!-- heptaplan_compare: generated above, hand-written below -->";
+
+std::string hand_written(const std::string& file) {
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(kHandWritten);
+  if (at == std::string::npos) return "";
+  std::size_t after = at + std::string(kHandWritten).size();
+  if (after < text.size() && text[after] == '\n') ++after;
+  return text.substr(after);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,18 +198,26 @@ int main(int argc, char** argv) {
     const std::time_t now = std::time(nullptr);
     char date[64];
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-    std::ofstream out(markdown);
-    out << "# Benchmarks: the paper's mode and the optimizers, side by side\n\n"
-        << "Every bundled scene (`examples/*.yaml`, with its own planner settings), seeds 1-" << seeds
-        << ", one thread, in one run:\n\n```\n"
-        << command << "\n```\n\n"
-        << "Machine: " << machine() << "; " << date << ".\n\n"
-        << "Time is the wall time of the whole plan (path search, duration, both certificates) over\n"
-        << "all runs, CPU its processor time (a fairer figure on a busy machine); fitness (Eq. 8, higher is shorter) "
-           "and T over the successes. Modes other than\n"
-        << "\"paper\" use the exact duration solver (the default). \"evaluations\" are path evaluations.\n"
-        << "On a shared machine wall times are inflated by other processes; quote timings from a quiet one.\n\n"
-        << t;
+    std::ostringstream page;
+    page << "# Benchmarks: the paper's mode and the optimizers, side by side\n\n"
+         << "Every bundled scene (`examples/*.yaml`, with its own planner settings), seeds 1-" << seeds
+         << ", one thread, in one run:\n\n```\n"
+         << command << "\n```\n\n"
+         << "Machine: " << machine() << "; " << date << ".\n\n"
+         << "Time is the wall time of the whole plan (path search, duration, both certificates) over\n"
+         << "all runs, CPU its processor time (a fairer figure on a busy machine); fitness (Eq. 8, higher is "
+            "shorter) and T over the successes. Modes other than\n"
+         << "\"paper\" use the exact duration solver (the default). The default path search is `structured`\n"
+         << "(gradient-based local solves from a few starts); `objective: time` reshapes its path for the least T,\n"
+         << "so its fitness (path length) is lower by design. \"evaluations\" are path evaluations (objective calls\n"
+         << "of the path search; those of the time objective's reshaping are not counted).\n"
+         << "On a shared machine wall times are inflated by other processes; quote timings from a quiet one.\n\n"
+         << t << "\n"
+         << kHandWritten << "\n";
+    std::ofstream out(markdown + ".tmp");
+    out << page.str() << hand_written(markdown);
+    out.close();
+    std::rename((markdown + ".tmp").c_str(), markdown.c_str());
   }
   return 0;
 }
