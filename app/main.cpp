@@ -74,7 +74,13 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
     std::printf("  time      planner.time_limit of %g s reached: the search was cut short%s\n", o.time_limit,
                 r.success() ? " (the result is certified all the same)" : "");
   const PathReport& p = r.path;
-  if (o.path.optimizer != Optimizer::paper_ga)
+  if (o.path.optimizer == Optimizer::structured) {
+    const std::string first =
+        p.escape_evaluations ? " (the first certified path after " + std::to_string(*p.escape_evaluations) + ")" : "";
+    std::printf("  path      structured: %s; %ld evaluations%s, %zu starts, %d samples added\n",
+                p.path ? "certified path found" : "no certified path", p.evaluations, first.c_str(), p.history.size(),
+                p.samples_added);
+  } else if (o.path.optimizer != Optimizer::paper_ga)
     std::printf("  path      %s: %s; %ld evaluations, %d restarts, %d samples added\n", to_string(o.path.optimizer),
                 p.path ? "certified path found" : "no certified path", p.evaluations, p.restarts, p.samples_added);
   else if (p.escape_generation())

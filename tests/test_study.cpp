@@ -52,14 +52,14 @@ bool has_text(const Figure& f, const std::string& text) {
 }
 
 TEST(StudyTable, TheExactSolverHasNoEscapeButEveryRowHasTAndF2) {
-  const Scene s = paper_case_1();  // the default searches: sade, the exact duration
+  const Scene s = paper_case_1();  // the default searches: structured (by starts), the exact duration
   const auto runs = run_study(s.problem, s.options, 3, 1);
   const std::string table = study_table(runs);
   const auto lines = lines_of(table);
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(table.find("fail"), std::string::npos) << table;
-  for (const char* header : {"path escape (generation)", "path evolved (generation)", "duration", "T s", "F2",
-                             "path evaluations", "time ms"})
+  for (const char* header :
+       {"path escape (start)", "path evolved (start)", "duration", "T s", "F2", "path evaluations", "time ms"})
     EXPECT_NE(lines[0].find(header), std::string::npos) << header;
   EXPECT_EQ(lines[0].find("duration escape"), std::string::npos);
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -69,7 +69,9 @@ TEST(StudyTable, TheExactSolverHasNoEscapeButEveryRowHasTAndF2) {
     EXPECT_NE(row.find("exact optimum"), std::string::npos) << row;
     EXPECT_NE(row.find(fixed("%.4f", r.trajectory->duration())), std::string::npos) << row;
     EXPECT_NE(row.find(fixed("%.5f", r.duration.fitness)), std::string::npos) << row;
-    EXPECT_NE(row.find(cat(" ", r.path.evaluations, " ")), std::string::npos) << row;
+    ASSERT_TRUE(r.path.escape_evaluations);
+    EXPECT_NE(row.find(cat(" ", *r.path.escape_evaluations, cat(" of ", r.path.evaluations, " "))), std::string::npos)
+        << row;
   }
   EXPECT_NE(lines.back().find("success 3/3"), std::string::npos);
   EXPECT_NE(lines.back().find(", T "), std::string::npos);
@@ -109,14 +111,20 @@ TEST(StudyCsv, FitnessAndEvaluationsForEverySearch) {
   std::ostringstream expected;
   expected.precision(10);
   expected << ',' << runs[0].result.trajectory->duration() << ',' << runs[0].result.duration.fitness << ','
-           << runs[0].result.path.evaluations << ",,";
+           << runs[0].result.path.evaluations << ',' << *runs[0].result.path.escape_evaluations << ',';
   EXPECT_NE(row.find(expected.str()), std::string::npos) << row;
 }
 
 // A multi-start search (the unit "start", and the evaluations to its first certified path)
 // reads as such in the table, both figures, report.html and result.json.
 TEST(SearchUnits, AMultiStartSearchIsLabelledByItsStarts) {
-  const Scene s = paper_case_1();
+  const Scene structured = paper_case_1();  // the default
+  const std::string own = to_json(plan(structured.problem, structured.options));
+  EXPECT_NE(own.find("\"history_unit\": \"start\""), std::string::npos);
+  EXPECT_NE(own.find("\"escape_evaluations\""), std::string::npos);
+
+  Scene s = paper_case_1();
+  s.options.path.optimizer = Optimizer::sade;
   StudyRun run{1, plan(s.problem, s.options)};
   ASSERT_TRUE(run.result.success() && run.result.path.escape);
   const int escape = run.result.path.escape->generation;

@@ -34,6 +34,9 @@ void record_path_search(const PathSearchResult& step1, const Options& options, P
   out.rejected = step1.ga.rejected;
   out.restarts = step1.restarts;
   out.samples_added = step1.samples_added;
+  // The structured search's history has one entry per start, not per generation.
+  if (options.path.optimizer == Optimizer::structured) out.history_unit = "start";
+  out.escape_evaluations = step1.escape_evaluations;
   if (options.path.optimizer != Optimizer::paper_ga) out.violation = step1.violation;
   if (!step1.found) return;
   out.path = step1.path;

@@ -11,6 +11,7 @@
 #include "heptaplan/problem.hpp"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace heptaplan {
@@ -47,6 +48,8 @@ struct PathSearchResult {
   int restarts = 0;        // pagmo optimizers: fresh populations after a stall
   int samples_added = 0;   // pagmo optimizers: points of r added where a certificate found contact
   double violation = 0.0;  // feasibility.hpp's measure of the best (0 when found)
+  // Evaluations spent up to the first certified path (the structured search records it).
+  std::optional<long> escape_evaluations;
 };
 
 // options.path.optimizer selects the search:

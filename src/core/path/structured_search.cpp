@@ -82,7 +82,7 @@ class Search {
       } else if (found) {
         ++fruitless;
       }
-      if (best_ && !first_) first_ = best_;
+      if (best_ && !first_) first_ = best_, escape_evaluations_ = evaluations_;
       history_.push_back(best_ ? 1.0 / best_->distance : 0.0);
     }
     out.ga.evaluations = evaluations_;
@@ -91,6 +91,7 @@ class Search {
     out.restarts = std::max(0, static_cast<int>(history_.size()) - 1);
     out.samples_added = samples_added_;
     if (first_) out.ga.escape = Individual{first_->genes, 1.0 / first_->distance, first_->start};
+    out.escape_evaluations = escape_evaluations_;
     if (!best_) {
       out.violation = least_violation();
       return out;
@@ -331,6 +332,7 @@ class Search {
   long evaluations_ = 0, rejected_ = 0;
   int samples_added_ = 0;
   std::optional<Candidate> best_, first_;
+  std::optional<long> escape_evaluations_;  // spent when first_ was found
   std::vector<double> history_;
   double least_worst_ = std::numeric_limits<double>::infinity();
   std::vector<double> least_genes_;
