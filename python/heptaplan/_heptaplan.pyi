@@ -230,6 +230,8 @@ class PathReport:
     fitness: float
     joint_distance: Vector
     history: Vector
+    history_unit: str
+    escape_evaluations: int | None
     escape: Individual | None
     evolved: Individual | None
     evaluations: int

@@ -208,7 +208,12 @@ void bind_reports(py::module_& m) {
       .def_readonly("path", &PathReport::path, "the certified JointPath, or None")
       .def_readonly("fitness", &PathReport::fitness, "Eq. 8: 1 / (f_1 + ... + f_N)")
       .def_property_readonly("joint_distance", numbers(&PathReport::joint_distance), "f_k of Eq. 9")
-      .def_property_readonly("history", numbers(&PathReport::history), "best fitness of each generation")
+      .def_property_readonly("history", numbers(&PathReport::history),
+                             "best fitness after each step of the search (history_unit)")
+      .def_readonly("history_unit", &PathReport::history_unit,
+                    "what a step of history is: 'generation' (a GA, pagmo) or 'start' (structured)")
+      .def_readonly("escape_evaluations", &PathReport::escape_evaluations,
+                    "evaluations to the first certified path, where the search records it, or None")
       .def_readonly("escape", &PathReport::escape, "the first best with non-zero fitness, or None")
       .def_readonly("evolved", &PathReport::evolved, "the final best, or None")
       .def_readonly("evaluations", &PathReport::evaluations)

@@ -54,6 +54,7 @@ def test_objective_time_is_never_slower_than_length():
     scene.options.objective = "time"
     time = heptaplan.plan(scene.problem, scene.options)
     assert time.success and time.trajectory.duration < length.trajectory.duration
+    assert length.path.history_unit == "start" and 0 < length.path.escape_evaluations <= length.path.evaluations
     scene.options.duration.search = "ga"
     with pytest.raises(ValueError, match="objective time needs the exact duration search"):
         heptaplan.plan(scene.problem, scene.options)
