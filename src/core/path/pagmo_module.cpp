@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -42,6 +43,26 @@ std::optional<fs::path> own_folder() {
   return folder;
 }
 
+// The folders the dynamic loader searches for the libraries of the file that holds the core
+// (LD_LIBRARY_PATH, its run path, the system's), asked of the loader and tried one by one: a
+// dlopen of a bare name would search its caller's run path, and under AddressSanitizer the
+// caller is the sanitizer's dlopen interceptor in libasan, not this file.
+std::vector<fs::path> loader_folders() {
+  Dl_info info;
+  link_map* map = nullptr;  // glibc's handle of a loaded object is its link map
+  if (dladdr1(&anchor, &info, reinterpret_cast<void**>(&map), RTLD_DL_LINKMAP) == 0 || map == nullptr) return {};
+  Dl_serinfo size;
+  if (dlinfo(map, RTLD_DI_SERINFOSIZE, &size) != 0) return {};
+  const std::unique_ptr<Dl_serinfo, decltype(&std::free)> paths(static_cast<Dl_serinfo*>(std::malloc(size.dls_size)),
+                                                                &std::free);
+  if (!paths) return {};
+  *paths = size;  // RTLD_DI_SERINFO fills a buffer set up by RTLD_DI_SERINFOSIZE
+  if (dlinfo(map, RTLD_DI_SERINFOSIZE, paths.get()) != 0 || dlinfo(map, RTLD_DI_SERINFO, paths.get()) != 0) return {};
+  std::vector<fs::path> out;
+  for (unsigned i = 0; i < paths->dls_cnt; ++i) out.emplace_back(paths->dls_serpath[i].dls_name);
+  return out;
+}
+
 // A place to look, and how it is named in the message.
 struct Candidate {
   std::string file;
@@ -51,8 +72,9 @@ struct Candidate {
 std::vector<Candidate> candidates() {
   if (const char* chosen = std::getenv("HEPTAPLAN_PAGMO_MODULE"); chosen && *chosen)
     return {{chosen, " ($HEPTAPLAN_PAGMO_MODULE)"}};
-  // A bare name: the dynamic loader's search.
-  std::vector<Candidate> out{{kFile, " (the run path, LD_LIBRARY_PATH, the system's folders)"}};
+  std::vector<Candidate> out;
+  for (const fs::path& folder : loader_folders())
+    out.push_back({(folder / kFile).string(), " (the loader's search path)"});
   if (const auto folder = own_folder()) {
     fs::path dir = *folder;
     for (int up = 0; up <= kAncestors && !dir.empty(); ++up, dir = dir.parent_path()) {
