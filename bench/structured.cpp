@@ -2,10 +2,13 @@
 // (examples/*.yaml, tests/scenes/*.yaml) over seeds 1..S, free space with N links (every joint
 // 0.5 -> 1.0 rad), and random scenes made up here (random arms, discs and triangles; only start
 // and goal poses that touch nothing are kept, no solvability filter). Success rate, median path
-// evaluations, median path-search and whole-plan time, median path fitness.
+// evaluations, median path-search, duration-step and whole-plan time, median path fitness, the
+// worst joint's distance f_k (median over runs, and the largest of any run) and the median T.
+// `--scenes DIR` (repeatable) runs every *.yaml of DIR in name order with its own planner settings,
+// e.g. the scaling scenes of build/bench/heptaplan_scenes (docs/scaling.md).
 //
 //   build/bench/heptaplan_structured [--seeds 20] [--random 10] [--links 3,10,20,50,100] [--only structured]
-//                                    [--evaluations N] [--bundled 0]
+//                                    [--evaluations N] [--bundled 0] [--scenes DIR]...
 #include "core/math/statistics.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
@@ -27,7 +30,7 @@ using namespace heptaplan;
 namespace {
 
 struct Row {
-  std::vector<double> evaluations, path_ms, plan_ms, fitness, per_joint;
+  std::vector<double> evaluations, path_ms, duration_ms, plan_ms, fitness, per_joint, duration;
   int success = 0, runs = 0;
 };
 
@@ -42,9 +45,11 @@ void run(const Scene& scene, Optimizer optimizer, std::uint64_t seed, Row& row) 
   ++row.runs;
   row.evaluations.push_back(static_cast<double>(r.path.evaluations));
   row.path_ms.push_back(1e3 * r.timing.path_seconds);
+  row.duration_ms.push_back(1e3 * r.timing.duration_seconds);
   row.plan_ms.push_back(1e3 * r.timing.total_seconds);
   if (!r.success()) return;
   ++row.success;
+  row.duration.push_back(r.trajectory->duration());
   row.fitness.push_back(r.path.fitness);
   double worst = 0.0;
   for (double d : r.path.joint_distance) worst = std::max(worst, d);
@@ -53,9 +58,10 @@ void run(const Scene& scene, Optimizer optimizer, std::uint64_t seed, Row& row) 
 
 void print(const std::string& name, Optimizer optimizer, const Row& r) {
   auto med = [](const std::vector<double>& x) { return x.empty() ? 0.0 : statistics::median(x); };
-  std::printf("| %-22s | %-10s | %3d/%-3d | %7.0f | %8.2f | %8.2f | %.4f | %.4f |\n", name.c_str(),
-              to_string(optimizer), r.success, r.runs, med(r.evaluations), med(r.path_ms), med(r.plan_ms),
-              med(r.fitness), med(r.per_joint));
+  const double worst = r.per_joint.empty() ? 0.0 : *std::max_element(r.per_joint.begin(), r.per_joint.end());
+  std::printf("| %-22s | %-10s | %3d/%-3d | %7.0f | %8.2f | %8.3f | %8.2f | %.4f | %.4f | %.4f | %.3f |\n",
+              name.c_str(), to_string(optimizer), r.success, r.runs, med(r.evaluations), med(r.path_ms),
+              med(r.duration_ms), med(r.plan_ms), med(r.fitness), med(r.per_joint), worst, med(r.duration));
   std::fflush(stdout);
 }
 
@@ -130,6 +136,15 @@ int main(int argc, char** argv) {
   std::vector<int> links = {3, 10, 20, 50, 100};
   std::vector<Optimizer> optimizers = {Optimizer::structured, Optimizer::sade};
   bool bundled = true;
+  std::vector<std::filesystem::path> scene_dirs;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::printf(
+          "usage: %s [--seeds 20] [--random 10] [--links 3,10,20,50,100] [--only structured] [--evaluations N]\n"
+          "       [--bundled 0] [--scenes DIR]...   (see bench/structured.cpp)\n",
+          argv[0]);
+      return 0;
+    }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--seeds")) seeds = std::stoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--random")) random_scenes = std::stoi(argv[i + 1]);
@@ -138,25 +153,33 @@ int main(int argc, char** argv) {
       optimizers = {Optimizer::structured};
     if (!std::strcmp(argv[i], "--evaluations")) g_evaluations = std::stol(argv[i + 1]);
     if (!std::strcmp(argv[i], "--bundled")) bundled = std::stoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--scenes")) scene_dirs.emplace_back(argv[i + 1]);
   }
   const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   std::printf(
-      "| scene | optimizer | success | evaluations | path ms | plan ms | fitness | max f_k "
-      "|\n|---|---|---|---|---|---|---|---|\n");
+      "| scene | optimizer | success | evaluations | path ms | duration ms | plan ms | fitness | max f_k | worst f_k | "
+      "T s |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   std::vector<std::filesystem::path> files;
   for (const char* dir : {"/examples", "/tests/scenes"})
     for (const auto& e : std::filesystem::directory_iterator(std::string(HEPTAPLAN_SOURCE_DIR) + dir))
       if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  if (bundled)
-    for (const auto& f : files) {
-      const Scene scene = load_scene(f);
-      for (Optimizer opt : optimizers) {
-        Row row;
-        for (int seed = 1; seed <= seeds; ++seed) run(scene, opt, static_cast<std::uint64_t>(seed), row);
-        print(f.stem().string(), opt, row);
-      }
+  if (!bundled) files.clear();
+  for (const auto& dir : scene_dirs) {
+    std::vector<std::filesystem::path> found;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".yaml") found.push_back(e.path());
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  for (const auto& f : files) {
+    const Scene scene = load_scene(f);
+    for (Optimizer opt : optimizers) {
+      Row row;
+      for (int seed = 1; seed <= seeds; ++seed) run(scene, opt, static_cast<std::uint64_t>(seed), row);
+      print(f.stem().string(), opt, row);
     }
+  }
   for (int n : links) {
     const Scene scene = free_space(n);
     for (Optimizer opt : optimizers) {

@@ -633,7 +633,7 @@ int main(int argc, char** argv) {
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 #endif
 
-  const std::vector<std::string> given_scenes = scenes;
+  const std::vector<std::string> given_scenes = scenes, given_dirs = scene_dirs;  // for the Markdown's command
   if (scenes.empty() && scene_dirs.empty())
     scene_dirs.push_back((fs::path(HEPTAPLAN_SOURCE_DIR) / "examples").string());
   for (const std::string& dir : scene_dirs) {
@@ -682,7 +682,7 @@ int main(int argc, char** argv) {
     md << begin_marker(section) << "\n### Measured " << utc_now("%Y-%m-%d %H:%M UTC") << "\n\n"
        << "`build/bench/heptaplan_vs_ompl --runs " << runs;
     for (const std::string& s : given_scenes) md << " --scene " << s;
-    for (const std::string& d : scene_dirs) md << " --scenes " << d;
+    for (const std::string& d : given_dirs) md << " --scenes " << d;
     for (const std::string& s : sets) md << " --set " << s;
     md << " --threads " << threads << " --ompl-time " << ompl.time_limit << " --resolution " << ompl.resolution;
     if (ompl.range > 0.0) md << " --range " << ompl.range;
