@@ -32,6 +32,9 @@ namespace {
 
 constexpr int kSuccess = 0, kNotFound = 1, kBadInput = 2;
 
+// "1 sample", "3 samples".
+std::string counted(long n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 struct PlanArgs {
   std::string scene, out;
   std::optional<std::uint64_t> seed;
@@ -77,12 +80,14 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
   if (o.path.optimizer == Optimizer::structured) {
     const std::string first =
         p.escape_evaluations ? " (the first certified path after " + std::to_string(*p.escape_evaluations) + ")" : "";
-    std::printf("  path      structured: %s; %ld evaluations%s, %zu starts, %d samples added\n",
-                p.path ? "certified path found" : "no certified path", p.evaluations, first.c_str(), p.history.size(),
-                p.samples_added);
+    std::printf("  path      structured: %s; %ld evaluations%s, %s, %s added\n",
+                p.path ? "certified path found" : "no certified path", p.evaluations, first.c_str(),
+                counted(static_cast<long>(p.history.size()), "start").c_str(),
+                counted(p.samples_added, "sample").c_str());
   } else if (o.path.optimizer != Optimizer::paper_ga)
-    std::printf("  path      %s: %s; %ld evaluations, %d restarts, %d samples added\n", to_string(o.path.optimizer),
-                p.path ? "certified path found" : "no certified path", p.evaluations, p.restarts, p.samples_added);
+    std::printf("  path      %s: %s; %ld evaluations, %s, %s added\n", to_string(o.path.optimizer),
+                p.path ? "certified path found" : "no certified path", p.evaluations,
+                counted(p.restarts, "restart").c_str(), counted(p.samples_added, "sample").c_str());
   else if (p.escape_generation())
     std::printf("  path      escaped zero fitness at generation %d of %d\n", *p.escape_generation(),
                 o.path.generations);
@@ -91,7 +96,7 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
   if (p.path) {
     std::printf("            fitness %.6f (joint distance", p.fitness);
     for (double f : p.joint_distance) std::printf(" %.4f", f);
-    std::printf("), %ld paths rejected by the continuous certificate\n", p.rejected);
+    std::printf("), %s rejected by the continuous certificate\n", counted(p.rejected, "path").c_str());
     if (r.certificates.clearance) std::printf("            certified clearance %.6f m\n", *r.certificates.clearance);
   }
   const DurationReport& d = r.duration;
