@@ -69,8 +69,14 @@ TEST(ObjectiveTime, ReshapesTheFreeSpacePathForAShorterDuration) {
   ASSERT_TRUE(length.success() && time.success());
   // Measured: 2.65 s for the shortest path, 1.91 s for the polished one.
   EXPECT_LT(time.trajectory->duration(), 0.8 * length.trajectory->duration());
-  // The path changed to get there: it is longer in joint space than the shortest one.
+  // The path changed to get there: it is longer in joint space than the shortest one, and the
+  // search's final best is that path (genes and fitness agree with the coefficients reported).
   EXPECT_LT(time.path.fitness, length.path.fitness);
+  ASSERT_TRUE(time.path.evolved && time.path.path);
+  EXPECT_EQ(time.path.evolved->fitness, time.path.fitness);
+  const JointPath from_genes =
+      JointPath::from_genes(time_scene.problem.start, time_scene.problem.goal, time.path.evolved->genes);
+  EXPECT_EQ(from_genes.joints, time.path.path->joints);
 }
 
 TEST(ObjectiveTime, NeedsTheExactDurationSearch) {

@@ -75,9 +75,9 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
   out.ga.best.genes = polish.genes;
   finish_path(problem, options, out, deadline);
   if (!out.found) return step1;
-  out.fitness = 0.0;
-  for (double f : out.joint_distance) out.fitness += f;
-  out.fitness = 1.0 / out.fitness;
+  double distance = 0.0;
+  for (double f : out.joint_distance) distance += f;
+  out.fitness = out.ga.best.fitness = 1.0 / distance;  // the final best is the polished path
   return out;
 }
 

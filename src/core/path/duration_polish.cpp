@@ -18,15 +18,14 @@ namespace heptaplan {
 namespace {
 
 constexpr int kMaxSolverEvaluations = 400;  // per round
-constexpr double kRestartSlack = 0.01;
-constexpr int kRounds = 4;  // solves, each with the constraints near binding at its start
+constexpr double kRestartSlack = 0.01;      // a round starts this much above the last one's T
+constexpr int kRounds = 4;                  // solves, each with the constraints near binding at its start
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kRefinements = 4;           // certify, add the witness, solve again: at most this often
 constexpr double kLimitBand = 0.3;        // limits at more than 70% of theirs go to the solver
 constexpr double kJointBand = 0.3;        // rad: joint bounds within this go to the solver
 constexpr double kClearanceDelta = 1e-3;  // clearance kept above the margin at the points, x the arm's reach
 constexpr double kClearanceBand = 0.05;   // triples within this above the target go to the solver, x reach
-constexpr double kFeasible = 1e-9;        // largest constraint value taken as holding at a checked point
 
 // The exact least duration of a path (step 2's feasible set), +inf when it has none.
 double least_duration(const Problem& problem, const Options& options, const JointPath& path, const Deadline& deadline) {
