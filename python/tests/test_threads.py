@@ -16,15 +16,19 @@ def scene():
     return heptaplan.load_scene(scene_path("paper_case_1"))
 
 
+# Plans long enough (tens of ms of C++ each) that starting a thread is a small part of one: the
+# default plan of paper case 1 takes about 10 ms, too short for the overlap measured below.
+LONG = heptaplan.Options(path={"optimizer": "paper-ga", "generations": 400}, duration={"search": "ga"})
+
+
 def plans(scene, seeds):
     return [heptaplan.plan(scene.problem, scene.options, seed=s).success for s in seeds]
 
 
 def test_python_runs_while_a_plan_runs(scene):
     # A paper-mode plan takes tens of ms of C++; Python code in another thread goes on meanwhile.
-    options = heptaplan.Options(path={"optimizer": "paper-ga", "generations": 400}, duration={"search": "ga"})
     ticks = 0
-    planner = threading.Thread(target=lambda: [heptaplan.plan(scene.problem, options, seed=s) for s in (1, 2, 3)])
+    planner = threading.Thread(target=lambda: [heptaplan.plan(scene.problem, LONG, seed=s) for s in (1, 2, 3)])
     planner.start()
     while planner.is_alive():
         ticks += 1
@@ -47,7 +51,7 @@ def both_inside(intervals):
 def timed_plans(scene, seeds, intervals):
     for seed in seeds:
         started = time.perf_counter()
-        heptaplan.plan(scene.problem, scene.options, seed=seed)
+        heptaplan.plan(scene.problem, LONG, seed=seed)
         intervals.append((started, time.perf_counter()))
 
 
@@ -88,7 +92,7 @@ def hashing(blocks):
 def test_two_threads_plan_in_less_wall_time_than_one(scene):
     def planning(seeds):
         for seed in seeds:
-            heptaplan.plan(scene.problem, scene.options, seed=seed)
+            heptaplan.plan(scene.problem, LONG, seed=seed)
 
     blocks = [bytes(8 << 20)] * 8
     planning([1, 2])  # warm up
