@@ -67,7 +67,7 @@ TEST(ObjectiveTime, ReshapesTheFreeSpacePathForAShorterDuration) {
   const Result length = plan(length_scene.problem, length_scene.options);
   const Result time = plan(time_scene.problem, time_scene.options);
   ASSERT_TRUE(length.success() && time.success());
-  // Measured: 2.65 s for the shortest path, 1.91 s for the polished one.
+  // Measured: 2.73 s for the shortest path, 1.91 s for the polished one.
   EXPECT_LT(time.trajectory->duration(), 0.8 * length.trajectory->duration());
   // The path changed to get there: it is longer in joint space than the shortest one, and the
   // search's final best is that path (genes and fitness agree with the coefficients reported).
