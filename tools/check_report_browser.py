@@ -85,9 +85,15 @@ def main():
     failures = []
     url = page.as_uri()
 
-    dom, log = chromium(binary, ["--virtual-time-budget=4000", "--dump-dom", url])
-    body = re.search(r"<body([^>]*)>", dom)
-    attrs = dict(re.findall(r'([\w-]+)="([^"]*)"', body.group(1))) if body else {}
+    # A loaded machine (CI runs the sanitizer suite beside it) can starve headless Chromium's
+    # animation frames within the virtual-time budget: a page that does not play is loaded up to
+    # three times before that counts; a page that never plays fails all three.
+    for attempt in range(3):
+        dom, log = chromium(binary, ["--virtual-time-budget=4000", "--dump-dom", url])
+        body = re.search(r"<body([^>]*)>", dom)
+        attrs = dict(re.findall(r'([\w-]+)="([^"]*)"', body.group(1))) if body else {}
+        if attrs.get("data-status") != "success" or int(attrs.get("data-frames-played", "0")) >= 2:
+            break
     if attrs.get("data-ready") != "true":
         failures.append(f"the page's script did not finish starting: {attrs or dom[:300]}")
     if attrs.get("data-errors") != "0":
