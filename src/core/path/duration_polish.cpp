@@ -1,5 +1,6 @@
 #include "core/path/duration_polish.hpp"
 
+#include "core/model/arm_reach.hpp"
 #include "core/path/chromosome.hpp"
 #include "core/path/gene_model.hpp"
 #include "core/path/limit_constraints.hpp"
@@ -224,12 +225,6 @@ struct ClearanceBlock {
             }};
   }
 };
-
-double arm_reach(const Robot& robot) {
-  double reach = 0.0;
-  for (const Link& link : robot.links) reach += link.length;
-  return std::max(reach, 1e-9);
-}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "core/path/structured_search.hpp"
 
+#include "core/model/arm_reach.hpp"
 #include "core/path/feasibility.hpp"
 #include "core/path/gene_model.hpp"
 
@@ -104,12 +105,6 @@ class Search {
   }
 
  private:
-  static double arm_reach(const Robot& robot) {
-    double reach = 0.0;
-    for (const Link& link : robot.links) reach += link.length;
-    return std::max(reach, 1e-9);
-  }
-
   long limit() const { return best_ ? budget_ : kNoPathExtension * budget_; }
   double delta() const { return delta_scale_ * kDelta * reach_; }
   double target() const { return margin_ + delta(); }
