@@ -121,7 +121,7 @@ void PathEvaluationOneChromosome(benchmark::State& state) {  // violation and fi
   const Scene s = paper_case();
   const PathEvaluator evaluate(s.problem, s.options);
   std::vector<double> genes;
-  for (const Coefficients& c : solved().path.path->joints) genes.insert(genes.end(), {c[6], c[7]});
+  for (const Coefficients& c : solved().path.path->joints()) genes.insert(genes.end(), {c[6], c[7]});
   for (auto _ : state) benchmark::DoNotOptimize(evaluate(genes));
 }
 BENCHMARK(PathEvaluationOneChromosome)->Unit(benchmark::kMicrosecond);
@@ -130,7 +130,7 @@ void PathFitnessOneChromosome(benchmark::State& state) {
   const Scene s = paper_case();
   const PathFitness fitness(s.problem, s.options);
   std::vector<double> genes;
-  for (const Coefficients& c : solved().path.path->joints) genes.insert(genes.end(), {c[6], c[7]});
+  for (const Coefficients& c : solved().path.path->joints()) genes.insert(genes.end(), {c[6], c[7]});
   for (auto _ : state) benchmark::DoNotOptimize(fitness(genes));  // a feasible one: all samples checked
 }
 BENCHMARK(PathFitnessOneChromosome)->Unit(benchmark::kMicrosecond);

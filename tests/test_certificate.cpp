@@ -60,7 +60,7 @@ bool samples_collide(const Robot& robot, const World& world, const JointPath& pa
 }  // namespace
 
 TEST(Certificate, EmptyWorldIsFree) {
-  const JointPath path{{joint_polynomial(0.0, 3.0, 5.0, -2.0)}};
+  const JointPath path = JointPath::single({joint_polynomial(0.0, 3.0, 5.0, -2.0)});
   const Certificate c = certify_path(arm({1}), World{}, path);
   EXPECT_EQ(c.verdict, Verdict::proven);
   EXPECT_EQ(c.clearance_lower, inf);
@@ -71,7 +71,7 @@ TEST(Certificate, CatchesAThinWallSweptBetweenSamples) {
   // One link turning 3 rad, fastest at r = 0.5 (0.056 rad per 1/100 of r there). The wall
   // sits between the samples r = 0.50 and 0.51, and off the midpoint r = 0.505 as well.
   const Robot robot = arm({1});
-  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
+  const JointPath path = JointPath::single({joint_polynomial(0.0, 3.0, 0.0, 0.0)});
   const World world{.polygons = {wall(path.value(0, 0.5025), 0.002)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, world, path, 100));
   const Certificate c = certify_path(robot, world, path);
@@ -92,7 +92,8 @@ TEST(Certificate, LooseToleranceStillCatchesTheWall) {
   // points move almost as fast as the tip. A bound 10% low misses the wall.
   // Link 2's bound must include link 1's rotation although its own joint is still.
   const Robot robot = arm({0.5, 0.5});
-  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)}};
+  const JointPath path =
+      JointPath::single({joint_polynomial(0.0, 3.0, 0.0, 0.0), joint_polynomial(0.0, 0.0, 0.0, 0.0)});
   const World fast{.polygons = {wall(path.value(0, 0.505) + 0.026, 0.001, 0.99, 1.5)}, .circles = {}};
   ASSERT_FALSE(samples_collide(robot, fast, path, 100));
   EXPECT_EQ(certify_path(robot, fast, path, {.tolerance = inf}).verdict, Verdict::violated);
@@ -137,7 +138,7 @@ TEST(Certificate, LooseToleranceNeedsFewerIntervals) {
 
 TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const Robot robot = arm({1});
-  const JointPath path{{joint_polynomial(0.0, 3.0, 0.0, 0.0)}};
+  const JointPath path = JointPath::single({joint_polynomial(0.0, 3.0, 0.0, 0.0)});
   const World world{.polygons = {}, .circles = {Circle{{0.0, 2.0}, 0.9}}};  // 0.1 beyond the tip's circle
   const Certificate c = certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
   EXPECT_EQ(c.verdict, Verdict::undecided);

@@ -364,8 +364,8 @@ TEST(GeneModel, PenaltyAndDistanceOverTheGenesMatchDifferences) {
     checked += matches_differences(penalty, genes, gradient, "penalty");
     const double distance = model.distance(genes, gradient);
     double sum = 0.0;
-    for (const Coefficients& c : chromosome::decode(problem, genes).joints)
-      sum += travel_distance(c, simpson_intervals(options.samples));
+    const JointPath path = chromosome::decode(problem, genes);
+    for (const Coefficients& c : path.joints()) sum += travel_distance(c, simpson_intervals(options.samples));
     EXPECT_EQ(distance, sum);
     const Function eq9 = [&](const std::vector<double>& y) { return model.distance(y, {}); };
     EXPECT_TRUE(matches_differences(eq9, genes, gradient, "Eq. 9"));

@@ -15,7 +15,7 @@ TEST(JointPath, MeetsAllSixBoundaryConditionsAtRandomGenes) {
   std::uniform_real_distribution<double> gene(-100.0, 100.0), angle(0.0, 6.283);
   for (int trial = 0; trial < 1000; ++trial) {
     const double start = angle(rng), goal = angle(rng);
-    JointPath p{{joint_polynomial(start, goal, gene(rng), gene(rng))}};
+    JointPath p = JointPath::single({joint_polynomial(start, goal, gene(rng), gene(rng))});
     EXPECT_NEAR(p.value(0, 0.0), start, 1e-12);
     EXPECT_NEAR(p.value(0, 1.0), goal, 1e-10);
     for (int d = 1; d <= 2; ++d) {
@@ -68,8 +68,8 @@ TEST(JointPath, GenesAreReadInPairsPerJoint) {
   const std::vector<double> start{0.1, 0.2, 0.3}, goal{1.1, 1.2, 1.3}, genes{1, 2, 3, 4, 5, 6};
   const JointPath p = JointPath::from_genes(start, goal, genes);
   ASSERT_EQ(p.dof(), 3);
-  EXPECT_EQ(p.joints[1][6], 3.0);
-  EXPECT_EQ(p.joints[1][7], 4.0);
+  EXPECT_EQ(p.joints()[1][6], 3.0);
+  EXPECT_EQ(p.joints()[1][7], 4.0);
   EXPECT_THROW(JointPath::from_genes(start, goal, std::vector<double>{1, 2}), std::invalid_argument);
 }
 
@@ -77,7 +77,7 @@ TEST(JointPath, PeaksAndRangeMatchDenseSampling) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> gene(-100.0, 100.0), angle(0.0, 6.283);
   for (int trial = 0; trial < 100; ++trial) {
-    JointPath p{{joint_polynomial(angle(rng), angle(rng), gene(rng), gene(rng))}};
+    JointPath p = JointPath::single({joint_polynomial(angle(rng), angle(rng), gene(rng), gene(rng))});
     for (int d = 0; d <= 3; ++d) {
       double sampled = 0.0, lo = INFINITY, hi = -INFINITY;
       for (int i = 0; i <= 20000; ++i) {

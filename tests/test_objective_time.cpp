@@ -76,7 +76,7 @@ TEST(ObjectiveTime, ReshapesTheFreeSpacePathForAShorterDuration) {
   EXPECT_EQ(time.path.evolved->fitness, time.path.fitness);
   const JointPath from_genes =
       JointPath::from_genes(time_scene.problem.start, time_scene.problem.goal, time.path.evolved->genes);
-  EXPECT_EQ(from_genes.joints, time.path.path->joints);
+  EXPECT_EQ(from_genes.joints(), time.path.path->joints());
 }
 
 TEST(ObjectiveTime, NeedsTheExactDurationSearch) {

@@ -64,9 +64,9 @@ TEST(TravelDistance, SimpsonMatchesFineQuadrature) {
     const JointPath p = JointPath::from_genes(std::vector<double>{1.0}, std::vector<double>{2.5},
                                               std::vector<double>{gene(rng), gene(rng)});
     const double fine = fine_distance(p, 0);
-    EXPECT_NEAR(travel_distance(p.joints[0], 100), fine, 1e-4 * fine);  // the paper's 101 points
-    EXPECT_NEAR(travel_distance(p.joints[0], 20000), fine, 1e-8 * fine);
-    EXPECT_NE(travel_distance(p.joints[0], 100), travel_distance(p.joints[0], 20000));
+    EXPECT_NEAR(travel_distance(p.joints()[0], 100), fine, 1e-4 * fine);  // the paper's 101 points
+    EXPECT_NEAR(travel_distance(p.joints()[0], 20000), fine, 1e-8 * fine);
+    EXPECT_NE(travel_distance(p.joints()[0], 100), travel_distance(p.joints()[0], 20000));
   }
   // A joint that does not move travels exactly 1 (the integrand is 1).
   EXPECT_DOUBLE_EQ(travel_distance(joint_polynomial(1.0, 1.0, 0.0, 0.0), 10), 1.0);

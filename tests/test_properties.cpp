@@ -135,7 +135,7 @@ std::string non_finite(const Result& r) {
   for (const auto* i : {&r.path.escape, &r.path.evolved, &r.duration.escape, &r.duration.evolved})
     if (*i) check((*i)->fitness, "GA fitness"), check_all((*i)->genes, "GA genes");
   if (r.path.path)
-    for (const Coefficients& c : r.path.path->joints)
+    for (const Coefficients& c : r.path.path->joints())
       for (double x : c) check(x, "coefficient");
   if (r.trajectory) check(r.trajectory->duration(), "duration");
   check(r.duration.fitness, "trajectory fitness");

@@ -38,10 +38,10 @@ TEST(ResultIo, CoefficientsAndDurationRoundTripExactly) {
   const Result back = from_json(to_json(r), s.problem);
   EXPECT_EQ(back.status, Status::success);
   ASSERT_TRUE(back.trajectory && back.path.path);
-  ASSERT_EQ(back.trajectory->path().joints.size(), r.trajectory->path().joints.size());
-  for (std::size_t k = 0; k < back.trajectory->path().joints.size(); ++k)
-    EXPECT_EQ(back.trajectory->path().joints[k], r.trajectory->path().joints[k]);
-  EXPECT_EQ(back.path.path->joints, r.path.path->joints);
+  ASSERT_EQ(back.trajectory->path().joints().size(), r.trajectory->path().joints().size());
+  for (std::size_t k = 0; k < back.trajectory->path().joints().size(); ++k)
+    EXPECT_EQ(back.trajectory->path().joints()[k], r.trajectory->path().joints()[k]);
+  EXPECT_EQ(back.path.path->joints(), r.path.path->joints());
   EXPECT_EQ(back.trajectory->duration(), r.trajectory->duration());
   EXPECT_EQ(back.duration.peak->torque, r.duration.peak->torque);
   // Everything else too: the result read back writes the same file.
@@ -57,7 +57,7 @@ TEST(ResultIo, AFailedResultRoundTrips) {
   EXPECT_EQ(back.status, Status::no_feasible_duration);
   EXPECT_FALSE(back.trajectory);
   ASSERT_TRUE(back.path.path);  // a search that found a path keeps it
-  EXPECT_EQ(back.path.path->joints, r.path.path->joints);
+  EXPECT_EQ(back.path.path->joints(), r.path.path->joints());
   EXPECT_EQ(to_json(back), to_json(r));
 }
 

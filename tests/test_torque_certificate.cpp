@@ -449,7 +449,7 @@ TEST(CertifyTorque, PendulumWithGravityAgainstTheClosedForm) {
   robot.gravity = Vec2(0, -9.81);
   robot.links.push_back(Link{.length = 0.8, .mass = 2.0, .com = 0.4, .inertia = 0.05});
   const double c = 0.4 * 0.8, m = 2.0, inertia = 0.05 + m * c * c, t = 1.7;
-  const JointPath path{{joint_polynomial(-0.4, 2.2, 3.0, -2.0)}};
+  const JointPath path = JointPath::single({joint_polynomial(-0.4, 2.2, 3.0, -2.0)});
   auto closed = [&](double r) {
     return inertia * path.value(0, r, 2) / (t * t) + m * 9.81 * c * std::cos(path.value(0, r));
   };
@@ -483,7 +483,7 @@ TEST(CertifyTorque, HoldingStillAgainstGravity) {
   Robot robot;
   robot.gravity = Vec2(0, -9.81);
   robot.links.push_back(Link{.length = 1.0, .mass = 1.5, .com = 0.5});
-  const JointPath path{{joint_polynomial(0.3, 0.3, 0.0, 0.0)}};
+  const JointPath path = JointPath::single({joint_polynomial(0.3, 0.3, 0.0, 0.0)});
   const double held = std::abs(torque(robot, path, 1.0, 0.5)[0]);
   EXPECT_NEAR(held, 1.5 * 9.81 * 0.5 * std::cos(0.3), 1e-12);
   robot.links[0].max_torque = held * (1 + 1e-12);

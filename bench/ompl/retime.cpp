@@ -106,18 +106,18 @@ WaypointTrajectory trapezoid_retime(const Robot& robot, const Waypoints& waypoin
 }
 
 JointPath smoothstep_path(std::span<const double> from, std::span<const double> to) {
-  JointPath path;
+  std::vector<Coefficients> joints;
   for (std::size_t k = 0; k < from.size(); ++k) {
     const double d = to[k] - from[k];
-    path.joints.push_back({from[k], 0.0, 0.0, 0.0, 35.0 * d, -84.0 * d, 70.0 * d, -20.0 * d});
+    joints.push_back({from[k], 0.0, 0.0, 0.0, 35.0 * d, -84.0 * d, 70.0 * d, -20.0 * d});
   }
-  return path;
+  return JointPath::single(std::move(joints));
 }
 
 JointPath straight_path(std::span<const double> from, std::span<const double> to) {
-  JointPath path;
-  for (std::size_t k = 0; k < from.size(); ++k) path.joints.push_back({from[k], to[k] - from[k], 0, 0, 0, 0, 0, 0});
-  return path;
+  std::vector<Coefficients> joints;
+  for (std::size_t k = 0; k < from.size(); ++k) joints.push_back({from[k], to[k] - from[k], 0, 0, 0, 0, 0, 0});
+  return JointPath::single(std::move(joints));
 }
 
 SmoothRetime smooth_retime(const Robot& robot, const Waypoints& waypoints) {
@@ -194,7 +194,7 @@ Measures measure(const Robot& robot, const WaypointTrajectory& tr) {
 
 double joint_travel(const JointPath& path) {
   double total = 0.0;
-  for (const Coefficients& c : path.joints) {
+  for (const Coefficients& c : path.joints()) {
     std::vector<double> r = polynomial::real_roots(polynomial::derivative(c), 0.0, 1.0);
     r.insert(r.begin(), 0.0);
     r.push_back(1.0);
@@ -206,7 +206,7 @@ double joint_travel(const JointPath& path) {
 
 double eq9_length(const JointPath& path) {
   double total = 0.0;
-  for (const Coefficients& c : path.joints) total += travel_distance(c, 2 * kGrid);
+  for (const Coefficients& c : path.joints()) total += travel_distance(c, 2 * kGrid);
   return total;
 }
 

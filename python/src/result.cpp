@@ -59,7 +59,7 @@ void check_joint(const JointPath& path, int joint, int derivative) {
 py::array_t<double> coefficients_of(const JointPath& path) {
   py::array_t<double> out({static_cast<py::ssize_t>(path.dof()), py::ssize_t{8}});
   double* o = out.mutable_data();
-  for (const Coefficients& c : path.joints) o = std::copy(c.begin(), c.end(), o);
+  for (const Coefficients& c : path.joints()) o = std::copy(c.begin(), c.end(), o);
   return out;
 }
 
@@ -67,13 +67,13 @@ JointPath path_of(py::handle coefficients) {
   const auto a = to_array(coefficients, "JointPath: coefficients");
   if (a.ndim() != 2 || a.shape(1) != 8)
     throw py::value_error("JointPath: coefficients must have shape (dof, 8): a0 .. a7 of each joint");
-  JointPath path;
+  std::vector<Coefficients> joints;
   for (py::ssize_t k = 0; k < a.shape(0); ++k) {
     Coefficients c;
     std::copy(a.data(k, 0), a.data(k, 0) + 8, c.begin());
-    path.joints.push_back(c);
+    joints.push_back(c);
   }
-  return path;
+  return JointPath::single(std::move(joints));
 }
 
 void bind_joint_path(py::module_& m) {

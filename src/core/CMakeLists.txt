@@ -13,6 +13,7 @@ heptaplan_component(core
     model/kinematics.cpp
     model/dynamics.cpp
     model/joint_path.cpp
+    pieces/hermite_path.cpp
     path/genetic_algorithm.cpp
     path/feasibility.cpp
     path/evolutionary_search.cpp

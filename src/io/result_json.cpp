@@ -30,7 +30,7 @@ json individual_json(const std::optional<Individual>& i) {
 
 json rows_json(const JointPath& path) {
   json rows = json::array();
-  for (const Coefficients& c : path.joints) rows.push_back(c);
+  for (const Coefficients& c : path.joints()) rows.push_back(c);
   return rows;
 }
 
@@ -200,16 +200,16 @@ JointPath read_rows(const JsonReader& in, const json& rows, const Problem& probl
   if (rows.size() != problem.robot.links.size())
     in.fail("path.coefficients", std::to_string(rows.size()) + " rows but the scene's arm has " +
                                      std::to_string(problem.robot.dof()) + " joints");
-  JointPath path;
+  std::vector<Coefficients> joints;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const std::string key = "path.coefficients[" + std::to_string(k) + "]";
     const std::vector<double> row = in.numbers(rows[k], key);
     if (row.size() != 8) in.fail(key, "expected 8 coefficients (a0 .. a7)");
     Coefficients c{};
     std::copy(row.begin(), row.end(), c.begin());
-    path.joints.push_back(c);
+    joints.push_back(c);
   }
-  return path;
+  return JointPath::single(std::move(joints));
 }
 
 // A per-joint list must have one value per joint of the problem.

@@ -73,7 +73,7 @@ void TorqueEncloser::enclose(double a, double b, std::span<Interval> mid, std::s
   const double m = 0.5 * (a + b);
   const std::array<Interval, 8> s = powers(Interval(down(a - m), up(b - m)));
   for (std::size_t k = 0; k < n_; ++k) {
-    const std::array<Interval, 8> c = taylor(path_.joints[k], m);
+    const std::array<Interval, 8> c = taylor(path_.joints()[k], m);
     q_[k] = c[0];
     qd_[k] = c[1] * inv_t_;
     qdd_[k] = (2.0 * c[2]) * inv_t2_;

@@ -190,7 +190,7 @@ void check_torque_everywhere(Checks& c, const Robot& robot, const JointPath& p, 
 void check_claims(Checks& c, const Trajectory& trajectory, const Result& r) {
   const int intervals = simpson_intervals(r.options.samples);
   double total = 0.0;
-  for (const Coefficients& k : trajectory.path().joints) total += travel_distance(k, intervals);
+  for (const Coefficients& k : trajectory.path().joints()) total += travel_distance(k, intervals);
   c.agrees("claimed path fitness", r.path.fitness, 1.0 / total);
   c.agrees("claimed trajectory fitness", r.duration.fitness,
            1.0 / trajectory_cost(trajectory.robot(), r.options, trajectory.path(), trajectory.duration()));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace heptaplan {
@@ -16,6 +17,29 @@ std::vector<double> derivative_coefficients(const Coefficients& c, int d) {
   for (int i = 0; i < d; ++i) out = polynomial::derivative(out);
   return out;
 }
+
+// kFalling[d][i] = i! / (i - d)!, the factor the d-th derivative puts on the x^i term.
+constexpr auto kFalling = [] {
+  std::array<std::array<double, 8>, 8> f{};
+  for (int d = 0; d < 8; ++d)
+    for (int i = d; i < 8; ++i) {
+      f[d][i] = 1.0;
+      for (int j = 0; j < d; ++j) f[d][i] *= i - j;
+    }
+  return f;
+}();
+
+// The d-th derivative of c at x, by Horner.
+double horner(const Coefficients& c, double x, int d) {
+  assert(d >= 0 && d <= 7);
+  const auto& factor = kFalling[static_cast<std::size_t>(d)];
+  double y = 0.0;
+  for (int i = 7; i >= d; --i) y = y * x + factor[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(i)];
+  return y;
+}
+
+// d/dr = d/du / length: the factor a d-th derivative in u takes.
+double chain(const PathPiece& p, int d) { return std::pow(p.end - p.begin, -d); }
 
 }  // namespace
 
@@ -33,35 +57,48 @@ Coefficients joint_polynomial(double start, double goal, double a6, double a7) {
           a7};
 }
 
+JointPath JointPath::single(std::vector<Coefficients> joints) {
+  JointPath path;
+  path.pieces.push_back({0.0, 1.0, std::move(joints)});
+  return path;
+}
+
 JointPath JointPath::from_genes(std::span<const double> start, std::span<const double> goal,
                                 std::span<const double> genes) {
   if (start.size() != goal.size() || genes.size() != 2 * start.size())
     throw std::invalid_argument("JointPath::from_genes: sizes do not match");
-  JointPath path;
-  path.joints.reserve(start.size());
+  std::vector<Coefficients> joints;
+  joints.reserve(start.size());
   for (std::size_t k = 0; k < start.size(); ++k)
-    path.joints.push_back(joint_polynomial(start[k], goal[k], genes[2 * k], genes[2 * k + 1]));
-  return path;
+    joints.push_back(joint_polynomial(start[k], goal[k], genes[2 * k], genes[2 * k + 1]));
+  return single(std::move(joints));
 }
 
-// kFalling[d][i] = i! / (i - d)!, the factor the d-th derivative puts on the r^i term.
-constexpr auto kFalling = [] {
-  std::array<std::array<double, 8>, 8> f{};
-  for (int d = 0; d < 8; ++d)
-    for (int i = d; i < 8; ++i) {
-      f[d][i] = 1.0;
-      for (int j = 0; j < d; ++j) f[d][i] *= i - j;
-    }
-  return f;
-}();
+const std::vector<Coefficients>& JointPath::joints() const& {
+  static const std::vector<Coefficients> none;
+  assert(!piecewise());
+  return pieces.empty() ? none : pieces.front().joints;
+}
+
+std::size_t JointPath::piece_at(double r) const {
+  // The first piece whose end lies beyond r; the last one for r >= its end.
+  const auto it =
+      std::upper_bound(pieces.begin(), pieces.end() - 1, r, [](double x, const PathPiece& p) { return x < p.end; });
+  return static_cast<std::size_t>(it - pieces.begin());
+}
+
+std::vector<double> JointPath::knots() const {
+  std::vector<double> out;
+  for (std::size_t p = 1; p < pieces.size(); ++p) out.push_back(pieces[p].begin);
+  return out;
+}
 
 double JointPath::value(int joint, double r, int d) const {
-  assert(d >= 0 && d <= 7);
-  const Coefficients& c = joints[static_cast<std::size_t>(joint)];
-  const auto& factor = kFalling[static_cast<std::size_t>(d)];
-  double y = 0.0;
-  for (int i = 7; i >= d; --i) y = y * r + factor[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(i)];
-  return y;
+  const auto k = static_cast<std::size_t>(joint);
+  if (pieces.size() == 1 && pieces[0].begin == 0.0 && pieces[0].end == 1.0) return horner(pieces[0].joints[k], r, d);
+  const PathPiece& p = pieces[piece_at(r)];
+  const double u = (r - p.begin) / (p.end - p.begin);
+  return horner(p.joints[k], u, d) * chain(p, d);
 }
 
 void JointPath::evaluate(double r, int d, std::span<double> out) const {
@@ -69,14 +106,63 @@ void JointPath::evaluate(double r, int d, std::span<double> out) const {
 }
 
 double JointPath::peak(int joint, int d) const {
-  const auto [lo, hi] =
-      polynomial::extrema(derivative_coefficients(joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
-  return std::max(std::abs(lo), std::abs(hi));
+  double best = 0.0;
+  for (const PathPiece& p : pieces) {
+    const auto [lo, hi] =
+        polynomial::extrema(derivative_coefficients(p.joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
+    const double scale = pieces.size() == 1 ? 1.0 : chain(p, d);
+    best = std::max(best, std::max(std::abs(lo), std::abs(hi)) * scale);
+  }
+  return best;
 }
 
 std::pair<double, double> JointPath::range(int joint) const {
-  const Coefficients& c = joints[static_cast<std::size_t>(joint)];
-  return polynomial::extrema(std::vector<double>(c.begin(), c.end()), 0.0, 1.0);
+  std::pair<double, double> out{INFINITY, -INFINITY};
+  for (const PathPiece& p : pieces) {
+    const Coefficients& c = p.joints[static_cast<std::size_t>(joint)];
+    const auto [lo, hi] = polynomial::extrema(std::vector<double>(c.begin(), c.end()), 0.0, 1.0);
+    out = {std::min(out.first, lo), std::max(out.second, hi)};
+  }
+  return out;
+}
+
+std::string path_defect(const JointPath& path, int joints) {
+  std::ostringstream why;
+  if (path.pieces.empty()) return "the path has no pieces";
+  for (std::size_t p = 0; p < path.pieces.size(); ++p) {
+    const PathPiece& piece = path.pieces[p];
+    const double expected_begin = p == 0 ? 0.0 : path.pieces[p - 1].end;
+    if (!std::isfinite(piece.begin) || !std::isfinite(piece.end))
+      why << "piece " << p << "'s interval is not finite";
+    else if (std::abs(piece.begin - expected_begin) > 1e-12)
+      why << "piece " << p << " begins at r = " << piece.begin << ", not where the path so far ends (" << expected_begin
+          << ")";
+    else if (!(piece.end > piece.begin))
+      why << "piece " << p << " has no length";
+    else if (p + 1 == path.pieces.size() && std::abs(piece.end - 1.0) > 1e-12)
+      why << "the last piece ends at r = " << piece.end << ", not 1";
+    else if (static_cast<int>(piece.joints.size()) != joints)
+      why << "piece " << p << " has " << piece.joints.size() << " rows for " << joints << " joints";
+    else
+      for (const Coefficients& c : piece.joints)
+        for (double a : c)
+          if (!std::isfinite(a)) why << "piece " << p << " has a non-finite coefficient";
+    if (!why.str().empty()) return why.str();
+  }
+  for (std::size_t p = 1; p < path.pieces.size(); ++p) {
+    const PathPiece &a = path.pieces[p - 1], &b = path.pieces[p];
+    for (int k = 0; k < joints; ++k)
+      for (int d = 0; d <= 3; ++d) {
+        const double left = horner(a.joints[static_cast<std::size_t>(k)], 1.0, d) * chain(a, d);
+        const double right = horner(b.joints[static_cast<std::size_t>(k)], 0.0, d) * chain(b, d);
+        if (std::abs(left - right) > 1e-9 * std::max({1.0, std::abs(left), std::abs(right)})) {
+          why << "at the knot r = " << b.begin << ", joint " << k + 1 << "'s " << (d == 0 ? "angle" : "derivative ")
+              << (d == 0 ? "" : std::to_string(d)) << " jumps from " << left << " to " << right;
+          return why.str();
+        }
+      }
+  }
+  return {};
 }
 
 }  // namespace heptaplan

@@ -118,9 +118,10 @@ PathEvaluation PathEvaluator::operator()(std::span<const double> genes) const {
   }
   e.violation = deficit / static_cast<double>(std::max<std::size_t>(counted, 1));
   e.feasible = deficit == 0.0 && !contact;
-  if (e.feasible)
-    for (const Coefficients& c : chromosome::decode(problem_, genes).joints)
-      e.distance += travel_distance(c, intervals_);
+  if (e.feasible) {
+    const JointPath path = chromosome::decode(problem_, genes);
+    for (const Coefficients& c : path.joints()) e.distance += travel_distance(c, intervals_);
+  }
   return e;
 }
 

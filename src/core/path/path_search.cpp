@@ -52,7 +52,8 @@ double PathFitness::operator()(std::span<const double> genes) const {
       if (arm_collides(robot, index_, std::span<const double>(theta.data() + i * n, n))) return 0.0;
   const int intervals = simpson_intervals(static_cast<int>(basis_.size()));
   double total = 0.0;
-  for (const Coefficients& c : chromosome::decode(problem_, genes).joints) total += travel_distance(c, intervals);
+  const JointPath path = chromosome::decode(problem_, genes);
+  for (const Coefficients& c : path.joints()) total += travel_distance(c, intervals);
   return 1.0 / total;
 }
 
@@ -90,7 +91,7 @@ CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world
   double worst = 0.0;
   for (int k = 0; k < path.dof(); ++k) {
     const Link& link = problem.robot.links[static_cast<std::size_t>(k)];
-    const Coefficients& c = path.joints[static_cast<std::size_t>(k)];
+    const Coefficients& c = path.joints()[static_cast<std::size_t>(k)];
     for (double r : polynomial::real_roots(polynomial::derivative(c), 0.0, 1.0)) {
       const double q = path.value(k, r), excess = std::max(link.joint_min - q, q - link.joint_max);
       if (excess > worst) worst = excess, out.witness = r;
@@ -146,7 +147,7 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
 void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline) {
   const int intervals = simpson_intervals(options.samples);
   out.joint_distance.clear();
-  for (const Coefficients& c : out.path.joints) out.joint_distance.push_back(travel_distance(c, intervals));
+  for (const Coefficients& c : out.path.joints()) out.joint_distance.push_back(travel_distance(c, intervals));
   CertificateOptions tight;
   tight.deadline = &deadline;
   out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, out.path, tight);

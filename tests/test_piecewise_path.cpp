@@ -1,0 +1,143 @@
+// Piecewise paths: 7th-degree Hermite pieces meet their knots' values and derivatives at random
+// data and lengths; a random C3 chain passes path_defect, agrees with itself across knots, and
+// its exact peaks and ranges bound dense sampling tightly; path_defect names each malformed
+// tiling; the one-piece path is the paper's polynomial.
+#include "core/pieces/hermite_path.hpp"
+#include "heptaplan/joint_path.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace heptaplan;
+
+namespace {
+
+// A random chain of `pieces` pieces over `joints` joints, zero velocity and acceleration at both ends.
+JointPath random_chain(std::mt19937_64& rng, int pieces, int joints) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), gap(0.2, 1.0);
+  std::vector<double> r{0.0};
+  for (int i = 0; i < pieces; ++i) r.push_back(r.back() + gap(rng));
+  for (double& x : r) x /= r.back();
+  std::vector<Knot> knots;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    Knot k{r[i], {}};
+    const bool end = i == 0 || i + 1 == r.size();
+    for (int j = 0; j < joints; ++j)
+      k.joints.push_back({2 + u(rng), end ? 0.0 : 5 * u(rng), end ? 0.0 : 50 * u(rng), 500 * u(rng)});
+    knots.push_back(k);
+  }
+  return hermite_path(knots);
+}
+
+}  // namespace
+
+TEST(HermiteRow, MeetsBothEndsToTheThirdDerivative) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-10.0, 10.0), length(0.02, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    // A motion's data: the angle moves by about the speed times the length.
+    const double l = length(rng);
+    const KnotValue a{u(rng), u(rng), 10 * u(rng), 100 * u(rng)};
+    const KnotValue b{a[0] + l * u(rng), u(rng), 10 * u(rng), 100 * u(rng)};
+    const JointPath p = JointPath::single({hermite_row(a, b, l)});
+    for (int d = 0; d <= 3; ++d) {  // p is in u: a d-th derivative in r is that in u over l^d
+      const double scale = std::pow(l, -d);
+      // Within formats.md's knot tolerance, for pieces as short as 1/50 of the motion.
+      EXPECT_NEAR(p.value(0, 0.0, d) * scale, a[d], 1e-9 * std::max(1.0, std::abs(a[d])));
+      EXPECT_NEAR(p.value(0, 1.0, d) * scale, b[d], 1e-9 * std::max(1.0, std::abs(b[d])));
+    }
+  }
+}
+
+TEST(PiecewisePath, ARandomChainIsC3AndValid) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const JointPath p = random_chain(rng, 1 + trial % 5, 3);
+    ASSERT_EQ(path_defect(p, 3), "") << trial;
+    for (double r : p.knots())
+      for (int k = 0; k < 3; ++k)
+        for (int d = 0; d <= 3; ++d) {
+          const double left = p.value(k, std::nextafter(r, 0.0), d), right = p.value(k, r, d);
+          EXPECT_NEAR(left, right, 1e-6 * std::max(1.0, std::abs(right))) << "r " << r << " d " << d;
+        }
+    EXPECT_NEAR(p.value(0, 1.0, 1), 0.0, 1e-9);  // at rest at the far end
+    EXPECT_NEAR(p.value(0, 1.0, 2), 0.0, 1e-7);
+  }
+}
+
+TEST(PiecewisePath, PeaksAndRangesAreExactAgainstDenseSampling) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 30; ++trial) {
+    const JointPath p = random_chain(rng, 2 + trial % 4, 2);
+    for (int k = 0; k < 2; ++k) {
+      double lo = INFINITY, hi = -INFINITY;
+      std::array<double, 4> sampled{};
+      for (int i = 0; i <= 100000; ++i) {
+        const double r = i / 100000.0;
+        const double q = p.value(k, r);
+        lo = std::min(lo, q), hi = std::max(hi, q);
+        for (int d = 1; d <= 3; ++d) sampled[d] = std::max(sampled[d], std::abs(p.value(k, r, d)));
+      }
+      const auto [elo, ehi] = p.range(k);
+      EXPECT_LE(elo, lo + 1e-12);
+      EXPECT_GE(ehi, hi - 1e-12);
+      EXPECT_NEAR(elo, lo, 1e-6);
+      EXPECT_NEAR(ehi, hi, 1e-6);
+      for (int d = 1; d <= 3; ++d) {
+        EXPECT_GE(p.peak(k, d), sampled[d] * (1 - 1e-12));
+        EXPECT_NEAR(p.peak(k, d), sampled[d], 1e-3 * sampled[d]) << "d " << d;
+      }
+    }
+  }
+}
+
+TEST(PiecewisePath, OnePieceWithTheEndJerksIsThePapersPolynomial) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> gene(-100.0, 100.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const JointPath paper = JointPath::single({joint_polynomial(0.5, 2.0, gene(rng), gene(rng))});
+    const JointPath again = hermite_path(knots_of(paper));
+    ASSERT_FALSE(again.piecewise());
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(again.joints()[0][i], paper.joints()[0][i], 1e-9 * 300);
+  }
+}
+
+TEST(PiecewisePath, KnotsOfRebuildsAChain) {
+  std::mt19937_64 rng(9);
+  const JointPath p = random_chain(rng, 4, 3);
+  const JointPath q = hermite_path(knots_of(p));
+  ASSERT_EQ(q.pieces.size(), p.pieces.size());
+  for (double r = 0; r <= 1; r += 1.0 / 997)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(q.value(k, r), p.value(k, r), 1e-9);
+}
+
+TEST(PathDefect, NamesEveryMalformedTiling) {
+  std::mt19937_64 rng(1);
+  const JointPath good = random_chain(rng, 3, 2);
+  ASSERT_EQ(path_defect(good, 2), "");
+  EXPECT_NE(path_defect(good, 3).find("rows"), std::string::npos);
+  JointPath gap = good;
+  gap.pieces[1].begin += 1e-6;
+  EXPECT_NE(path_defect(gap, 2).find("begins at"), std::string::npos);
+  JointPath order = good;
+  std::swap(order.pieces[0], order.pieces[1]);
+  EXPECT_NE(path_defect(order, 2), "");
+  JointPath short_end = good;
+  short_end.pieces.back().end = 0.99;
+  EXPECT_NE(path_defect(short_end, 2).find("not 1"), std::string::npos);
+  JointPath empty_piece = good;
+  empty_piece.pieces[1].end = empty_piece.pieces[1].begin;
+  empty_piece.pieces[2].begin = empty_piece.pieces[1].begin;
+  EXPECT_NE(path_defect(empty_piece, 2).find("no length"), std::string::npos);
+  JointPath jerk = good;
+  jerk.pieces[1].joints[1][3] += 1e-3;  // the third derivative at u = 0 of joint 2
+  const std::string why = path_defect(jerk, 2);
+  EXPECT_NE(why.find("joint 2"), std::string::npos) << why;
+  JointPath nan = good;
+  nan.pieces[0].joints[0][5] = NAN;
+  EXPECT_NE(path_defect(nan, 2).find("non-finite"), std::string::npos);
+  EXPECT_NE(path_defect(JointPath{}, 2), "");
+}
