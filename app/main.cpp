@@ -77,7 +77,18 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
     std::printf("  time      planner.time_limit of %g s reached: the search was cut short%s\n", o.time_limit,
                 r.success() ? " (the result is certified all the same)" : "");
   const PathReport& p = r.path;
-  if (o.path.optimizer == Optimizer::structured) {
+  if (p.family == PathFamily::pieces) {
+    const std::string before = p.single_evaluations > 0 ? "one polynomial found none in " +
+                                                              std::to_string(p.single_evaluations) + " evaluations; "
+                                                        : "";
+    if (p.path)
+      std::printf("  path      pieces: %s%zu pieces through %d waypoints (RRTConnect, %.1f ms), %s tried\n",
+                  before.c_str(), p.path->pieces.size(), p.waypoints, 1e3 * r.timing.waypoint_seconds,
+                  counted(p.evaluations, "chain").c_str());
+    else
+      std::printf("  path      pieces: %sno certified path%s%s\n", before.c_str(),
+                  p.waypoint_failure.empty() ? "" : ": ", p.waypoint_failure.c_str());
+  } else if (o.path.optimizer == Optimizer::structured) {
     const std::string first =
         p.escape_evaluations ? " (the first certified path after " + std::to_string(*p.escape_evaluations) + ")" : "";
     std::printf("  path      structured: %s; %ld evaluations%s, %s, %s added\n",

@@ -80,9 +80,11 @@ std::string outputs(const Case& c) {
   scene.options.path.optimizer = c.optimizer;
   scene.options.duration.search = c.duration;
   scene.options.objective = c.objective;
+  scene.options.path.family = PathFamily::single;  // what was recorded: one polynomial per joint
   const Result result = plan(scene.problem, scene.options);
   nlohmann::json j = nlohmann::json::parse(to_json(result));
   j.erase("timing");
+  j["settings"].erase("path");  // a key newer than the recording
   const std::string csv = result.trajectory ? fnv1a(trajectory_csv(*result.trajectory)) : std::string("-");
   return fnv1a(j.dump(2)) + "\t" + csv;
 }

@@ -16,7 +16,12 @@ enum class DurationSearch { ga, exact };
 // duration T itself (the least T at which every limit holds).
 enum class Objective { length, time };
 
+// The path's family: one 7th-degree polynomial per joint (the paper's), a C3 chain of them
+// through via points (pieces), or the one and, where it fails or via points are given, the chain.
+enum class PathFamily { single, pieces, automatic };
+
 const char* to_string(Optimizer optimizer);             // "paper-ga", "cmaes", ...
+const char* to_string(PathFamily family);               // "single", "pieces", "auto"
 const char* to_string(DurationSearch duration_search);  // "ga", "exact"
 const char* to_string(Objective objective);             // "length", "time"
 
@@ -33,6 +38,9 @@ struct GeneticOptions {
 
 // Step 1: the joint path.
 struct PathOptions {
+  // automatic: pieces when one polynomial finds no path (or the problem has via points); the
+  // paper's GA (paper_ga) always plans the single polynomial, as the paper does.
+  PathFamily family = PathFamily::automatic;
   Optimizer optimizer = Optimizer::structured;
   int generations = 100;              // of the paper's GA
   Range coefficients{-100.0, 100.0};  // range of a6 and a7 of every joint

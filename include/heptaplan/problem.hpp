@@ -16,6 +16,8 @@ struct Problem {
   World world;
   std::vector<double> start;  // relative joint angles, rad, one per link
   std::vector<double> goal;
+  // Configurations the arm passes through on its way, in order (each one angle per link).
+  std::vector<std::vector<double>> via;
 };
 
 }  // namespace heptaplan

@@ -45,6 +45,12 @@ struct PathReport {                    // step 1
   int restarts = 0;                        // pagmo optimizers: fresh populations after a stall
   int samples_added = 0;                   // pagmo optimizers: points of r added where contact was found
   std::optional<double> violation;         // pagmo optimizers: the best's constraint violation
+  // The family the result's path is of (planner.path); for a path of pieces its waypoints
+  // (start, via points and goal included); why pieces found no path where they were tried.
+  PathFamily family = PathFamily::single;
+  int waypoints = 0;
+  std::string waypoint_failure;
+  long single_evaluations = 0;  // planner.path auto: what the single polynomial's search spent first
 
   // The first step (generation, start) whose best fitness is non-zero.
   std::optional<int> escape_generation() const {
@@ -70,6 +76,7 @@ struct Certificates {
 
 struct Timings {
   double path_seconds = 0.0, duration_seconds = 0.0, total_seconds = 0.0;
+  double waypoint_seconds = 0.0;  // of path_seconds: OMPL's search for a path of pieces' waypoints
 };
 
 struct Result {

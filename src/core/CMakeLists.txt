@@ -14,6 +14,7 @@ heptaplan_component(core
     model/dynamics.cpp
     model/joint_path.cpp
     pieces/hermite_path.cpp
+    pieces/piecewise_search.cpp
     path/genetic_algorithm.cpp
     path/feasibility.cpp
     path/evolutionary_search.cpp

@@ -3,8 +3,10 @@
 // costs one clock read per check and changes nothing in a plan that ends before it.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <optional>
 
 namespace heptaplan {
@@ -26,6 +28,11 @@ class Deadline {
     if (!reached_.load(std::memory_order_relaxed) && end_ && Clock::now() >= *end_)
       reached_.store(true, std::memory_order_relaxed);
     return reached_.load(std::memory_order_relaxed);
+  }
+  // Seconds left (never below 0); infinite for a deadline that never expires.
+  double remaining() const {
+    if (!end_) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(*end_ - Clock::now()).count());
   }
   // Whether some check found the time up (the plan was cut short).
   bool reached() const { return reached_.load(std::memory_order_relaxed); }

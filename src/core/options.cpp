@@ -18,6 +18,15 @@ const char* to_string(DurationSearch duration_search) {
   return duration_search == DurationSearch::exact ? "exact" : "ga";
 }
 
+const char* to_string(PathFamily family) {
+  switch (family) {
+    case PathFamily::single: return "single";
+    case PathFamily::pieces: return "pieces";
+    case PathFamily::automatic: return "auto";
+  }
+  return "unknown";
+}
+
 const char* to_string(Objective objective) { return objective == Objective::time ? "time" : "length"; }
 
 }  // namespace heptaplan

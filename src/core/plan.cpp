@@ -5,6 +5,7 @@
 #include "core/path/duration_polish.hpp"
 #include "core/path/pagmo_module.hpp"
 #include "core/path/path_search.hpp"
+#include "core/pieces/piecewise_search.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 
@@ -24,6 +25,10 @@ void check_input(const Problem& problem, const Options& options) {
     throw std::invalid_argument("plan: the start and the goal need one angle per link");
   if (options.objective == Objective::time && options.duration.search != DurationSearch::exact)
     throw std::invalid_argument("plan: objective time needs the exact duration search");
+  for (const auto& via : problem.via)
+    if (via.size() != n) throw std::invalid_argument("plan: a via point needs one angle per link");
+  if (!problem.via.empty() && first_family(problem, options) == PathFamily::single)
+    throw std::invalid_argument("plan: via points need a path of pieces (planner.path pieces or auto, not paper-ga)");
 }
 
 void record_path_search(const PathSearchResult& step1, const Options& options, PathReport& out) {
@@ -38,6 +43,11 @@ void record_path_search(const PathSearchResult& step1, const Options& options, P
   if (options.path.optimizer == Optimizer::structured) out.history_unit = "start";
   out.escape_evaluations = step1.escape_evaluations;
   if (options.path.optimizer != Optimizer::paper_ga) out.violation = step1.violation;
+  out.family = step1.family;
+  out.single_evaluations = step1.single_evaluations;
+  out.waypoints = step1.waypoints;
+  out.waypoint_failure = step1.waypoint_failure;
+  if (step1.family == PathFamily::pieces) out.history_unit = "candidate";
   if (!step1.found) return;
   out.path = step1.path;
   out.fitness = step1.fitness;
@@ -81,6 +91,25 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
   return out;
 }
 
+// Step 1 in the family planner.path asks for: auto tries one polynomial first and turns to
+// pieces only where that finds no path, so a scene one polynomial solves plans as with single.
+PathSearchResult search_path_of_family(const Problem& problem, const Options& options, const Deadline& deadline) {
+  const PathFamily first = first_family(problem, options);
+  if (first == PathFamily::pieces) return piecewise_search(problem, options, deadline);
+  PathSearchResult single = search_path(problem, options, deadline);
+  if (single.found || options.path.family != PathFamily::automatic || first != PathFamily::single ||
+      options.path.optimizer == Optimizer::paper_ga || deadline.expired())
+    return single;
+  PathSearchResult pieces = piecewise_search(problem, options, deadline);
+  if (!pieces.found) {  // the single search's record, and why pieces did not help
+    single.waypoint_failure = "pieces: " + pieces.waypoint_failure;
+    single.waypoint_seconds = pieces.waypoint_seconds;
+    return single;
+  }
+  pieces.single_evaluations = single.ga.evaluations;
+  return pieces;
+}
+
 }  // namespace
 
 Result plan(const Problem& problem, const Options& options) {
@@ -99,9 +128,11 @@ Result plan(const Problem& problem, const Options& options) {
     return result;
   };
 
-  PathSearchResult step1 = search_path(problem, options, deadline);
-  if (step1.found && options.objective == Objective::time) step1 = polish_for_time(problem, options, step1, deadline);
+  PathSearchResult step1 = search_path_of_family(problem, options, deadline);
+  if (step1.found && step1.family == PathFamily::single && options.objective == Objective::time)
+    step1 = polish_for_time(problem, options, step1, deadline);
   result.timing.path_seconds = seconds_since(start);
+  result.timing.waypoint_seconds = step1.waypoint_seconds;
   record_path_search(step1, options, result.path);
   if (!step1.found) return finish(Status::no_collision_free_path);
   // Certified with the links grown by min_clearance, so the arm's own clearance is that much more.

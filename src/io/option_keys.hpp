@@ -37,6 +37,8 @@ inline constexpr std::array kOptimizers = {Optimizer::structured, Optimizer::cma
                                            Optimizer::de,         Optimizer::pso,   Optimizer::paper_ga};
 inline constexpr std::array kDurationSearches = {DurationSearch::ga, DurationSearch::exact};
 inline constexpr std::array kObjectives = {Objective::length, Objective::time};
+inline constexpr std::array kPathFamilies = {PathFamily::automatic, PathFamily::single, PathFamily::pieces};
+inline constexpr const auto& values_of(PathFamily) { return kPathFamilies; }
 inline constexpr const auto& values_of(Optimizer) { return kOptimizers; }
 inline constexpr const auto& values_of(Objective) { return kObjectives; }
 inline constexpr const auto& values_of(DurationSearch) { return kDurationSearches; }
@@ -63,6 +65,7 @@ void for_each(O& o, Visit&& visit) {
   visit("min_clearance", o.path.min_clearance, NonNegative{});
   visit("time_limit", o.time_limit, Positive{});
   visit("objective", o.objective, Choice{});  // after duration_search: `time` needs the exact one
+  visit("path", o.path.family, Choice{});
 }
 
 }  // namespace heptaplan::option_keys

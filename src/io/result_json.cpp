@@ -66,6 +66,12 @@ json path_json(const Result& r) {
   out["restarts"] = p.restarts;
   out["samples_added"] = p.samples_added;
   out["violation"] = optional_number(p.violation);
+  if (p.family == PathFamily::pieces) {  // planner.path: how the pieces came about
+    out["family"] = to_string(p.family);
+    out["waypoints"] = p.waypoints;
+    if (p.single_evaluations > 0) out["single_evaluations"] = p.single_evaluations;
+  }
+  if (!p.waypoint_failure.empty()) out["waypoint_failure"] = p.waypoint_failure;
   return out;
 }
 
@@ -251,6 +257,16 @@ void read_path(const JsonReader& in, const json& j, const Problem& problem, Path
   if (const json* v = in.find(path, "samples_added"))
     p.samples_added = in.integer<int>(*v, "path.samples_added", 0, 1 << 30);
   if (const json* v = in.find(path, "violation")) p.violation = in.number(*v, "path.violation");
+  if (const json* v = in.find(path, "family")) {
+    const std::string family = in.text(*v, "path.family");
+    if (family != "single" && family != "pieces")
+      in.fail("path.family", "expected single or pieces, got '" + family + "'");
+    p.family = family == "pieces" ? PathFamily::pieces : PathFamily::single;
+  }
+  if (const json* v = in.find(path, "waypoints")) p.waypoints = in.integer<int>(*v, "path.waypoints", 0, 1 << 30);
+  if (const json* v = in.find(path, "waypoint_failure")) p.waypoint_failure = in.text(*v, "path.waypoint_failure");
+  if (const json* v = in.find(path, "single_evaluations"))
+    p.single_evaluations = in.integer<long>(*v, "path.single_evaluations", 0, kMax);
 }
 
 Peaks read_peaks(const JsonReader& in, const json& peak, const Problem& problem) {
@@ -312,6 +328,8 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
     if (const json* v = in.find(*t, "duration_seconds"))
       r.timing.duration_seconds = in.number(*v, "timing.duration_seconds");
     if (const json* v = in.find(*t, "total_seconds")) r.timing.total_seconds = in.number(*v, "timing.total_seconds");
+    if (const json* v = in.find(*t, "waypoint_seconds"))
+      r.timing.waypoint_seconds = in.number(*v, "timing.waypoint_seconds");
   }
 }
 
@@ -333,6 +351,7 @@ std::string to_json(const Result& r) {
        {{"path_seconds", r.timing.path_seconds},
         {"duration_seconds", r.timing.duration_seconds},
         {"total_seconds", r.timing.total_seconds}}}};
+  if (r.timing.waypoint_seconds > 0) out["timing"]["waypoint_seconds"] = r.timing.waypoint_seconds;
   return out.dump(2) + "\n";
 }
 

@@ -410,6 +410,16 @@ Options read_planner(const Reader& r) {
   return o;
 }
 
+// Via points are passed through by a path of pieces: one polynomial per joint cannot.
+void check_via_family(const Reader& top, const Options& o) {
+  const auto planner = top.find("planner");
+  const auto family = planner ? planner->find("path") : std::nullopt;
+  if (o.path.family == PathFamily::single)
+    family->fail("'single' cannot pass through the scene's via points (use pieces or auto)");
+  if (o.path.optimizer == Optimizer::paper_ga)
+    planner->get("optimizer").fail("paper-ga plans one polynomial per joint, which cannot pass through via points");
+}
+
 std::string read_name(const std::optional<Reader>& r, const std::string& source) {
   if (!r) {
     const std::string stem = std::filesystem::path(source).stem().string();
@@ -563,15 +573,19 @@ YAML::Node load_document(std::string_view text, const std::string& source) {
 
 Scene parse_scene(std::string_view text, const std::string& source) {
   const Reader top(load_document(text, source), "", YAML::Mark{}, source);
-  top.keys({"name", "robot", "obstacles", "start", "goal", "planner"});
+  top.keys({"name", "robot", "obstacles", "start", "via", "goal", "planner"});
   Scene scene;
   Problem& p = scene.problem;
   p.name = read_name(top.find("name"), source);
   p.robot = read_robot(top.get("robot"));
   if (auto v = top.find("obstacles")) p.world = read_world(*v);
   p.start = read_configuration(top.get("start"), p.robot, p.world);
+  if (auto v = top.find("via"))
+    for (const Reader& item : v->items("a list of configurations"))
+      p.via.push_back(read_configuration(item, p.robot, p.world));
   p.goal = read_configuration(top.get("goal"), p.robot, p.world);
   if (auto v = top.find("planner")) scene.options = read_planner(*v);
+  if (!p.via.empty()) check_via_family(top, scene.options);
   return scene;
 }
 

@@ -1,0 +1,176 @@
+#include "core/pieces/piecewise_search.hpp"
+
+#include "core/model/arm_reach.hpp"
+#include "core/model/world_index.hpp"
+#include "core/pieces/hermite_path.hpp"
+#include "core/pieces/waypoint_search.hpp"
+#include "core/timing/time_scaling.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace heptaplan {
+namespace {
+
+using Configuration = std::vector<double>;
+
+// Extra clearance asked of OMPL's waypoint path, x the arm's reach: room for the chain to
+// round its corners. Tight passages fall back to the bare min_clearance.
+constexpr double kRoom = 0.02;
+// The waypoint search's share of what is left of the plan's time limit, and its cap.
+constexpr double kWaypointShare = 0.5;
+constexpr double kWaypointSeconds = 5.0;
+// Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
+constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
+// No piece shorter than this share of the mean: formats.md's knot tolerance stays within reach.
+constexpr double kShortestShare = 0.25;
+
+// The straight joint-space segment from a to b, as a one-piece path (degree 1).
+JointPath segment(const Configuration& a, const Configuration& b) {
+  std::vector<Coefficients> rows;
+  for (std::size_t k = 0; k < a.size(); ++k) rows.push_back({a[k], b[k] - a[k], 0, 0, 0, 0, 0, 0});
+  return JointPath::single(std::move(rows));
+}
+
+struct Waypoints {
+  std::vector<Configuration> points;
+  std::string failure;
+};
+
+// Start, via points and goal, each leg straight where that is certified with `room` to spare,
+// else OMPL's waypoints for it.
+Waypoints waypoints(const Problem& problem, const Options& options, const Deadline& deadline) {
+  std::vector<Configuration> stops{problem.start};
+  stops.insert(stops.end(), problem.via.begin(), problem.via.end());
+  stops.push_back(problem.goal);
+  const WorldIndex index(problem.world);
+  const double room = options.path.min_clearance + kRoom * arm_reach(problem.robot);
+  Options roomy = options;
+  roomy.path.min_clearance = room;
+  Waypoints out{{problem.start}, {}};
+  for (std::size_t leg = 1; leg < stops.size(); ++leg) {
+    const Configuration &a = stops[leg - 1], &b = stops[leg];
+    if (a == b) continue;
+    if (certify_candidate(problem, index, roomy, segment(a, b), deadline).certified) {
+      out.points.push_back(b);
+      continue;
+    }
+    const double seconds = std::min(kWaypointSeconds, kWaypointShare * deadline.remaining());
+    const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
+    WaypointSearch found = find_waypoints(problem, a, b, room, seed, seconds, deadline);
+    if (!found.found && !deadline.expired())
+      found = find_waypoints(problem, a, b, options.path.min_clearance, seed, seconds, deadline);
+    if (!found.found) {
+      out.failure = "leg " + std::to_string(leg) + " of " + std::to_string(stops.size() - 1) + ": " + found.why;
+      return out;
+    }
+    out.points.insert(out.points.end(), found.waypoints.begin() + 1, found.waypoints.end());
+  }
+  return out;
+}
+
+// Knots in r in proportion to how long each segment takes at the joints' speed limits.
+std::vector<double> knot_positions(const Robot& robot, const std::vector<Configuration>& points) {
+  std::vector<double> time(points.size() - 1, 0.0);
+  for (std::size_t i = 1; i < points.size(); ++i)
+    for (std::size_t k = 0; k < points[i].size(); ++k)
+      time[i - 1] = std::max(time[i - 1], std::abs(points[i][k] - points[i - 1][k]) / robot.links[k].max_velocity);
+  double mean = 0.0;
+  for (double t : time) mean += t / static_cast<double>(time.size());
+  std::vector<double> r{0.0};
+  for (double t : time) r.push_back(r.back() + std::max(t, kShortestShare * mean));
+  for (double& x : r) x /= r.back();
+  r.back() = 1.0;
+  return r;
+}
+
+// The chain through the points at these knots, each interior point crossed at `blend` times the
+// harmonic mean of its two segments' slopes in r (zero where a joint turns back there), with
+// zero acceleration and jerk; at rest at both ends.
+JointPath chain(const std::vector<Configuration>& points, const std::vector<double>& r, double blend) {
+  std::vector<Knot> knots;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Knot knot{r[i], {}};
+    for (std::size_t k = 0; k < points[i].size(); ++k) {
+      double velocity = 0.0;
+      if (i > 0 && i + 1 < points.size()) {
+        const double before = (points[i][k] - points[i - 1][k]) / (r[i] - r[i - 1]);
+        const double after = (points[i + 1][k] - points[i][k]) / (r[i + 1] - r[i]);
+        if (before * after > 0) velocity = blend * 2 / (1 / before + 1 / after);
+      }
+      knot.joints.push_back({points[i][k], velocity, 0.0, 0.0});
+    }
+    knots.push_back(std::move(knot));
+  }
+  return hermite_path(knots);
+}
+
+double eq9(const JointPath& path, int samples) {
+  double total = 0.0;
+  for (int k = 0; k < path.dof(); ++k) total += travel_distance(path, k, simpson_intervals(samples));
+  return total;
+}
+
+// The least T at which the path meets every limit; infinite when none in the duration range.
+double least_duration(const Robot& robot, const JointPath& path, const Options& options, const Deadline& deadline) {
+  const DurationProfile profile = duration_profile(robot, path, options.samples, TorqueChecks::samples_only);
+  const DurationResult d = feasible_durations(robot, profile, options, deadline);
+  return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+PathFamily first_family(const Problem& problem, const Options& options) {
+  if (options.path.optimizer == Optimizer::paper_ga) return PathFamily::single;
+  if (options.path.family == PathFamily::automatic)
+    return problem.via.empty() ? PathFamily::single : PathFamily::pieces;
+  return options.path.family;
+}
+
+PathSearchResult piecewise_search(const Problem& problem, const Options& options, const Deadline& deadline) {
+  PathSearchResult out;
+  out.family = PathFamily::pieces;
+  out.optimizer = options.path.optimizer;
+  const auto start = std::chrono::steady_clock::now();
+  const Waypoints way = waypoints(problem, options, deadline);
+  out.waypoint_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.waypoint_failure = way.failure;
+  out.waypoints = static_cast<int>(way.points.size());
+  if (!way.failure.empty() || way.points.size() < 2) {
+    if (way.failure.empty()) out.waypoint_failure = "the start is the goal";
+    return out;
+  }
+  const std::vector<double> r = knot_positions(problem.robot, way.points);
+  const WorldIndex index(problem.world);
+  double best = std::numeric_limits<double>::infinity();
+  for (double blend : kBlends) {
+    if (deadline.expired()) break;
+    JointPath path = chain(way.points, r, blend);
+    ++out.ga.evaluations;
+    if (!path_defect(path, problem.robot.dof()).empty() ||
+        !certify_candidate(problem, index, options, path, deadline).certified) {
+      ++out.ga.rejected;
+      out.ga.history.push_back(out.found ? out.fitness : 0.0);
+      continue;
+    }
+    const double distance = eq9(path, options.samples);
+    const double score =
+        options.objective == Objective::time ? least_duration(problem.robot, path, options, deadline) : distance;
+    if (!out.found || score < best) {
+      best = score;
+      out.found = true;
+      out.path = std::move(path);
+      out.fitness = 1.0 / distance;
+      out.ga.best = Individual{{blend}, out.fitness, static_cast<int>(out.ga.evaluations)};
+      if (!out.ga.escape) out.ga.escape = out.ga.best;
+    }
+    out.ga.history.push_back(out.fitness);
+  }
+  if (out.found) finish_path(problem, options, out, deadline);
+  return out;
+}
+
+}  // namespace heptaplan
