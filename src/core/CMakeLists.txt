@@ -1,7 +1,8 @@
 # heptaplan::core: the method (model, path search, time scaling, certificates, plan, study).
 # Only Eigen is in its interface; TBB stays in evolutionary_search.cpp, NLopt in the gradient
 # searches (structured_search.cpp, duration_polish.cpp); Boost's headers (the R-tree) in
-# world_index.cpp, needed only to build it. pagmo is not linked: see heptaplan_pagmo.
+# world_index.cpp, needed only to build it. pagmo and OMPL are not linked: see heptaplan_pagmo
+# and heptaplan_ompl.
 heptaplan_component(core
   SOURCES
     math/interval.cpp
@@ -14,6 +15,8 @@ heptaplan_component(core
     model/dynamics.cpp
     model/joint_path.cpp
     pieces/hermite_path.cpp
+    pieces/waypoint_search.cpp
+    modules/module_loader.cpp
     path/genetic_algorithm.cpp
     path/feasibility.cpp
     path/evolutionary_search.cpp
@@ -62,7 +65,39 @@ if(NOT HEPTAPLAN_BUILD_ID)
 endif()
 target_compile_definitions(heptaplan_pagmo PRIVATE HEPTAPLAN_BUILD_ID="${HEPTAPLAN_BUILD_ID}")
 set_source_files_properties(path/pagmo_module.cpp PROPERTIES COMPILE_DEFINITIONS
-  "HEPTAPLAN_BUILD_ID=\"${HEPTAPLAN_BUILD_ID}\";HEPTAPLAN_PAGMO_FILE=\"heptaplan_pagmo${CMAKE_SHARED_MODULE_SUFFIX}\";HEPTAPLAN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";HEPTAPLAN_PAGMO_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/heptaplan\"")
+  "HEPTAPLAN_PAGMO_FILE=\"heptaplan_pagmo${CMAKE_SHARED_MODULE_SUFFIX}\"")
+# Where the modules are looked for (modules/module_loader.hpp), for both of them.
+set_source_files_properties(modules/module_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HEPTAPLAN_BUILD_ID=\"${HEPTAPLAN_BUILD_ID}\";HEPTAPLAN_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";HEPTAPLAN_MODULE_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/heptaplan\"")
+
+# heptaplan_ompl: OMPL's RRTConnect for the waypoint search (pieces/ompl_boundary.hpp), a module
+# the core loads with dlopen on the first search, as heptaplan_pagmo: libompl and the Boost
+# libraries it brings cost nothing to a process that does not search for waypoints. It links
+# OMPL alone, not the core, and exports one symbol. Built only when OMPL is found; without it
+# find_waypoints reports the module missing.
+find_package(ompl QUIET)
+if(OMPL_FOUND)
+  # Debian's omplConfig.cmake also lists libboost_filesystem.so and friends, which libompl-dev
+  # does not install; libompl.so already links them (as in bench/ompl).
+  find_library(HEPTAPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+  add_library(heptaplan_ompl MODULE pieces/ompl_rrt.cpp)
+  target_link_libraries(heptaplan_ompl PRIVATE ${HEPTAPLAN_OMPL_LIBRARY})
+  target_include_directories(heptaplan_ompl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(heptaplan_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_compile_features(heptaplan_ompl PRIVATE cxx_std_20)
+  set_target_properties(heptaplan_ompl PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${HEPTAPLAN_PAGMO_BUILD_DIR}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(NOT HEPTAPLAN_SANITIZE AND NOT HEPTAPLAN_FUZZ)
+    target_link_options(heptaplan_ompl PRIVATE LINKER:--no-undefined)
+  endif()
+  target_compile_definitions(heptaplan_ompl PRIVATE HEPTAPLAN_BUILD_ID="${HEPTAPLAN_BUILD_ID}")
+  install(TARGETS heptaplan_ompl LIBRARY DESTINATION ${HEPTAPLAN_PAGMO_INSTALL_DIR})
+  add_dependencies(heptaplan_core heptaplan_ompl)
+else()
+  message(STATUS "OMPL not found: heptaplan_ompl is not built (find_waypoints reports it missing)")
+endif()
+set_source_files_properties(pieces/waypoint_search.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HEPTAPLAN_OMPL_FILE=\"heptaplan_ompl${CMAKE_SHARED_MODULE_SUFFIX}\"")
 target_link_options(heptaplan_core INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${HEPTAPLAN_PAGMO_INSTALL_DIR}>")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
   FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)

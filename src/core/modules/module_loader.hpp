@@ -1,0 +1,41 @@
+// Finding and loading one of heptaplan's optional modules (heptaplan_pagmo, heptaplan_ompl): a
+// shared object the core opens with dlopen on first use, so that a process that never uses it
+// never maps its libraries nor runs their static initialisers.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace heptaplan::module_loader {
+
+// What a module is called and how its entry is taken.
+struct Module {
+  const char* file;      // e.g. heptaplan_pagmo.so
+  const char* variable;  // the environment variable that names it, e.g. HEPTAPLAN_PAGMO_MODULE
+  const char* symbol;    // its one exported C function, returning a pointer to its entry
+  // Why the entry (never null) is not of this build; empty when it is.
+  std::function<std::string(const void* entry)> mismatch;
+};
+
+struct Loaded {
+  const void* entry = nullptr;  // null when none loaded
+  std::string report;           // when null: "\n  <file> (<how>): <why>" per place looked in
+};
+
+// The entry of the first file that loads and that `module.mismatch` accepts, looking
+//   1. at $<variable> when it is set, and nowhere else;
+//   2. by name in each folder the dynamic loader searches for the file that holds the core: the
+//      run path an installed heptaplan::core gives its users (so that a relocated install finds
+//      its own module), LD_LIBRARY_PATH;
+//   3. in <libdir>/heptaplan/ of the folder of the file that holds the core (the executable, or
+//      the shared object the static core is linked into) and of each of its ancestors: the
+//      build tree, and an installed tree wherever it was moved;
+//   4. in <libdir>/heptaplan/ of the prefix this build was configured to install into.
+// A module found is kept loaded for the life of the process.
+Loaded load(const Module& module);
+
+// For Module::mismatch: why an entry of interface `version` from build `build`, whose types have
+// the core's layout or not, is not this build's module of interface `expected` (empty when it is).
+std::string other_build(int version, const char* build, bool same_layout, int expected);
+
+}  // namespace heptaplan::module_loader

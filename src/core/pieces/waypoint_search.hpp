@@ -1,0 +1,38 @@
+// The way around the obstacles, from a sampling planner: OMPL's RRTConnect in joint space with
+// heptaplan's own checks, whose waypoints become the via points of a piecewise path. OMPL runs
+// in the module heptaplan_ompl (ompl_boundary.hpp), loaded on the first search, so that a
+// process that never searches for waypoints never maps OMPL nor Boost's libraries.
+#pragma once
+
+#include "core/deadline.hpp"
+#include "heptaplan/joint_path.hpp"
+#include "heptaplan/problem.hpp"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace heptaplan {
+
+struct WaypointSearch {
+  bool found = false;
+  std::vector<std::vector<double>> waypoints;  // start first, goal last (joint angles), simplified
+  double seconds = 0.0;                        // wall time spent
+  std::string why;  // when not found: what happened (time out, invalid start, module missing...)
+};
+
+// OMPL's RRTConnect in joint space (bounds: each link's joint_min, joint_max) from `from` to `to`.
+// A state is valid when the robot with its links grown by `margin` touches no obstacle; a motion
+// (a straight segment in joint space) only when the continuous certificate proves it for that
+// grown robot, so no segment cuts an obstacle between checks. The path is then simplified with
+// the same checks, and every returned segment is certified again. The same inputs give the same
+// waypoints (OMPL seeded from `seed`) unless the time runs out. Stops after `max_seconds` of
+// search or at the deadline. Never throws for a missing module: `why` names where it looked.
+WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
+                              double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline);
+
+// The straight segment from a to b as a one-piece path (theta(r) = a + (b - a) r), as certified.
+JointPath segment_path(std::span<const double> a, std::span<const double> b);
+
+}  // namespace heptaplan
