@@ -25,3 +25,7 @@ endif()
 add_executable(heptaplan_structured structured.cpp)
 target_link_libraries(heptaplan_structured PRIVATE heptaplan::io heptaplan_internal_headers TBB::tbb)
 target_compile_definitions(heptaplan_structured PRIVATE HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The waypoint search by OMPL's RRTConnect in the module heptaplan_ompl: median time per scene.
+add_executable(heptaplan_waypoints waypoints.cpp)
+target_link_libraries(heptaplan_waypoints PRIVATE heptaplan::io heptaplan_internal_headers)
+target_compile_definitions(heptaplan_waypoints PRIVATE HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
