@@ -15,6 +15,7 @@
 #include <iostream>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 namespace heptaplan {
 namespace {
@@ -45,6 +46,8 @@ Problem blocked_straight() { return two_links(World{{}, {Circle{{0.0, 0.85}, 0.1
 
 // Discs that link 1 meets at pi/2 and at -pi/2 whatever link 2 does: the goal is out of reach.
 Problem goal_enclosed() { return two_links(World{{}, {Circle{{0.0, 0.3}, 0.05}, Circle{{0.0, -0.3}, 0.05}}}); }
+
+Problem paper_case_1() { return load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml").problem; }
 
 // The straight segment a -> b, written here rather than taken from segment_path.
 JointPath straight(const std::vector<double>& a, const std::vector<double>& b) {
@@ -98,7 +101,7 @@ TEST(WaypointSearch, FindsACertifiedWayAroundTheObstacle) {
 }
 
 TEST(WaypointSearch, FindsAWayOnPaperCase1) {
-  Problem p = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml").problem;
+  const Problem p = paper_case_1();
   ASSERT_FALSE(straight_is_certified(p, p.start, p.goal, 0.0)) << "the scene's straight joint path collides";
   const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 7, 10.0, Deadline());
   expect_certified_way(p, s, 0.0);
@@ -169,6 +172,37 @@ TEST(WaypointSearchDeathTest, AMissingModuleIsReportedNotThrown) {
       },
       testing::ExitedWithCode(3),
       "found 0: .*OMPL module.*/nonexistent/heptaplan_ompl.so \\(\\$HEPTAPLAN_OMPL_MODULE\\): no such file");
+}
+
+// The waypoints in hexadecimal floating point: equal text, equal bits.
+std::string bits(const std::vector<std::vector<double>>& waypoints) {
+  std::ostringstream out;
+  out << std::hexfloat;
+  for (const auto& q : waypoints)
+    for (double x : q) out << x << ' ';
+  return out.str();
+}
+
+// OMPL's seeds are global to the process: a search must give the same waypoints as the first
+// search of a fresh process (the child re-runs this test from the start), whatever ran before it.
+TEST(WaypointSearchDeathTest, TheSameSeedGivesTheSameWaypointsInAnotherProcess) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const Problem p = paper_case_1();
+  if (!std::getenv("HEPTAPLAN_TEST_WAYPOINTS")) {  // the parent: other seeds first, then seed 3
+    for (std::uint64_t seed : {5, 6}) find_waypoints(p, p.start, p.goal, 0.0, seed, 10.0, Deadline());
+    const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 3, 10.0, Deadline());
+    ASSERT_TRUE(s.found) << s.why;
+    setenv("HEPTAPLAN_TEST_WAYPOINTS", bits(s.waypoints).c_str(), 1);
+  }
+  EXPECT_EXIT(
+      {
+        const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 3, 10.0, Deadline());
+        const bool same = bits(s.waypoints) == std::getenv("HEPTAPLAN_TEST_WAYPOINTS");
+        std::cerr << (same ? "same" : "different: " + bits(s.waypoints)) << std::endl;
+        std::exit(3);
+      },
+      testing::ExitedWithCode(3), "same");
+  unsetenv("HEPTAPLAN_TEST_WAYPOINTS");
 }
 
 // The first line of /proc/self/maps that names `library`, or empty.
