@@ -28,13 +28,6 @@ constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // No piece shorter than this share of the mean: formats.md's knot tolerance stays within reach.
 constexpr double kShortestShare = 0.25;
 
-// The straight joint-space segment from a to b, as a one-piece path (degree 1).
-JointPath segment(const Configuration& a, const Configuration& b) {
-  std::vector<Coefficients> rows;
-  for (std::size_t k = 0; k < a.size(); ++k) rows.push_back({a[k], b[k] - a[k], 0, 0, 0, 0, 0, 0});
-  return JointPath::single(std::move(rows));
-}
-
 struct Waypoints {
   std::vector<Configuration> points;
   std::string failure;
@@ -54,7 +47,7 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
   for (std::size_t leg = 1; leg < stops.size(); ++leg) {
     const Configuration &a = stops[leg - 1], &b = stops[leg];
     if (a == b) continue;
-    if (certify_candidate(problem, index, roomy, segment(a, b), deadline).certified) {
+    if (certify_candidate(problem, index, roomy, segment_path(a, b), deadline).certified) {
       out.points.push_back(b);
       continue;
     }
