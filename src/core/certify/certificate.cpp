@@ -22,6 +22,8 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // much tighter where the joint is slow, e.g. near the ends of the path. Link i's absolute angle
 // then turns at most Phi_i = d_1 + ... + d_i, and as |e(x) - e(y)| <= min(|x - y|, 2) for unit
 // vectors, a point of link k moves at most sum_{i<k} l_i min(Phi_i, 2) + l_k min(Phi_k, 2).
+// Valid across knots of a piecewise path: the peaks are exact over all pieces, and as the path is
+// C3 the Taylor bound holds about any midpoint whichever pieces [mid - half, mid + half] meets.
 class Sweep {
  public:
   Sweep(const Robot& robot, const JointPath& path) : robot_(robot), path_(path) {

@@ -89,6 +89,19 @@ double torque_abs(const Trajectory& trajectory, int joint, double r, State& buff
   return std::abs(buffer.torque[static_cast<std::size_t>(joint)]);
 }
 
+// The first partition: n equal leaves of [0, 1], split at every knot too, so that no leaf
+// straddles one (the encloser expands one piece's polynomial). The one piece's are the n leaves.
+std::vector<double> knot_edges(const JointPath& path, int n) {
+  std::vector<double> edges = uniform_edges(0.0, 1.0, n);
+  if (!path.piecewise()) return edges;
+  // A knot is where the piece before ends: piece_at puts that r in the piece after.
+  for (std::size_t p = 0; p + 1 < path.pieces.size(); ++p)
+    if (path.pieces[p].end > 0.0 && path.pieces[p].end < 1.0) edges.push_back(path.pieces[p].end);
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 }  // namespace
 
 double local_torque_peak(const Robot& robot, const JointPath& path, double duration, int joint, double r0, double h,
@@ -140,7 +153,7 @@ TorqueCertificate certify_torque(const Robot& robot, const JointPath& path, doub
   // A split examines two leaves: none that would pass max_intervals.
   const BisectionLimits limits{options.max_intervals - 1, options.min_width, options.deadline};
   const Bisection<Piece> bisection =
-      best_first_bisection<Piece>(0.0, 1.0, options.initial_intervals, limits, examine, settle);
+      best_first_bisection<Piece>(knot_edges(path, options.initial_intervals), limits, examine, settle);
   out.intervals = bisection.examined;
   const bool all_proven = bisection.leaves.front().proven;
   for (const Piece& piece : bisection.leaves) out.worst_upper = std::max(out.worst_upper, piece.upper);

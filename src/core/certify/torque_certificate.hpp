@@ -13,7 +13,7 @@
 namespace heptaplan {
 
 struct TorqueCertificateOptions {
-  int initial_intervals = 16;  // the first, uniform partition of [0, 1] (bisection adapts)
+  int initial_intervals = 16;  // the first, uniform partition of [0, 1], split at every knot (bisection adapts)
   // Keep bisecting until worst_upper - worst_sampled <= tolerance (ratio units). The default
   // stops as soon as the limit is proven or a point is proven to violate it.
   double tolerance = std::numeric_limits<double>::infinity();

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace heptaplan {
@@ -46,12 +47,23 @@ struct Bisection {
   std::vector<Leaf> leaves;  // as a heap: front() is the leaf settled last
 };
 
+// The edges of `pieces` (at least one) equal leaves of [lo, hi]: lo + (hi - lo) i / pieces, the
+// ends exact.
+inline std::vector<double> uniform_edges(double lo, double hi, int pieces) {
+  pieces = std::max(1, pieces);
+  std::vector<double> edges;
+  for (int i = 0; i <= pieces; ++i)
+    edges.push_back(i == 0 ? lo : i == pieces ? hi : lo + (hi - lo) * (static_cast<double>(i) / pieces));
+  return edges;
+}
+
 // examine(a, b) -> std::optional<Leaf>: bounds [a, b]; nullopt when it proves the claim
 // violated there, which ends the search at once. settle(weakest) -> Verdict: proven or
 // violated end the search; undecided splits the leaf, first calling on_split(midpoint), then
-// examining its left half, then its right. The first partition is `pieces` equal leaves.
+// examining its left half, then its right. The first partition is [edges[i], edges[i + 1]]
+// (at least two increasing edges); leaves only split, so none straddles an edge.
 template <class Leaf, class Examine, class Settle, class Order = LeftmostOfTheLowest, class OnSplit = NoSplitHook>
-Bisection<Leaf> best_first_bisection(double lo, double hi, int pieces, const BisectionLimits& limits, Examine&& examine,
+Bisection<Leaf> best_first_bisection(std::span<const double> edges, const BisectionLimits& limits, Examine&& examine,
                                      Settle&& settle, Order later = {}, OnSplit&& on_split = {}) {
   constexpr long kPollEvery = 256;  // leaves between reads of the clock
   Bisection<Leaf> out;
@@ -68,12 +80,8 @@ Bisection<Leaf> best_first_bisection(double lo, double hi, int pieces, const Bis
     return true;
   };
 
-  pieces = std::max(1, pieces);
-  auto edge = [&](int i) {  // i / pieces exactly on [0, 1]
-    return i == 0 ? lo : i == pieces ? hi : lo + (hi - lo) * (static_cast<double>(i) / pieces);
-  };
-  for (int i = 0; i < pieces; ++i)
-    if (!add(edge(i), edge(i + 1))) return out;
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+    if (!add(edges[i], edges[i + 1])) return out;
 
   // The clock is read at the first count to reach each multiple of kPollEvery (from one first
   // leaf the count is odd and never lands on one).
@@ -96,6 +104,13 @@ Bisection<Leaf> best_first_bisection(double lo, double hi, int pieces, const Bis
     on_split(mid);
     if (!add(weakest.a, mid) || !add(mid, weakest.b)) return out;
   }
+}
+
+// The same with a first partition of `pieces` equal leaves of [lo, hi].
+template <class Leaf, class Examine, class Settle, class Order = LeftmostOfTheLowest, class OnSplit = NoSplitHook>
+Bisection<Leaf> best_first_bisection(double lo, double hi, int pieces, const BisectionLimits& limits, Examine&& examine,
+                                     Settle&& settle, Order later = {}, OnSplit&& on_split = {}) {
+  return best_first_bisection<Leaf>(uniform_edges(lo, hi, pieces), limits, examine, settle, later, on_split);
 }
 
 }  // namespace heptaplan
