@@ -190,7 +190,8 @@ void check_torque_everywhere(Checks& c, const Robot& robot, const JointPath& p, 
 void check_claims(Checks& c, const Trajectory& trajectory, const Result& r) {
   const int intervals = simpson_intervals(r.options.samples);
   double total = 0.0;
-  for (const Coefficients& k : trajectory.path().joints()) total += travel_distance(k, intervals);
+  const JointPath& path = trajectory.path();
+  for (int k = 0; k < path.dof(); ++k) total += travel_distance(path, k, intervals);
   c.agrees("claimed path fitness", r.path.fitness, 1.0 / total);
   c.agrees("claimed trajectory fitness", r.duration.fitness,
            1.0 / trajectory_cost(trajectory.robot(), r.options, trajectory.path(), trajectory.duration()));
@@ -213,6 +214,11 @@ Verification verify(const Problem& problem, const Result& result) {
             "one row of coefficients per joint");
   if (trajectory.dof() != problem.robot.dof()) return c.take();
   const JointPath& path = trajectory.path();
+  // The checks below read the path through its pieces: they need a tiling of [0, 1], C3 at knots.
+  const std::string defect = path_defect(path, problem.robot.dof());
+  c.at_most("path pieces tile [0, 1], smooth at knots", defect.empty() ? 0.0 : 1.0, 0.0,
+            defect.empty() ? "angle, velocity, acceleration and jerk continuous at every knot" : defect);
+  if (!defect.empty()) return c.take();
   check_boundaries(c, problem, path);
   check_joint_ranges(c, problem.robot, path);
   check_collisions(c, problem, path, result);

@@ -15,17 +15,38 @@ int simpson_intervals(int samples) {
   return n + n % 2;
 }
 
-double travel_distance(const Coefficients& c, int intervals) {
-  const int m = intervals + intervals % 2;
+namespace {
+
+// Simpson's rule with m (even) sub-intervals of u in [0, 1] for the arc length over r of a row
+// in u = (r - begin) / length: dtheta/dr = (dtheta/du) / length and dr = length du. With
+// length 1 (u = r) every operation is the paper's, to the bit.
+double simpson_arc(const Coefficients& c, int m, double length) {
   const double h = 1.0 / m;
-  auto integrand = [&](double r) {
-    double d = 0.0;  // dtheta/dr by Horner
-    for (int i = 7; i >= 1; --i) d = d * r + i * c[static_cast<std::size_t>(i)];
+  auto integrand = [&](double u) {
+    double d = 0.0;  // dtheta/du by Horner
+    for (int i = 7; i >= 1; --i) d = d * u + i * c[static_cast<std::size_t>(i)];
+    d = d / length;
     return std::sqrt(1.0 + d * d);
   };
   double sum = integrand(0.0) + integrand(1.0);
   for (int i = 1; i < m; ++i) sum += (i % 2 ? 4.0 : 2.0) * integrand(i * h);
-  return sum * h / 3.0;
+  return sum * h * length / 3.0;
+}
+
+}  // namespace
+
+double travel_distance(const Coefficients& c, int intervals) { return simpson_arc(c, intervals + intervals % 2, 1.0); }
+
+double travel_distance(const JointPath& path, int joint, int intervals) {
+  const auto k = static_cast<std::size_t>(joint);
+  if (!path.piecewise()) return travel_distance(path.pieces.front().joints[k], intervals);
+  double total = 0.0;
+  for (const PathPiece& p : path.pieces) {
+    const double length = p.end - p.begin;
+    const int m = std::max(2, static_cast<int>(std::lround(intervals * length)));
+    total += simpson_arc(p.joints[k], m + m % 2, length);
+  }
+  return total;
 }
 
 PathFitness::PathFitness(const Problem& problem, const Options& options) : problem_(problem), index_(problem.world) {
@@ -70,6 +91,32 @@ CertificateOptions proof_only(const Deadline& deadline) {
 
 }  // namespace
 
+namespace {
+
+// The worst excess of joint k over its range, and where (`at`): it sits at an end or at a real
+// root of the joint's velocity, in each piece (an end of a piece being a knot or an end).
+double range_excess(const Link& link, const JointPath& path, int k, double& at) {
+  const auto i = static_cast<std::size_t>(k);
+  double worst = 0.0;
+  auto consider = [&](double q, double r) {
+    const double excess = std::max(link.joint_min - q, q - link.joint_max);
+    if (excess > worst) worst = excess, at = r;
+  };
+  if (!path.piecewise()) {  // the paper's path: its ends are the start and goal, checked already
+    const Coefficients& c = path.joints()[i];
+    for (double r : polynomial::real_roots(polynomial::derivative(c), 0.0, 1.0)) consider(path.value(k, r), r);
+    return worst;
+  }
+  for (const PathPiece& p : path.pieces) {
+    std::vector<double> us = polynomial::real_roots(polynomial::derivative(p.joints[i]), 0.0, 1.0);
+    us.insert(us.end(), {0.0, 1.0});
+    for (double u : us) consider(polynomial::evaluate(p.joints[i], u), p.begin + (p.end - p.begin) * u);
+  }
+  return worst;
+}
+
+}  // namespace
+
 bool within_joint_limits(const Robot& robot, const JointPath& path) {
   for (int k = 0; k < path.dof(); ++k) {
     const auto [lo, hi] = path.range(k);
@@ -86,16 +133,13 @@ CandidateCheck certify_candidate(const Problem& problem, const Options& options,
 
 CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
                                  const JointPath& path, const Deadline& deadline) {
-  // Joint ranges: the worst excess sits at an end or at a real root of the joint's velocity.
   CandidateCheck out;
   double worst = 0.0;
   for (int k = 0; k < path.dof(); ++k) {
     const Link& link = problem.robot.links[static_cast<std::size_t>(k)];
-    const Coefficients& c = path.joints()[static_cast<std::size_t>(k)];
-    for (double r : polynomial::real_roots(polynomial::derivative(c), 0.0, 1.0)) {
-      const double q = path.value(k, r), excess = std::max(link.joint_min - q, q - link.joint_max);
-      if (excess > worst) worst = excess, out.witness = r;
-    }
+    double at = 0.0;
+    const double excess = range_excess(link, path, k, at);
+    if (excess > worst) worst = excess, out.witness = at;
   }
   if (worst > 0) return out;
   const Certificate cert =
@@ -147,7 +191,7 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
 void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline) {
   const int intervals = simpson_intervals(options.samples);
   out.joint_distance.clear();
-  for (const Coefficients& c : out.path.joints()) out.joint_distance.push_back(travel_distance(c, intervals));
+  for (int k = 0; k < out.path.dof(); ++k) out.joint_distance.push_back(travel_distance(out.path, k, intervals));
   CertificateOptions tight;
   tight.deadline = &deadline;
   out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, out.path, tight);

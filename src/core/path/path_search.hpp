@@ -19,6 +19,10 @@ namespace heptaplan {
 // Eq. 9, f = integral over [0, 1] of sqrt(1 + (dtheta/dr)^2) dr, by composite Simpson's rule
 // on `intervals` sub-intervals (rounded up to an even number).
 double travel_distance(const Coefficients& joint, int intervals);
+// The same for joint `joint` of a path, over r in [0, 1]: Simpson's rule per piece, each piece
+// given a share of `intervals` proportional to its length (at least 2, even). A one-piece path
+// gives exactly travel_distance(path.joints()[joint], intervals).
+double travel_distance(const JointPath& path, int joint, int intervals);
 
 // Simpson sub-intervals used with `samples` checked points: samples - 1, rounded up to even.
 int simpson_intervals(int samples);
