@@ -156,6 +156,24 @@ TEST(PiecewiseTorque, AViolationOnlyInsideTheSecondPieceIsFound) {
   EXPECT_EQ(certify_torque(limited, path, t, 0.0).verdict, Verdict::proven);
 }
 
+// A short piece that lies inside one leaf of the first uniform partition ([0.25, 0.3125]) and
+// moves fast: its torque peak is seen only if that leaf is split at its knots (the polynomial of
+// the piece before, carried across the knot, is slow there).
+TEST(PiecewiseTorque, APieceInsideOneFirstLeafIsSeen) {
+  const std::vector<Knot> knots{
+      {0.0, {{0.0, 0, 0, 0}}}, {0.26, {{0.1, 0.5, 0, 0}}}, {0.3, {{0.4, 0.5, 0, 0}}}, {1.0, {{0.5, 0, 0, 0}}}};
+  const JointPath path = hermite_path(knots);
+  Robot robot = arm(1, Vec2::Zero());
+  const Dense dense = dense_torque(robot, path, 1.0);
+  ASSERT_EQ(path.piece_at(dense.r), 1u);
+  robot.links[0].max_torque = 0.9 * dense.peak[0];
+  const TorqueCertificate c = certify_torque(robot, path, 1.0, 0.0);
+  ASSERT_EQ(c.verdict, Verdict::violated);
+  EXPECT_EQ(path.piece_at(c.witness), 1u);
+  robot.links[0].max_torque = 1.001 * dense.peak[0];
+  EXPECT_EQ(certify_torque(robot, path, 1.0, 0.0).verdict, Verdict::proven);
+}
+
 // A knot at a uniform edge of the first partition, and one just beside it: the certificate
 // agrees with sampling either way (leaves never straddle a knot).
 TEST(PiecewiseTorque, KnotsOnAndBesideTheFirstPartitionsEdges) {
