@@ -336,7 +336,7 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
 }  // namespace
 
 std::string to_json(const Result& r) {
-  const json out = {
+  json out = {
       {"scene", r.problem},
       {"status", to_string(r.status)},
       {"seed", r.options.seed},

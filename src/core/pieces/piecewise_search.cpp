@@ -23,10 +23,12 @@ constexpr double kRoom = 0.02;
 // The waypoint search's share of what is left of the plan's time limit, and its cap.
 constexpr double kWaypointShare = 0.5;
 constexpr double kWaypointSeconds = 5.0;
+constexpr double kRoomySeconds = 0.5;  // of which the search with room to spare may take
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
-// No piece shorter than this share of the mean: formats.md's knot tolerance stays within reach.
-constexpr double kShortestShare = 0.25;
+// Mixes of even knot spacing into the time-proportional one, tried until the chain's knots meet
+// formats.md's continuity tolerance once written (path_defect).
+constexpr double kEvenMixes[] = {0.0, 0.25, 0.5, 1.0};
 
 struct Waypoints {
   std::vector<Configuration> points;
@@ -51,9 +53,10 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
       out.points.push_back(b);
       continue;
     }
+    // With room to spare first, briefly: a way that exists is found in milliseconds (bench/waypoints.cpp).
     const double seconds = std::min(kWaypointSeconds, kWaypointShare * deadline.remaining());
     const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
-    WaypointSearch found = find_waypoints(problem, a, b, room, seed, seconds, deadline);
+    WaypointSearch found = find_waypoints(problem, a, b, room, seed, std::min(kRoomySeconds, seconds), deadline);
     if (!found.found && !deadline.expired())
       found = find_waypoints(problem, a, b, options.path.min_clearance, seed, seconds, deadline);
     if (!found.found) {
@@ -65,16 +68,19 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
   return out;
 }
 
-// Knots in r in proportion to how long each segment takes at the joints' speed limits.
-std::vector<double> knot_positions(const Robot& robot, const std::vector<Configuration>& points) {
+// Knots in r in proportion to how long each segment takes at the joints' speed limits, mixed
+// with even spacing by `even` in [0, 1]: short pieces amplify rounding in d/dr = (d/du) / L, and
+// even spacing is the best conditioned.
+std::vector<double> knot_positions(const Robot& robot, const std::vector<Configuration>& points, double even) {
   std::vector<double> time(points.size() - 1, 0.0);
   for (std::size_t i = 1; i < points.size(); ++i)
     for (std::size_t k = 0; k < points[i].size(); ++k)
       time[i - 1] = std::max(time[i - 1], std::abs(points[i][k] - points[i - 1][k]) / robot.links[k].max_velocity);
-  double mean = 0.0;
-  for (double t : time) mean += t / static_cast<double>(time.size());
+  double total = 0.0;
+  for (double t : time) total += t;
+  const double pieces = static_cast<double>(time.size());
   std::vector<double> r{0.0};
-  for (double t : time) r.push_back(r.back() + std::max(t, kShortestShare * mean));
+  for (double t : time) r.push_back(r.back() + (1 - even) * (total > 0 ? t / total : 1 / pieces) + even / pieces);
   for (double& x : r) x /= r.back();
   r.back() = 1.0;
   return r;
@@ -136,7 +142,17 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     if (way.failure.empty()) out.waypoint_failure = "the start is the goal";
     return out;
   }
-  const std::vector<double> r = knot_positions(problem.robot, way.points);
+  std::vector<double> r;
+  for (double even : kEvenMixes) {
+    r = knot_positions(problem.robot, way.points, even);
+    if (path_defect(chain(way.points, r, 0.0), problem.robot.dof()).empty()) break;
+    r.clear();
+  }
+  if (r.empty()) {
+    out.waypoint_failure = "no spacing of the " + std::to_string(way.points.size()) +
+                           " waypoints' knots meets the format's continuity tolerance";
+    return out;
+  }
   const WorldIndex index(problem.world);
   double best = std::numeric_limits<double>::infinity();
   for (double blend : kBlends) {
@@ -163,6 +179,7 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     out.ga.history.push_back(out.fitness);
   }
   if (out.found) finish_path(problem, options, out, deadline);
+  if (!out.found) out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";
   return out;
 }
 
