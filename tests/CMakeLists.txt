@@ -32,6 +32,8 @@ endif()
 if(NOT heptaplan_have_yaml)
   message(STATUS "python3 with PyYAML not found: the independent result checks are not added")
 else()
+  # test_result_pieces runs the checker on piecewise results it writes.
+  target_compile_definitions(test_result_pieces PRIVATE HEPTAPLAN_CHECKER_PYTHON="${HEPTAPLAN_PYTHON}")
   # Plan SCENE, then run the checker; with TAMPER, require it to reject a shortened duration.
   set(heptaplan_check_driver ${CMAKE_CURRENT_SOURCE_DIR}/cmake/independent_check.cmake)
   foreach(name paper_case_1 paper_case_3 free_space vertical_plane five_links tampered)

@@ -154,6 +154,84 @@ def poly(c, r, d=0):
     return v
 
 
+class Path:
+    """The joint path: pieces tiling [0, 1], each with one row per joint in its own parameter
+    u = (r - begin) / (end - begin); a one-piece path is the contract's `coefficients` (u = r).
+    d-th r-derivative = d-th u-derivative / (end - begin)^d."""
+
+    def __init__(self, pieces):
+        self.pieces = pieces            # [(begin, end, rows)]
+        self.n = len(pieces[0][2])
+
+    def piece_at(self, r):
+        """The piece holding r: a knot belongs to the piece that begins there (r = 1 to the last)."""
+        for p in self.pieces[:-1]:
+            if r < p[1]:
+                return p
+        return self.pieces[-1]
+
+    def value(self, k, r, d=0):
+        b, e, rows = self.piece_at(r)
+        length = e - b
+        return poly(rows[k], (r - b) / length, d) / length ** d
+
+    def knots(self):
+        return [p[0] for p in self.pieces[1:]]
+
+
+def read_path(res, n):
+    """The path of result.json: exactly one of path.coefficients and path.pieces. A malformed
+    shape or tiling is unreadable input (InputError)."""
+    path = res["path"]
+    has_rows, has_pieces = path.get("coefficients") is not None, path.get("pieces") is not None
+    if has_rows == has_pieces:
+        raise InputError("path: needs exactly one of 'coefficients' and 'pieces', got "
+                         + ("both" if has_rows else "neither"))
+
+    def rows(x, what):
+        if not isinstance(x, list) or len(x) != n:
+            raise InputError(f"{what}: expected {n} rows (one per link)")
+        for k, row in enumerate(x):
+            if not isinstance(row, list) or len(row) != 8:
+                raise InputError(f"{what}[{k}]: expected 8 coefficients")
+        return [[num(v, f"{what}[{k}]") for v in row] for k, row in enumerate(x)]
+
+    if has_rows:
+        return Path([(0.0, 1.0, rows(path["coefficients"], "path.coefficients"))])
+    if not isinstance(path["pieces"], list) or not path["pieces"]:
+        raise InputError("path.pieces: expected a non-empty list")
+    pieces, end = [], 0.0
+    for i, piece in enumerate(path["pieces"]):
+        what = f"path.pieces[{i}]"
+        if not isinstance(piece, dict) or not isinstance(piece.get("r"), list) or len(piece["r"]) != 2:
+            raise InputError(f"{what}: expected {{'r': [begin, end], 'coefficients': [...]}}")
+        b, e = num(piece["r"][0], what + ".r"), num(piece["r"][1], what + ".r")
+        if abs(b - end) > 1e-12 or not e > b:
+            raise InputError(f"{what}.r: [{b!r}, {e!r}] does not continue the tiling at r = {end!r} "
+                             "(gap, overlap, wrong order or zero length)")
+        pieces.append((b, e, rows(piece.get("coefficients"), what + ".coefficients")))
+        end = e
+    if abs(end - 1.0) > 1e-12:
+        raise InputError(f"path.pieces: the last piece ends at r = {end!r}, not 1")
+    return Path(pieces)
+
+
+def check_knots(path):
+    """theta and its first three r-derivatives agree at every knot (1e-9 relative to max(1, the
+    larger magnitude)), from each side's own polynomial at u = 1 and u = 0."""
+    worst, where = 0.0, None
+    for (b0, e0, left), (b1, e1, right) in zip(path.pieces, path.pieces[1:]):
+        for k in range(path.n):
+            for d in range(4):
+                a, b = poly(left[k], 1.0, d) / (e0 - b0) ** d, poly(right[k], 0.0, d) / (e1 - b1) ** d
+                err = abs(a - b) / max(1.0, abs(a), abs(b))
+                if err > worst:
+                    worst, where = err, f"r = {b1!r}, joint {k + 1}, derivative {d}: {a!r} vs {b!r}"
+    report(worst <= 1e-9, "knot continuity",
+           f"{len(path.pieces) - 1} knots at r = {path.knots()}; theta and d1..d3 in r agree, worst relative "
+           f"jump {worst:.1e} (tol 1e-9)" + (f" at {where}" if where else ""))
+
+
 def golden_max(f, a, b, iters=60):
     """Maximise f on [a, b] (assumed unimodal there: a grid cell pair around a local max)."""
     g = (math.sqrt(5) - 1) / 2
@@ -255,10 +333,10 @@ def torque(scene, q, qd, qdd, h=FD_STEP):
     return tau
 
 
-def state(coeffs, T, r):
-    q = [poly(c, r) for c in coeffs]
-    qd = [poly(c, r, 1) / T for c in coeffs]
-    qdd = [poly(c, r, 2) / T ** 2 for c in coeffs]
+def state(path, T, r):
+    q = [path.value(k, r) for k in range(path.n)]
+    qd = [path.value(k, r, 1) / T for k in range(path.n)]
+    qdd = [path.value(k, r, 2) / T ** 2 for k in range(path.n)]
     return q, qd, qdd
 
 
@@ -316,34 +394,48 @@ def clearance(scene, q):
 
 def check_success(scene, res, outdir):
     links, n = scene["links"], len(scene["links"])
-    coeffs = [[float(v) for v in row] for row in res["path"]["coefficients"]]
+    path = read_path(res, n)   # its shape and tiling (else unreadable input)
     T = float(res["trajectory"]["duration"])
-    report(len(coeffs) == n and all(len(c) == 8 for c in coeffs), "coefficients shape",
-           f"{len(coeffs)} rows of {[len(c) for c in coeffs]} for {n} links")
+    one = len(path.pieces) == 1
+    if one:
+        report(True, "coefficients shape", f"{n} rows of {[8] * n} for {n} links")
+    else:
+        report(True, "pieces shape", f"{len(path.pieces)} pieces of {n} rows of 8 for {n} links, tiling [0, 1] "
+               f"with ends at r = {[p[0] for p in path.pieces] + [1.0]} (tol 1e-12)")
     report(res.get("scene") == scene["name"], "scene name", f"{res.get('scene')!r} vs {scene['name']!r}")
     lo, hi = (float(v) for v in scene["duration_range"])
     report(T > 0 and lo <= T <= hi, "duration in range", f"T = {T!r}, duration_range [{lo}, {hi}]")
-    clo, chi = (float(v) for v in scene["coefficient_range"])
-    report(all(clo <= c[6] <= chi and clo <= c[7] <= chi for c in coeffs), "a6, a7 in coefficient_range",
-           f"[{clo}, {chi}]")
+    if one:
+        coeffs = path.pieces[0][2]
+        clo, chi = (float(v) for v in scene["coefficient_range"])
+        report(all(clo <= c[6] <= chi and clo <= c[7] <= chi for c in coeffs), "a6, a7 in coefficient_range",
+               f"[{clo}, {chi}]")
+    else:
+        print(f"INFO {len(path.pieces)} pieces; coefficient_range bounds the one-piece path's a6, a7 only")
+        check_knots(path)
 
     # Boundary conditions, tolerance 1e-9 relative to the size of the terms summed (abs below 1).
     worst = 0.0
-    for k, c in enumerate(coeffs):
-        for val, want, terms in ((c[0], scene["start"][k], [c[0]]), (sum(c), scene["goal"][k], c),
-                                 (c[1], 0.0, [c[1]]), (2 * c[2], 0.0, [c[2]]),
-                                 (poly(c, 1.0, 1), 0.0, [i * c[i] for i in range(8)]),
-                                 (poly(c, 1.0, 2), 0.0, [i * (i - 1) * c[i] for i in range(8)])):
+    first, last = path.pieces[0], path.pieces[-1]
+    for k in range(n):
+        c0, c1 = first[2][k], last[2][k]
+        l0, l1 = first[1] - first[0], last[1] - last[0]
+        for val, want, terms in ((c0[0], scene["start"][k], [c0[0]]), (sum(c1), scene["goal"][k], c1),
+                                 (c0[1] / l0, 0.0, [c0[1] / l0]), (2 * c0[2] / l0 ** 2, 0.0, [c0[2] / l0 ** 2]),
+                                 (poly(c1, 1.0, 1) / l1, 0.0, [i * c1[i] / l1 for i in range(8)]),
+                                 (poly(c1, 1.0, 2) / l1 ** 2, 0.0, [i * (i - 1) * c1[i] / l1 ** 2 for i in range(8)])):
             worst = max(worst, abs(val - want) / max(1.0, sum(abs(t) for t in terms)))
-    report(worst <= 1e-9 and all(c[1] == 0 and c[2] == 0 for c in coeffs), "boundary conditions",
-           f"theta(0)=start, theta(1)=goal, zero r-velocity/acceleration at both ends, a1=a2=0; "
-           f"worst scaled residual {worst:.2e} (tol 1e-9)")
+    # The one-piece path has a1 = a2 = 0 exactly (the contract's form); pieces only to 1e-9.
+    exact = not one or all(c[1] == 0 and c[2] == 0 for c in path.pieces[0][2])
+    report(worst <= 1e-9 and exact, "boundary conditions",
+           f"theta(0)=start, theta(1)=goal, zero r-velocity/acceleration at both ends"
+           f"{', a1=a2=0' if one else ''}; worst scaled residual {worst:.2e} (tol 1e-9)")
 
     # Joint limits: 20001 points plus golden refinement of the extremes.
-    for k, c in enumerate(coeffs):
+    for k in range(n):
         jl, jh = links[k]["limits"]
-        top = grid_max(lambda r: poly(c, r), 20001)[0]
-        bot = -grid_max(lambda r: -poly(c, r), 20001)[0]
+        top = grid_max(lambda r: path.value(k, r), 20001)[0]
+        bot = -grid_max(lambda r: -path.value(k, r), 20001)[0]
         report(jl - 1e-12 <= bot and top <= jh + 1e-12, f"joint {k + 1} limits",
                f"theta in [{bot:.12g}, {top:.12g}], limits [{jl:.12g}, {jh:.12g}]")
 
@@ -351,8 +443,8 @@ def check_success(scene, res, outdir):
     # to rounding; claimed peaks must agree within 1e-6 relative.
     peaks = res["trajectory"]["peak"]
     for d, key, lim in ((1, "velocity", "vmax"), (2, "acceleration", "amax"), (3, "jerk", "jmax")):
-        for k, c in enumerate(coeffs):
-            mine = grid_max(lambda r: abs(poly(c, r, d)), 20001)[0] / T ** d
+        for k in range(n):
+            mine = grid_max(lambda r: abs(path.value(k, r, d)), 20001)[0] / T ** d
             limit = links[k][lim]
             claimed = float(peaks[key][k])
             report(mine <= limit * (1 + 1e-9), f"{key} joint {k + 1} limit",
@@ -361,12 +453,12 @@ def check_success(scene, res, outdir):
                    f"claimed {claimed:.10g} vs measured {mine:.10g}, rel diff {rel_diff(claimed, mine):.1e} (tol 1e-6)")
 
     # Torque: own Lagrangian dynamics on 2001 points of r, refined near the maxima.
-    tau_at = lambda r: torque(scene, *state(coeffs, T, r))
+    tau_at = lambda r: torque(scene, *state(path, T, r))
     grid = [tau_at(i / 2000) for i in range(2001)]
     for k in range(n):
         mine, rk = grid_max(lambda r: abs(tau_at(r)[k]), 2001, [abs(t[k]) for t in grid])
         # Estimate the finite-difference error honestly: same point with step 2h.
-        fd_err = abs(abs(torque(scene, *state(coeffs, T, rk), h=2 * FD_STEP)[k]) - mine)
+        fd_err = abs(abs(torque(scene, *state(path, T, rk), h=2 * FD_STEP)[k]) - mine)
         limit, claimed = links[k]["tmax"], float(peaks["torque"][k])
         report(mine <= limit * (1 + 1e-7), f"torque joint {k + 1} limit",
                f"peak {mine:.10g} at r={rk:.6f} <= {limit:g} (margin 1e-7 rel)")
@@ -380,7 +472,7 @@ def check_success(scene, res, outdir):
         report(res.get("clearance") is None, "clearance", f"no obstacles, claimed {res.get('clearance')!r} (want null)")
     else:
         N = 20001
-        f = lambda r: -clearance(scene, [poly(c, r) for c in coeffs])
+        f = lambda r: -clearance(scene, [path.value(k, r) for k in range(n)])
         best, rb = grid_max(f, N)   # refines every grid local minimum close to the smallest
         best = -best
         report(best > 0, "collision free", f"smallest sampled clearance {best:.9g} m at r~{rb:.6f} (20001 samples + refinement)")
@@ -394,12 +486,16 @@ def check_success(scene, res, outdir):
                f"claimed - measured = {float(claimed or 0) - best:.2e} m (must be <= +1e-6 and >= -1e-3: "
                f"sampling only overestimates the true minimum)")
 
-    # Path fitness: composite Simpson on 20000 intervals (integrand smooth; error << 1e-4).
-    m = 20000
+    # Path fitness: composite Simpson on 20000 intervals in all, per piece (the integrand is
+    # smooth within each; error << 1e-4).
     fk = []
-    for c in coeffs:
-        g = lambda r: math.sqrt(1 + poly(c, r, 1) ** 2)
-        fk.append(sum((1 if i in (0, m) else 4 if i % 2 else 2) * g(i / m) for i in range(m + 1)) / (3 * m))
+    for k in range(n):
+        f = 0.0
+        for b, e, rows in path.pieces:
+            m = max(2, 2 * round(10000 * (e - b)))
+            g = lambda u: math.sqrt(1 + (poly(rows[k], u, 1) / (e - b)) ** 2)
+            f += (e - b) * sum((1 if i in (0, m) else 4 if i % 2 else 2) * g(i / m) for i in range(m + 1)) / (3 * m)
+        fk.append(f)
     claimed_f = float(res["path"]["fitness"])
     report(rel_diff(claimed_f, 1 / sum(fk)) <= 1e-4, "path fitness",
            f"claimed {claimed_f:.10g} vs {1 / sum(fk):.10g}, rel diff {rel_diff(claimed_f, 1 / sum(fk)):.1e} (tol 1e-4)")
@@ -418,15 +514,15 @@ def check_success(scene, res, outdir):
     report(rel_diff(claimed_f2, F2) <= 1e-4, "trajectory fitness",
            f"claimed {claimed_f2:.10g} vs {F2:.10g} (a={a}, samples={s}, S={S:.8g}), rel diff {rel_diff(claimed_f2, F2):.1e} (tol 1e-4)")
 
-    check_csv(scene, coeffs, T, os.path.join(outdir, "trajectory.csv"))
+    check_csv(scene, path, T, os.path.join(outdir, "trajectory.csv"))
 
 
-def check_csv(scene, coeffs, T, path):
-    n = len(coeffs)
-    if not os.path.exists(path):
+def check_csv(scene, path, T, csv_file):
+    n = path.n
+    if not os.path.exists(csv_file):
         print("SKIP trajectory.csv: not present beside result.json")
         return
-    with open(path, newline="") as f:
+    with open(csv_file, newline="") as f:
         rows = list(csv.reader(f))
     want = (["t"] + [f"{q}_{k}" for q in ("theta", "velocity", "acceleration", "jerk", "torque")
                      for k in range(1, n + 1)] + ["x_ee", "y_ee"])
@@ -440,10 +536,10 @@ def check_csv(scene, coeffs, T, path):
     kin_err = tau_err = ee_err = 0.0
     for row in data:
         r = row[0] / T
-        mine = [poly(c, r, d) / T ** d for d in range(4) for c in coeffs]
+        mine = [path.value(k, r, d) / T ** d for d in range(4) for k in range(n)]
         for v, w in zip(row[1:1 + 4 * n], mine):
             kin_err = max(kin_err, abs(v - w) / max(1.0, abs(w)))
-        tau = torque(scene, *state(coeffs, T, r))
+        tau = torque(scene, *state(path, T, r))
         for k, (v, w) in enumerate(zip(row[1 + 4 * n:1 + 5 * n], tau)):
             tau_err = max(tau_err, abs(v - w) / max(abs(w), 1e-3 * scene["links"][k]["tmax"]))
         ee = joints_xy(scene, mine[:n])[0][-1]
@@ -464,8 +560,12 @@ def main(argv):
             res = json.load(f)
         for key in ("scene", "status", "seed", "path", "trajectory", "clearance"):
             res[key]
-        for key in ("coefficients", "fitness", "joint_distance", "escape_generation", "history"):
+        for key in ("fitness", "joint_distance", "escape_generation", "history"):
             res["path"][key]
+        if res["status"] == "success":
+            read_path(res, len(scene["links"]))   # exactly one of coefficients / pieces, well tiled
+        elif "coefficients" not in res["path"] and "pieces" not in res["path"]:
+            raise KeyError("coefficients")
         for key in ("duration", "fitness", "peak"):
             res["trajectory"][key]
     except (InputError, OSError, ValueError, KeyError, TypeError) as e:

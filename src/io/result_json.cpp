@@ -28,10 +28,26 @@ json individual_json(const std::optional<Individual>& i) {
   return {{"generation", i->generation}, {"fitness", i->fitness}, {"genes", i->genes}};
 }
 
-json rows_json(const JointPath& path) {
+json rows_json(const std::vector<Coefficients>& joints) {
   json rows = json::array();
-  for (const Coefficients& c : path.joints()) rows.push_back(c);
+  for (const Coefficients& c : joints) rows.push_back(c);
   return rows;
+}
+
+// A piecewise path as `pieces` (formats.md): each interval of r and its rows in its own u.
+json pieces_json(const JointPath& path) {
+  json pieces = json::array();
+  for (const PathPiece& p : path.pieces)
+    pieces.push_back({{"r", {p.begin, p.end}}, {"coefficients", rows_json(p.joints)}});
+  return pieces;
+}
+
+// Exactly one of `coefficients` (the one-piece path, as it always was) and `pieces`.
+void put_path(json& out, const JointPath& path) {
+  if (path.piecewise())
+    out["pieces"] = pieces_json(path);
+  else
+    out["coefficients"] = rows_json(path.joints());
 }
 
 json settings_json(const Options& options) {
@@ -50,9 +66,9 @@ json settings_json(const Options& options) {
 
 json path_json(const Result& r) {
   const PathReport& p = r.path;
-  json out =
-      p.path ? json{{"coefficients", rows_json(*p.path)}, {"fitness", p.fitness}, {"joint_distance", p.joint_distance}}
-             : json{{"coefficients", nullptr}, {"fitness", 0.0}, {"joint_distance", nullptr}};
+  json out = p.path ? json{{"fitness", p.fitness}, {"joint_distance", p.joint_distance}}
+                    : json{{"coefficients", nullptr}, {"fitness", 0.0}, {"joint_distance", nullptr}};
+  if (p.path) put_path(out, *p.path);
   out["escape_generation"] = p.escape_generation() ? json(*p.escape_generation()) : json(nullptr);
   out["history"] = p.history;
   out["escape"] = individual_json(p.escape);
@@ -195,21 +211,41 @@ Status read_status(const JsonReader& in, const json& j) {
   in.fail("status", "unknown status '" + s + "'");
 }
 
-JointPath read_rows(const JsonReader& in, const json& rows, const Problem& problem) {
-  if (!rows.is_array() || rows.empty()) in.fail("path.coefficients", "expected a list of rows");
+// One row of 8 numbers per joint of the problem, under `key`.
+std::vector<Coefficients> read_rows(const JsonReader& in, const json& rows, const std::string& key,
+                                    const Problem& problem) {
+  if (!rows.is_array() || rows.empty()) in.fail(key, "expected a list of rows");
   if (rows.size() != problem.robot.links.size())
-    in.fail("path.coefficients", std::to_string(rows.size()) + " rows but the scene's arm has " +
-                                     std::to_string(problem.robot.dof()) + " joints");
+    in.fail(key, std::to_string(rows.size()) + " rows but the scene's arm has " + std::to_string(problem.robot.dof()) +
+                     " joints");
   std::vector<Coefficients> joints;
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const std::string key = "path.coefficients[" + std::to_string(k) + "]";
-    const std::vector<double> row = in.numbers(rows[k], key);
-    if (row.size() != 8) in.fail(key, "expected 8 coefficients (a0 .. a7)");
+    const std::string row_key = key + "[" + std::to_string(k) + "]";
+    const std::vector<double> row = in.numbers(rows[k], row_key);
+    if (row.size() != 8) in.fail(row_key, "expected 8 coefficients (a0 .. a7)");
     Coefficients c{};
     std::copy(row.begin(), row.end(), c.begin());
     joints.push_back(c);
   }
-  return JointPath::single(std::move(joints));
+  return joints;
+}
+
+// `pieces`: each {"r": [begin, end], "coefficients": rows in the piece's own u}, together a
+// valid tiling of [0, 1] with C3 knots (path_defect).
+JointPath read_pieces(const JsonReader& in, const json& pieces, const Problem& problem) {
+  if (!pieces.is_array() || pieces.empty()) in.fail("path.pieces", "expected a list of pieces");
+  JointPath path;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const std::string key = "path.pieces[" + std::to_string(i) + "]";
+    if (!pieces[i].is_object()) in.fail(key, "expected {\"r\": [begin, end], \"coefficients\": [...]}");
+    const std::vector<double> r = in.numbers(in.member(pieces[i], "r", key + ".r"), key + ".r");
+    if (r.size() != 2) in.fail(key + ".r", "expected [begin, end]");
+    const json& rows = in.member(pieces[i], "coefficients", key + ".coefficients");
+    path.pieces.push_back({r[0], r[1], read_rows(in, rows, key + ".coefficients", problem)});
+  }
+  if (const std::string defect = path_defect(path, problem.robot.dof()); !defect.empty())
+    in.fail("path.pieces", defect);
+  return path;
 }
 
 // A per-joint list must have one value per joint of the problem.
@@ -224,7 +260,11 @@ std::vector<double> per_joint(const JsonReader& in, const json& j, const std::st
 void read_path(const JsonReader& in, const json& j, const Problem& problem, PathReport& p) {
   static const json none = json::object();
   const json& path = j.contains("path") && j["path"].is_object() ? j["path"] : none;
-  if (const json* rows = in.find(path, "coefficients")) p.path = read_rows(in, *rows, problem);
+  const json* rows = in.find(path, "coefficients");
+  const json* pieces = in.find(path, "pieces");
+  if (rows && pieces) in.fail("path.pieces", "given together with path.coefficients; a path has one or the other");
+  if (rows) p.path = JointPath::single(read_rows(in, *rows, "path.coefficients", problem));
+  if (pieces) p.path = read_pieces(in, *pieces, problem);
   p.fitness = std::numeric_limits<double>::quiet_NaN();  // not claimed unless given
   if (const json* v = in.find(path, "fitness")) p.fitness = in.number(*v, "path.fitness");
   if (const json* v = in.find(path, "joint_distance"))
@@ -357,7 +397,7 @@ Result from_json(std::string_view text, const Problem& problem, const std::strin
   r.status = read_status(in, j);
   read_rest(in, j, r);
   read_path(in, j, problem, r.path);
-  if (r.success() && !r.path.path) in.fail("path.coefficients", "missing");
+  if (r.success() && !r.path.path) in.fail("path.coefficients", "missing (a path needs it or path.pieces)");
   if (const auto duration = read_duration(in, j, problem, r))
     r.trajectory.emplace(problem.robot, *r.path.path, *duration);
   return r;
