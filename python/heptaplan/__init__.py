@@ -38,6 +38,7 @@ from ._heptaplan import (
     Optimizer,
     Options,
     PathOptions,
+    PathPiece,
     PathReport,
     Peaks,
     Polygon,

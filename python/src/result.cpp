@@ -56,30 +56,108 @@ void check_joint(const JointPath& path, int joint, int derivative) {
     throw py::value_error("derivative must be in 0 .. 7, got " + std::to_string(derivative));
 }
 
-py::array_t<double> coefficients_of(const JointPath& path) {
-  py::array_t<double> out({static_cast<py::ssize_t>(path.dof()), py::ssize_t{8}});
+py::array_t<double> rows_of(const std::vector<Coefficients>& joints) {
+  py::array_t<double> out({static_cast<py::ssize_t>(joints.size()), py::ssize_t{8}});
   double* o = out.mutable_data();
-  for (const Coefficients& c : path.joints()) o = std::copy(c.begin(), c.end(), o);
+  for (const Coefficients& c : joints) o = std::copy(c.begin(), c.end(), o);
   return out;
 }
 
-JointPath path_of(py::handle coefficients) {
-  const auto a = to_array(coefficients, "JointPath: coefficients");
+// The one-piece path's rows; a piecewise path has none that would mean anything on their own.
+py::array_t<double> coefficients_of(const JointPath& path) {
+  if (path.piecewise())
+    throw py::value_error("JointPath.joints: a piecewise path (" + std::to_string(path.pieces.size()) +
+                          " pieces) has no single row per joint; use JointPath.pieces");
+  return rows_of(path.joints());
+}
+
+std::vector<Coefficients> rows_from(py::handle coefficients, const std::string& what) {
+  const auto a = to_array(coefficients, what);
   if (a.ndim() != 2 || a.shape(1) != 8)
-    throw py::value_error("JointPath: coefficients must have shape (dof, 8): a0 .. a7 of each joint");
+    throw py::value_error(what + " must have shape (dof, 8): a0 .. a7 of each joint");
   std::vector<Coefficients> joints;
   for (py::ssize_t k = 0; k < a.shape(0); ++k) {
     Coefficients c;
     std::copy(a.data(k, 0), a.data(k, 0) + 8, c.begin());
     joints.push_back(c);
   }
-  return JointPath::single(std::move(joints));
+  return joints;
+}
+
+JointPath path_of(py::handle coefficients) {
+  return JointPath::single(rows_from(coefficients, "JointPath: coefficients"));
+}
+
+// A piecewise path from PathPieces, refused (ValueError) unless it is a valid tiling with C3
+// knots (path_defect). The boundary conditions are the planner's and verify()'s to check.
+JointPath path_of_pieces(const std::vector<PathPiece>& pieces) {
+  JointPath path{pieces};
+  if (const std::string defect = path_defect(path, path.dof()); !defect.empty())
+    throw py::value_error("JointPath.from_pieces: " + defect);
+  return path;
+}
+
+// Pickled as the coefficients (a one-piece path, as always) or a list of (begin, end, rows).
+py::object path_state(const JointPath& p) {
+  if (!p.piecewise()) return coefficients_of(p);
+  py::list pieces;
+  for (const PathPiece& piece : p.pieces) pieces.append(py::make_tuple(piece.begin, piece.end, rows_of(piece.joints)));
+  return pieces;
+}
+
+JointPath path_from_state(const py::object& state) {
+  if (!py::isinstance<py::list>(state)) return path_of(state);
+  std::vector<PathPiece> pieces;
+  for (py::handle t : state.cast<py::list>()) {
+    if (!py::isinstance<py::tuple>(t) || py::len(t) != 3)
+      throw py::value_error("JointPath: a pickled piecewise path is a list of (begin, end, coefficients)");
+    const auto piece = t.cast<py::tuple>();
+    pieces.push_back({to_number(piece[0], "JointPath: begin"), to_number(piece[1], "JointPath: end"),
+                      rows_from(piece[2], "JointPath: pieces")});
+  }
+  return path_of_pieces(pieces);
+}
+
+void bind_path_piece(py::module_& m) {
+  py::class_<PathPiece>(m, "PathPiece",
+                        "One interval [begin, end] of r of a piecewise JointPath and its polynomials, in the piece's "
+                        "own u = (r - begin) / (end - begin): coefficients of shape (dof, 8), ascending powers of u.")
+      .def(py::init([](double begin, double end, py::handle coefficients) {
+             return PathPiece{begin, end, rows_from(coefficients, "PathPiece: coefficients")};
+           }),
+           py::arg("begin"), py::arg("end"), py::arg("coefficients"))
+      .def_readonly("begin", &PathPiece::begin)
+      .def_readonly("end", &PathPiece::end)
+      .def_property_readonly(
+          "coefficients", [](const PathPiece& p) { return rows_of(p.joints); }, "shape (dof, 8), powers of u")
+      .def(py::pickle([](const PathPiece& p) { return py::make_tuple(p.begin, p.end, rows_of(p.joints)); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 3) throw py::value_error("PathPiece: pickled as (begin, end, coefficients)");
+                        return PathPiece{to_number(t[0], "PathPiece: begin"), to_number(t[1], "PathPiece: end"),
+                                         rows_from(t[2], "PathPiece: coefficients")};
+                      }))
+      .def("__repr__", [](const PathPiece& p) {
+        return "PathPiece(begin=" + py::repr(py::float_(p.begin)).cast<std::string>() +
+               ", end=" + py::repr(py::float_(p.end)).cast<std::string>() + ", dof=" + std::to_string(p.joints.size()) +
+               ")";
+      });
+}
+
+std::string path_repr(const JointPath& p) {
+  std::string out = "JointPath(dof=" + std::to_string(p.dof());
+  if (p.piecewise()) out += ", pieces=" + std::to_string(p.pieces.size());
+  return out + ")";
 }
 
 void bind_joint_path(py::module_& m) {
   py::class_<JointPath>(m, "JointPath",
-                        "One 7th-degree polynomial of normalised time r in [0, 1] per joint (coefficients a0 .. a7).")
-      .def(py::init(&path_of), py::arg("coefficients"), "From an array of shape (dof, 8).")
+                        "Per joint, one 7th-degree polynomial of normalised time r in [0, 1] (coefficients a0 .. a7), "
+                        "or a chain of them over consecutive intervals of r joined with continuous angle, velocity, "
+                        "acceleration and jerk (pieces).")
+      .def(py::init(&path_of), py::arg("coefficients"), "The one-piece path from an array of shape (dof, 8).")
+      .def_static("from_pieces", &path_of_pieces, py::arg("pieces"),
+                  "A piecewise path from PathPieces that tile [0, 1] in order with C3 knots (within 1e-12 and "
+                  "1e-9, as result.json asks); raises ValueError naming the defect otherwise.")
       .def_static(
           "from_genes",
           [](py::handle start, py::handle goal, py::handle genes) {
@@ -94,8 +172,13 @@ void bind_joint_path(py::module_& m) {
           },
           py::arg("start"), py::arg("goal"), py::arg("genes"),
           "The path with these ends and genes (a6_1, a7_1, a6_2, a7_2, ...), the paper's chromosome.")
-      .def_property_readonly("joints", &coefficients_of, "coefficients, shape (dof, 8)")
+      .def_property_readonly("joints", &coefficients_of,
+                             "coefficients, shape (dof, 8), of a one-piece path (ValueError for a piecewise one)")
       .def_property_readonly("dof", &JointPath::dof)
+      .def_readonly("pieces", &JointPath::pieces, "the PathPieces (one, [0, 1], for the paper's path)")
+      .def_property_readonly("piecewise", &JointPath::piecewise, "more than one piece")
+      .def_property_readonly(
+          "knots", [](const JointPath& p) { return array_of(p.knots()); }, "r where pieces meet (empty for one piece)")
       .def(
           "value",
           [](const JointPath& p, int joint, double r, int derivative) {
@@ -129,9 +212,8 @@ void bind_joint_path(py::module_& m) {
             return p.range(joint);
           },
           py::arg("joint"), "Exact (minimum, maximum) of joint's angle over r in [0, 1].")
-      .def(py::pickle([](const JointPath& p) { return py::object(coefficients_of(p)); },
-                      [](const py::object& coefficients) { return path_of(coefficients); }))
-      .def("__repr__", [](const JointPath& p) { return "JointPath(dof=" + std::to_string(p.dof()) + ")"; });
+      .def(py::pickle(&path_state, &path_from_state))
+      .def("__repr__", &path_repr);
 }
 
 void bind_trajectory(py::module_& m) {
@@ -329,6 +411,7 @@ Result plan_problem(const Problem& problem, const std::optional<Options>& option
 }  // namespace
 
 void bind_result(py::module_& m) {
+  bind_path_piece(m);
   bind_joint_path(m);
   bind_trajectory(m);
   bind_reports(m);

@@ -179,7 +179,9 @@ calls = [
     lambda v: h.Problem(robot=v), lambda v: h.Options(seed=v), lambda v: h.Options(path=v),
     lambda v: h.Options(duration={"range": v}), lambda v: h.plan(v), lambda v: h.plan(good, v),
     lambda v: h.plan(good, seed=v), lambda v: h.load_scene(v), lambda v: h.parse_scene(v),
-    lambda v: h.JointPath(v), lambda v: h.joint_positions(good.robot, v), lambda v: h.arm_clearance(good.robot, h.World(), v),
+    lambda v: h.JointPath(v), lambda v: h.JointPath.from_pieces(v), lambda v: h.JointPath.from_pieces([v]),
+    lambda v: h.PathPiece(v, 1.0, np.zeros((1, 8))), lambda v: h.PathPiece(0.0, 1.0, v),
+    lambda v: h.JointPath.__new__(h.JointPath).__setstate__(v), lambda v: h.joint_positions(good.robot, v), lambda v: h.arm_clearance(good.robot, h.World(), v),
     lambda v: h.inverse_kinematics(h.Robot(links=[link] * 3), v, 0.0), lambda v: h.Result.from_json(v, good),
     lambda v: h.study_csv_header(v), lambda v: h.trajectory_csv(v), lambda v: h.verify(good, v),
 ]
