@@ -112,7 +112,17 @@ TextMark peak_note(const std::vector<LimitShare>& peaks, const Quantity& quantit
               kSmall, Anchor::end, share <= 1.0 ? kMuted : kOkabeIto[1], "panel-peak");
 }
 
-Group panel(const Robot& robot, int q, const Curves& c, const std::vector<LimitShare>& peaks, double t, double top) {
+constexpr Rgb kKnot = kMuted;
+const std::vector<double> kKnotDash{2, 3};
+
+// A piecewise path's knots: a thin dashed vertical line across the panel at each t = r T.
+void draw_knots(Group& g, const Axes& a, const std::vector<double>& knots, double t) {
+  for (double r : knots)
+    g.marks.push_back(line({{a.x(r * t), a.top}, {a.x(r * t), a.bottom()}}, kKnot, 0.9, "knot", kKnotDash));
+}
+
+Group panel(const Robot& robot, int q, const Curves& c, const std::vector<LimitShare>& peaks, double t, double top,
+            const std::vector<double>& knots) {
   const Quantity& quantity = kQuantities[q];
   const int n = robot.dof();
   // The range holds every curve and every limit, so a glance shows how close each comes.
@@ -129,6 +139,7 @@ Group panel(const Robot& robot, int q, const Curves& c, const std::vector<LimitS
   label_y(g, a, quantity.label);
   if (q == 4) label_x(g, a, "time (s)");
   g.marks.push_back(peak_note(peaks, quantity, top - 7));
+  draw_knots(g, a, knots, t);
   // Limits first, so the curves are drawn over them. Each joint's dashes are shifted by one
   // dash, so limits that coincide (often the same for every joint) show every colour in turn.
   for (const auto& [v, k] : limits) {
@@ -167,12 +178,13 @@ Figure joints_figure(const Problem& s, const Result& r) {
   for (int k = 0; k < s.robot.dof(); ++k)
     entries.push_back({"joint " + std::to_string(k + 1), joint_color(k), {}, 2.0});
   entries.push_back({"limit (\u00b1)", kMuted, {6, 4}, 1.5});
+  if (path.piecewise()) entries.push_back({"knot", kKnot, kKnotDash, 0.9});
   const double top = legend(head, kLeft, 42, entries, kLeft + kWidth) + 10;
   f.groups.push_back(std::move(head));
 
   const std::vector<LimitShare> peaks = shares(s, path, t, c);
   for (int q = 0; q < 5; ++q)
-    f.groups.push_back(panel(s.robot, q, c, peaks, t, top + q * (kHeader + kHeight + kGap) + kHeader));
+    f.groups.push_back(panel(s.robot, q, c, peaks, t, top + q * (kHeader + kHeight + kGap) + kHeader, path.knots()));
   f.width = kLeft + kWidth + 28;
   f.height = top + 5 * (kHeader + kHeight) + 4 * kGap + 52;
   return f;

@@ -18,6 +18,7 @@ using namespace plot;
 constexpr int kInstants = 10, kTraceSamples = 241;
 constexpr Rgb kObstacleFill = rgb(0xc9c9c9), kObstacleEdge = rgb(0x808080), kTrace = kOkabeIto[1];
 constexpr Rgb kLight = rgb(0x9dbad6), kDark = rgb(0x0b3050);  // the arm at the start and at the goal
+constexpr Rgb kKnotArm = kOkabeIto[3];                        // the arm where two pieces of a path meet
 
 Rgb mix(const Rgb& a, const Rgb& b, double u) {
   auto c = [u](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>(std::lround(x + u * (y - x))); };
@@ -64,6 +65,7 @@ Group header(const Problem& s, const Result& r, bool has_path, double left, doub
       std::snprintf(arm_label, sizeof arm_label, "arm at %d instants", kInstants);
     entries.push_back({arm_label, kDark, {}, 3.0});
     entries.push_back({"end-effector path", kTrace, {}, 2.0});
+    if (r.path.path->piecewise()) entries.push_back({"arm at a knot (pieces meet)", kKnotArm, {}, 2.0});
   } else {
     entries.push_back({"start and goal poses", kDark, {}, 3.0});
   }
@@ -133,6 +135,8 @@ Figure motion_figure(const Problem& s, const Result& r) {
     const bool end = i == 0 || i == instants - 1;
     draw_arm(arm, a, s, pose(s, p, u), mix(kLight, kDark, u), end ? 3.0 : 2.0, end ? "arm-end" : "arm");
   }
+  if (p)
+    for (double r_knot : p->knots()) draw_arm(arm, a, s, pose(s, p, r_knot), kKnotArm, 2.0, "arm-knot");
   const Point base = a.at(s.robot.base.x(), s.robot.base.y());
   arm.marks.push_back(PathMark{{{base.x - 7, base.y + 8}, {base.x + 7, base.y + 8}, {base.x, base.y}},
                                true,

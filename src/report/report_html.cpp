@@ -134,12 +134,21 @@ std::string verdict(const Problem& s, const Result& r, const std::vector<LimitSh
          "</p>\n";
 }
 
+// "N pieces, knots at r = a, b, ...": where the polynomials of a piecewise path meet.
+std::string pieces_text(const JointPath& path) {
+  std::string out = std::to_string(path.pieces.size()) + " pieces, knots at r = ";
+  const std::vector<double> knots = path.knots();
+  for (std::size_t i = 0; i < knots.size(); ++i) out += (i ? ", " : "") + format("%.4g", knots[i]);
+  return out;
+}
+
 std::string summary_table(const Problem& s, const Result& r) {
   std::string out = "<table class=\"summary\"><caption>The plan</caption><tbody>\n";
   const bool has_path = r.path.path.has_value();
   out += row("status", "<code>" + html(to_string(r.status)) + "</code>");
   out += row("duration T", r.trajectory ? format("%.4f s", r.trajectory->duration()) : "none");
   if (has_path) out += row("path fitness (Eq. 8)", format("%.6f", r.path.fitness));
+  if (has_path && r.path.path->piecewise()) out += row("path", pieces_text(*r.path.path));
   if (r.trajectory) out += row("trajectory fitness F2 (Eq. 11)", format("%.6f", r.duration.fitness));
   const auto& clearance = r.certificates.clearance;
   out += row("certified clearance", clearance         ? format("%.6f m", *clearance)
