@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <random>
 #include <sstream>
 
 using namespace heptaplan;
@@ -239,3 +240,104 @@ TEST_F(TempDir, TheIndependentCheckerAcceptsPiecesAndRejectsBrokenOnes) {
   EXPECT_EQ(check(dir_ / "bad/result.json"), 1) << read(dir_ / "check.txt");
 }
 #endif
+
+// Whatever is put in place of any part of `pieces`, reading ends in a Result or a ResultError.
+TEST(ResultPieces, AnyMalformedPieceIsAResultErrorNeverACrash) {
+  const Scene& s = scene("paper_case_1");
+  const json good = json::parse(to_json(piecewise_result()));
+  const std::vector<json> values = {nullptr,
+                                    "x",
+                                    -1,
+                                    0,
+                                    1e308,
+                                    -1e308,
+                                    0.5,
+                                    true,
+                                    json::array(),
+                                    json::object(),
+                                    json::array({0.0}),
+                                    json::array({json::array()}),
+                                    json::array({0.0, 1.0, 2.0})};
+  std::mt19937_64 rng(3);
+  int refused = 0, read = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    json j = good;
+    json* at = &j["path"]["pieces"];
+    // Walk down a random route into the pieces, then replace or remove what is there.
+    for (int depth = static_cast<int>(rng() % 4); depth > 0 && (at->is_array() || at->is_object()) && !at->empty();
+         --depth) {
+      auto it = at->begin();
+      std::advance(it, static_cast<long>(rng() % at->size()));
+      at = &*it;
+    }
+    if (rng() % 4 == 0 && at != &j["path"]["pieces"])
+      *at = nullptr;
+    else
+      *at = values[rng() % values.size()];
+    try {
+      from_json(j.dump(), s.problem);
+      ++read;
+    } catch (const ResultError&) {
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 2500);  // nearly every change breaks the tiling, a knot or a shape
+  EXPECT_EQ(refused + read, 3000);
+}
+
+// trajectory.csv samples the Trajectory: at a knot (a row at r = 0.37 exactly, which the piece
+// that begins there evaluates) every column equals the limit from the piece that ends there.
+// The knot's jerk is changed so that the two pieces are not one polynomial cut in two.
+TEST(ResultPieces, TrajectoryCsvIsContinuousAcrossAKnot) {
+  const Result& planned = piecewise_result();
+  const Trajectory& one = *planned.trajectory;
+  const JointPath path = test_paths::cut_path(one.path(), {0.37, 0.8}, 2.0);
+  ASSERT_EQ(path_defect(path, 3), "");
+  const Trajectory trajectory(one.robot(), path, one.duration());
+  std::istringstream csv(trajectory_csv(trajectory, 101));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 101u);
+  const std::vector<double>& at = rows[37];  // r = 37 / 100 == 0.37
+  const double t = trajectory.duration();
+  ASSERT_EQ(at[0], 0.37 * t);
+  // The left piece's own polynomial at its end, u = 1, through the chain rule.
+  const PathPiece& left = path.pieces[0];
+  const double length = left.end - left.begin;
+  std::vector<double> q(3), qd(3), qdd(3), jerk(3);
+  for (int k = 0; k < 3; ++k) {
+    const Coefficients& c = left.joints[static_cast<std::size_t>(k)];
+    double v[4] = {0, 0, 0, 0};
+    for (int i = 0; i < 8; ++i) {
+      v[0] += c[static_cast<std::size_t>(i)];
+      v[1] += i * c[static_cast<std::size_t>(i)];
+      v[2] += i * (i - 1) * c[static_cast<std::size_t>(i)];
+      v[3] += i * (i - 1) * (i - 2) * c[static_cast<std::size_t>(i)];
+    }
+    q[k] = v[0];
+    qd[k] = v[1] / length / t;
+    qdd[k] = v[2] / (length * length) / (t * t);
+    jerk[k] = v[3] / (length * length * length) / (t * t * t);
+  }
+  State s;
+  const Trajectory left_only(one.robot(), JointPath::single(left.joints), t * length);  // u = t / (T L)
+  left_only.dynamics_at(1.0, s);  // the left piece alone, at its end: its torque
+  const std::vector<double>& tau = s.torque;
+  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(near(at[1 + k], q[k])) << k << ": " << at[1 + k] << " vs " << q[k];
+    EXPECT_TRUE(near(at[4 + k], qd[k])) << k << ": " << at[4 + k] << " vs " << qd[k];
+    EXPECT_TRUE(near(at[7 + k], qdd[k])) << k << ": " << at[7 + k] << " vs " << qdd[k];
+    EXPECT_TRUE(near(at[10 + k], jerk[k])) << k << ": " << at[10 + k] << " vs " << jerk[k];
+    EXPECT_TRUE(near(at[13 + k], tau[k])) << k << ": " << at[13 + k] << " vs " << tau[k];
+  }
+  // And the knot's jerk is the changed one: this is not the plan's motion.
+  EXPECT_FALSE(near(at[10], one.state(0.37 * t).jerk[0]));
+}
