@@ -20,6 +20,8 @@ _MUTED, _INK = "#666666", "#222222"
 _OBSTACLE_FILL, _OBSTACLE_EDGE, _TRACE = "#c9c9c9", "#808080", "#E69F00"
 _LIGHT, _DARK = np.array([0x9d, 0xba, 0xd6]) / 255, np.array([0x0b, 0x30, 0x50]) / 255  # the arm at start, at goal
 _SAMPLES, _INSTANTS = 241, 10
+_KNOT_ARM = "#CC79A7"  # the arm where two pieces of a piecewise path meet
+_KNOT_DASH = (0, (2, 3))
 
 # (Samples attribute, axis label, Link limit, Peaks attribute) per panel.
 _PANELS = [
@@ -92,10 +94,15 @@ def joints(result, fig=None):
         ax.set_ylabel(label)
         ax.set_title(_peak_note(result, links, peak), loc="right", fontsize="small", color=_MUTED)
         ax.grid(True, color="#e6e6e6", linewidth=0.6)
+        for r in trajectory.path.knots:  # a piecewise path: where its pieces meet, t = r T
+            ax.axvline(r * T, color=_MUTED, linewidth=0.8, linestyle=_KNOT_DASH, gid="knot")
     axes[-1].set_xlabel("time (s)")
     handles, names = axes[0].get_legend_handles_labels()
     handles.append(Line2D([], [], color=_MUTED, linestyle="--"))
     names.append("limit (±)")
+    if trajectory.path.piecewise:
+        handles.append(Line2D([], [], color=_MUTED, linewidth=0.8, linestyle=_KNOT_DASH))
+        names.append("knot")
     axes[0].legend(handles, names, loc="lower left", bbox_to_anchor=(0, 1.12), ncol=len(names), frameon=False,
                    fontsize="small")
     fig.suptitle(f"Joints: {result.problem}, T = {T:.3f} s", x=0.02, ha="left", fontweight="bold")
@@ -165,6 +172,11 @@ def motion(problem, result, ax=None):
                     zorder=2)
         ax.plot(pose[1:-1, 0], pose[1:-1, 1], "o", markersize=4, markerfacecolor="white", markeredgecolor=color,
                 zorder=3)
+    knots = result.path.path.knots if has_path else []
+    for pose in _poses(problem, result, np.asarray(knots)) if len(knots) else []:
+        for k in range(len(pose) - 1):
+            ax.plot(pose[k:k + 2, 0], pose[k:k + 2, 1], color=_KNOT_ARM, linewidth=2.0, solid_capstyle="round",
+                    zorder=2, gid="arm-knot")
     ax.plot(*problem.robot.base, marker="^", markersize=11, color=_INK, zorder=4)
 
     if has_path:
@@ -189,6 +201,9 @@ def _motion_legend(ax, problem, result, has_path):
         handles.append(Line2D([], [], color=_DARK, linewidth=3))
         names.append("end-effector path")
         handles.append(Line2D([], [], color=_TRACE, linewidth=2))
+        if result.path.path.piecewise:
+            names.append("arm at a knot (pieces meet)")
+            handles.append(Line2D([], [], color=_KNOT_ARM, linewidth=2))
     else:
         names.append("start and goal poses")
         handles.append(Line2D([], [], color=_DARK, linewidth=3))

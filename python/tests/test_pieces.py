@@ -110,11 +110,16 @@ def test_pieces_pickle_and_drive_a_trajectory(planned):
     np.testing.assert_allclose(trajectory.sample(t).torque, result.trajectory.sample(t).torque, rtol=0, atol=1e-9)
 
 
-def test_a_piecewise_result_reads_from_json(planned):
-    scene, result = planned
+def piecewise_document(result):
     document = json.loads(result.to_json())
     rows = document["path"].pop("coefficients")
     document["path"]["pieces"] = [{"r": [p.begin, p.end], "coefficients": p.coefficients.tolist()} for p in cut(rows)]
+    return document, rows
+
+
+def test_a_piecewise_result_reads_from_json(planned):
+    scene, result = planned
+    document, rows = piecewise_document(result)
     back = heptaplan.Result.from_json(json.dumps(document), scene.problem)
     assert back.path.path.piecewise and back.trajectory.path.piecewise
     np.testing.assert_array_equal(back.path.path.knots, KNOTS)
@@ -122,3 +127,29 @@ def test_a_piecewise_result_reads_from_json(planned):
     document["path"]["coefficients"] = rows
     with pytest.raises(heptaplan.ResultError, match="path.pieces: given together with path.coefficients"):
         heptaplan.Result.from_json(json.dumps(document), scene.problem)
+
+
+def test_the_matplotlib_figures_mark_the_knots(planned):
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import heptaplan.plot
+
+    scene, result = planned
+    back = heptaplan.Result.from_json(json.dumps(piecewise_document(result)[0]), scene.problem)
+    T = back.trajectory.duration
+    figure = heptaplan.plot.joints(back)
+    for ax in figure.axes:
+        knots = [line for line in ax.lines if line.get_gid() == "knot"]
+        assert [line.get_xdata()[0] for line in knots] == pytest.approx([r * T for r in KNOTS], rel=1e-12)
+    assert [t.get_text() for t in figure.axes[0].get_legend().get_texts()].count("knot") == 1
+    motion = heptaplan.plot.motion(scene.problem, back).axes[0]
+    assert len([line for line in motion.lines if line.get_gid() == "arm-knot"]) == 2 * 3
+    tip = heptaplan.joint_positions(scene.problem.robot, result.path.path.evaluate(np.array(KNOTS)))[:, -1]
+    ends = [line.get_xydata()[1] for line in motion.lines if line.get_gid() == "arm-knot"][2::3]
+    np.testing.assert_allclose(ends, tip, atol=1e-12)
+    # A one-piece result has none.
+    one = heptaplan.plot.joints(result)
+    assert not [line for ax in one.axes for line in ax.lines if line.get_gid() == "knot"]
+    assert "knot" not in [t.get_text() for t in one.axes[0].get_legend().get_texts()]
+    assert not [line for line in heptaplan.plot.motion(scene.problem, result).axes[0].lines
+                if line.get_gid() == "arm-knot"]
