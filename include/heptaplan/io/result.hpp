@@ -17,11 +17,12 @@ class ResultError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// result.json's text.
+// result.json's text; a piecewise path as path.pieces, the one-piece path as path.coefficients.
 std::string to_json(const Result& result);
 // A Result from result.json's text, for `problem` (its trajectory's robot); `source` names the
 // text in messages. Keys beyond those a checker needs are optional. Throws ResultError when the
-// text is malformed or does not fit the problem (another number of joints, say).
+// text is malformed or does not fit the problem (another number of joints, say), and for
+// path.pieces that path_defect refuses or that come with path.coefficients.
 Result from_json(std::string_view text, const Problem& problem, const std::string& source = "result.json");
 Result read_result(const std::filesystem::path& file, const Problem& problem);
 
