@@ -74,7 +74,7 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-class TempDir : public ::testing::Test {
+class PiecesOnDisk : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("heptaplan_pieces_" + std::to_string(::getpid()) + "_" +
@@ -188,7 +188,7 @@ TEST(ResultPieces, AResultWithoutAPathNeedsNeitherKey) {
   EXPECT_EQ(message(j.dump(), s.problem), "accepted");
 }
 
-TEST_F(TempDir, TheCliRefusesAMalformedPieceWithExitTwoAndItsKey) {
+TEST_F(PiecesOnDisk, TheCliRefusesAMalformedPieceWithExitTwoAndItsKey) {
   json j = json::parse(to_json(piecewise_result()));
   j["path"]["pieces"][1]["r"][0] = 0.36;
   const fs::path file = dir_ / "result.json", messages = dir_ / "messages.txt";
@@ -205,7 +205,7 @@ TEST_F(TempDir, TheCliRefusesAMalformedPieceWithExitTwoAndItsKey) {
 
 #ifdef HEPTAPLAN_CHECKER_PYTHON
 // The checker written from the contract alone evaluates the pieces (and trajectory.csv) itself.
-TEST_F(TempDir, TheIndependentCheckerAcceptsPiecesAndRejectsBrokenOnes) {
+TEST_F(PiecesOnDisk, TheIndependentCheckerAcceptsPiecesAndRejectsBrokenOnes) {
   const std::string scene_file = HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml";
   auto check = [&](const fs::path& target) {
     return system_status(std::string(HEPTAPLAN_CHECKER_PYTHON) + " " + HEPTAPLAN_SOURCE_DIR +
