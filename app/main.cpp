@@ -68,6 +68,14 @@ std::string worst_share(const std::vector<double>& peak, const Robot& robot, dou
   return buffer;
 }
 
+// What stood in the way of the closest candidate, and what to try next.
+void print_obstruction(const Obstruction& o) {
+  if (!o.closest) std::printf("  obstruction the search kept no candidate to analyse\n");
+  for (const Contact& c : o.contacts) std::printf("  obstruction %s\n", describe(c).c_str());
+  for (const JointExcursion& e : o.excursions) std::printf("  obstruction %s\n", describe(e).c_str());
+  for (const std::string& advice : o.advice) std::printf("  try       %s\n", advice.c_str());
+}
+
 void print_summary(const Problem& s, const Result& r, const fs::path& out) {
   const Options& o = r.options;
   std::printf("heptaplan: %s (%d links, %zu obstacles), seed %llu: %s\n", s.name.c_str(), s.robot.dof(),
@@ -99,6 +107,7 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
     std::printf("), %s rejected by the continuous certificate\n", counted(p.rejected, "path").c_str());
     if (r.certificates.clearance) std::printf("            certified clearance %.6f m\n", *r.certificates.clearance);
   }
+  if (p.obstruction) print_obstruction(*p.obstruction);
   const DurationReport& d = r.duration;
   if (r.trajectory) {
     std::printf("  duration  T = %.4f s, fitness F2 = %.6f (%s search; feasible T in [%.4f, %.4f] s)\n",

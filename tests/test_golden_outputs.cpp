@@ -83,6 +83,7 @@ std::string outputs(const Case& c) {
   const Result result = plan(scene.problem, scene.options);
   nlohmann::json j = nlohmann::json::parse(to_json(result));
   j.erase("timing");
+  j.erase("obstruction");  // failures only, added after these were recorded: test_obstruction.cpp checks it
   const std::string csv = result.trajectory ? fnv1a(trajectory_csv(*result.trajectory)) : std::string("-");
   return fnv1a(j.dump(2)) + "\t" + csv;
 }

@@ -28,6 +28,38 @@ struct Peaks {
   std::vector<double> velocity, acceleration, jerk, torque;
 };
 
+// What stood in the way of the closest candidate path a failed search saw (core/certify/obstruction.hpp).
+// A link's deepest point inside, or within planner.min_clearance of, one obstacle.
+struct Contact {
+  int link = 0;         // 1-based
+  int obstacle = 0;     // 0-based, in the order of the scene's `obstacles:` list
+  bool circle = false;  // the obstacle is a circle (else a polygon)
+  // m: how deep the link itself (its capsule, not grown by min_clearance) enters the obstacle;
+  // <= 0 when it only comes within min_clearance (-depth is the clearance left).
+  double depth = 0.0;
+  double r = 0.0;  // where it is deepest, in [0, 1]
+};
+
+// A joint's worst point outside its range.
+struct JointExcursion {
+  int joint = 0;        // 1-based
+  double excess = 0.0;  // rad beyond the limit, > 0
+  bool above = true;    // beyond joint_max (else below joint_min)
+  double r = 0.0;
+};
+
+struct Obstruction {
+  std::optional<JointPath> closest;        // the candidate analysed; none when the search kept none
+  std::vector<Contact> contacts;           // the deepest few, deepest first
+  std::vector<JointExcursion> excursions;  // the worst few, worst first
+  std::vector<std::string> advice;         // what to try next, most promising first
+};
+
+// "link 3 enters obstacles[2] (circle) by 12.0 mm at r = 0.410" (or "comes within 1.0 mm of ..."),
+// "joint 2 leaves its range by 0.12 rad above joint_max at r = 0.600": for summaries and reports.
+std::string describe(const Contact& contact);
+std::string describe(const JointExcursion& excursion);
+
 struct PathReport {                    // step 1
   std::optional<JointPath> path;       // the certified path, when one was found
   double fitness = 0.0;                // Eq. 8: 1 / (f_1 + ... + f_N)
@@ -45,6 +77,7 @@ struct PathReport {                    // step 1
   int restarts = 0;                        // pagmo optimizers: fresh populations after a stall
   int samples_added = 0;                   // pagmo optimizers: points of r added where contact was found
   std::optional<double> violation;         // pagmo optimizers: the best's constraint violation
+  std::optional<Obstruction> obstruction;  // status no_collision_free_path: what stood in the way
 
   // The first step (generation, start) whose best fitness is non-zero.
   std::optional<int> escape_generation() const {

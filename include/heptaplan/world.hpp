@@ -11,8 +11,17 @@ namespace heptaplan {
 struct World {
   std::vector<Polygon> polygons;
   std::vector<Circle> circles;
+  // Each obstacle's place (0-based) in the scene's `obstacles:` list: the polygons' first, then
+  // the circles'. The scene reader fills it; anything else may leave it empty (listed() then
+  // counts the polygons first, then the circles).
+  std::vector<int> order;
 
   bool empty() const { return polygons.empty() && circles.empty(); }
+  // The place in the scene's list of polygon i (circle == false) or circle i.
+  int listed(bool circle, std::size_t i) const {
+    const std::size_t at = circle ? polygons.size() + i : i;
+    return order.size() == polygons.size() + circles.size() ? order[at] : static_cast<int>(at);
+  }
 };
 
 // Clearance of each link at joint angles theta: distance to the nearest obstacle minus the

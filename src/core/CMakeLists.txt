@@ -31,6 +31,7 @@ heptaplan_component(core
     certify/torque_enclosure.cpp
     certify/torque_certificate.cpp
     certify/verify.cpp
+    certify/obstruction.cpp
     options.cpp
     result.cpp
     plan.cpp

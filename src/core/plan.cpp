@@ -1,5 +1,6 @@
 #include "heptaplan/plan.hpp"
 
+#include "core/certify/obstruction.hpp"
 #include "core/certify/torque_certificate.hpp"
 #include "core/deadline.hpp"
 #include "core/path/duration_polish.hpp"
@@ -103,7 +104,10 @@ Result plan(const Problem& problem, const Options& options) {
   if (step1.found && options.objective == Objective::time) step1 = polish_for_time(problem, options, step1, deadline);
   result.timing.path_seconds = seconds_since(start);
   record_path_search(step1, options, result.path);
-  if (!step1.found) return finish(Status::no_collision_free_path);
+  if (!step1.found) {
+    result.path.obstruction = explain_failure(problem, options, step1.closest, deadline.reached());
+    return finish(Status::no_collision_free_path);
+  }
   // Certified with the links grown by min_clearance, so the arm's own clearance is that much more.
   if (!problem.world.empty())
     result.certificates.clearance = step1.certificate.clearance_lower + options.path.min_clearance;

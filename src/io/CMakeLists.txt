@@ -5,6 +5,7 @@ heptaplan_component(io
     scene.cpp
     atomic_file.cpp
     result_json.cpp
+    obstruction_json.cpp
     trajectory_csv.cpp
     write_outputs.cpp)
 target_link_libraries(heptaplan_io PUBLIC heptaplan_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

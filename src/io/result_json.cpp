@@ -1,6 +1,7 @@
 // result.json: the Result written as the contract (formats.md) describes it, and read back.
 #include "heptaplan/io/result.hpp"
 
+#include "io/obstruction_json.hpp"
 #include "io/option_keys.hpp"
 
 #include <nlohmann/json.hpp>
@@ -318,7 +319,7 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
 }  // namespace
 
 std::string to_json(const Result& r) {
-  const json out = {
+  json out = {
       {"scene", r.problem},
       {"status", to_string(r.status)},
       {"seed", r.options.seed},
@@ -333,6 +334,7 @@ std::string to_json(const Result& r) {
        {{"path_seconds", r.timing.path_seconds},
         {"duration_seconds", r.timing.duration_seconds},
         {"total_seconds", r.timing.total_seconds}}}};
+  if (r.path.obstruction) out["obstruction"] = obstruction_json(*r.path.obstruction);  // failures only
   return out.dump(2) + "\n";
 }
 
@@ -357,6 +359,7 @@ Result from_json(std::string_view text, const Problem& problem, const std::strin
   r.status = read_status(in, j);
   read_rest(in, j, r);
   read_path(in, j, problem, r.path);
+  r.path.obstruction = read_obstruction(j, problem, source);
   if (r.success() && !r.path.path) in.fail("path.coefficients", "missing");
   if (const auto duration = read_duration(in, j, problem, r))
     r.trajectory.emplace(problem.robot, *r.path.path, *duration);

@@ -291,18 +291,22 @@ Circle read_circle(const Reader& r) {
 
 World read_world(const Reader& r) {
   World world;
+  std::vector<int> circles;  // the circles' places in the list
+  int place = 0;
   for (const Reader& obstacle : r.items("a list of obstacles")) {
     obstacle.keys({"polygon", "circle"});
     const auto polygon = obstacle.find("polygon");
     const auto circle = obstacle.find("circle");
     if (polygon && circle) circle->fail("an obstacle is a polygon or a circle, not both");
     if (polygon)
-      world.polygons.push_back(read_polygon(*polygon));
+      world.polygons.push_back(read_polygon(*polygon)), world.order.push_back(place);
     else if (circle)
-      world.circles.push_back(read_circle(*circle));
+      world.circles.push_back(read_circle(*circle)), circles.push_back(place);
     else
       obstacle.fail("expected a polygon or a circle");
+    ++place;
   }
+  world.order.insert(world.order.end(), circles.begin(), circles.end());
   return world;
 }
 

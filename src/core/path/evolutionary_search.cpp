@@ -81,13 +81,14 @@ PathSearchResult evolutionary_search(const Problem& problem, const Options& opti
   out.optimizer = options.path.optimizer;
   const LaneResult* winner = nullptr;
   double least = std::numeric_limits<double>::infinity();
+  const std::vector<double>* closest = nullptr;
   std::size_t generations = 0;
   for (const LaneResult& r : results) {
     out.ga.evaluations += r.evaluations;
     out.ga.rejected += r.rejected;
     out.restarts += r.restarts;
     out.samples_added += r.samples_added;
-    if (r.least_objective < least) least = r.least_objective, out.violation = r.violation;
+    if (r.least_objective < least) least = r.least_objective, out.violation = r.violation, closest = &r.least_genes;
     generations = std::max(generations, r.history.size());
     if (r.best && (!winner || r.best->distance < winner->best->distance)) winner = &r;
   }
@@ -100,7 +101,10 @@ PathSearchResult evolutionary_search(const Problem& problem, const Options& opti
   for (const LaneResult& r : results)
     if (r.first && (!out.ga.escape || r.first->generation < out.ga.escape->generation))
       out.ga.escape = Individual{r.first->genes, 1.0 / r.first->distance, r.first->generation};
-  if (!winner) return out;
+  if (!winner) {
+    if (closest && !closest->empty()) out.closest = *closest;
+    return out;
+  }
 
   out.found = true;
   out.violation = 0.0;

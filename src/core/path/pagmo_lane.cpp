@@ -86,6 +86,7 @@ class Lane {
         ++stalled_;
       if (f < out_.least_objective) {
         out_.least_objective = f;
+        out_.least_genes = genes(population_.champion_x());
         out_.violation = 0.0;  // the offsets ascend: the last one below f is its tier's
         for (double offset : {host_.infeasible_offset(), host_.coarse_offset(), host_.out_of_range_offset()})
           if (f >= offset) out_.violation = f - offset;

@@ -47,6 +47,7 @@ struct LaneResult {
   int restarts = 0, samples_added = 0;
   // The best-ranked champion's objective, and its violation (for a lane without a path).
   double least_objective = std::numeric_limits<double>::infinity(), violation = 0.0;
+  std::vector<double> least_genes;  // that champion's genes
 };
 
 // Proof-only certification of a champion: on failure, `witness` is an r where it fails.
@@ -83,7 +84,7 @@ struct LaneSpec {
 using RunLane = LaneResult (*)(const LaneSpec&, LaneHost&);
 
 // Bumped whenever anything in this header changes meaning.
-inline constexpr int kVersion = 1;
+inline constexpr int kVersion = 2;
 
 // The layout both sides must agree on: the sizes of the types that cross.
 struct Layout {

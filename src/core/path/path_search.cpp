@@ -118,10 +118,13 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
   const Robot robot = inflated(problem.robot, o.path.min_clearance);
   const CertificateOptions certify_options = proof_only(deadline);
   const WorldIndex world(problem.world);
+  std::optional<std::vector<double>> refused;  // the last candidate the certificate refused
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = chromosome::decode(problem, genes);
-    return within_joint_limits(problem.robot, p) &&
-           certify_path(robot, world, p, certify_options).verdict == Verdict::proven;
+    const bool ok = within_joint_limits(problem.robot, p) &&
+                    certify_path(robot, world, p, certify_options).verdict == Verdict::proven;
+    if (!ok) refused.emplace(genes.begin(), genes.end());
+    return ok;
   };
 
   PathSearchResult out;
@@ -130,6 +133,8 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
   out.path = chromosome::decode(problem, out.ga.best.genes);
   out.found = out.ga.best.fitness > 0.0;
   if (out.found) out.fitness = out.ga.best.fitness;
+  // The death penalty ranks no failure above another: a refused candidate passed the samples.
+  if (!out.found) out.closest = refused ? *refused : out.ga.best.genes;
   return out;
 }
 
@@ -140,7 +145,10 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
                          : options.path.optimizer == Optimizer::structured
                              ? structured_search(problem, options, deadline)
                              : evolutionary_search(problem, options, deadline);
-  if (out.found) finish_path(problem, options, out, deadline);
+  if (out.found) {
+    finish_path(problem, options, out, deadline);
+    if (!out.found) out.closest = out.ga.best.genes;  // found, but the tight certificate could not prove it
+  }
   return out;
 }
 

@@ -50,6 +50,9 @@ struct PathSearchResult {
   double violation = 0.0;  // feasibility.hpp's measure of the best (0 when found)
   // Evaluations spent up to the first certified path (the structured search records it).
   std::optional<long> escape_evaluations;
+  // When none was found: the genes of the candidate nearest to feasible that the search saw
+  // (the least violation; the paper's GA: the last candidate its certificate refused).
+  std::optional<std::vector<double>> closest;
 };
 
 // options.path.optimizer selects the search:

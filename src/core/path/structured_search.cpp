@@ -95,6 +95,7 @@ class Search {
     out.escape_evaluations = escape_evaluations_;
     if (!best_) {
       out.violation = least_violation();
+      if (!least_genes_.empty()) out.closest = least_genes_;
       return out;
     }
     out.found = true;
