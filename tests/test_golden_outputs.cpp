@@ -125,6 +125,8 @@ std::vector<std::string> report_scenes() {
 Result planned(const Scene& scene) {
   Result r = plan(scene.problem, scene.options);
   r.timing = {};
+  // Drawn after these were recorded (failures only): test_obstruction.cpp checks the drawing.
+  r.path.obstruction.reset();
   return r;
 }
 

@@ -5,6 +5,8 @@
 #include "heptaplan/io/result.hpp"
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
+#include "heptaplan/report/report.hpp"
+#include "report/figures.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -220,4 +223,40 @@ TEST(Obstruction, TheCliSaysWhatStoodInTheWayAndExitsOne) {
   EXPECT_NE(out.find("  obstruction link 1 enters obstacles[0] (circle) by 40.0 mm at r = "), std::string::npos) << out;
   EXPECT_NE(out.find("  try       link 1 enters"), std::string::npos) << out;
   EXPECT_NE(out.find("  try       raise planner.evaluations"), std::string::npos) << out;
+}
+
+// The motion figure draws the closest candidate at its deepest contact: link 1 through the
+// circle's centre, so the contact's ring sits on the centre; report.html lists it and the advice,
+// and a result read back from result.json draws the same bytes.
+TEST(Obstruction, TheReportDrawsAndListsIt) {
+  const Scene scene = parse_scene(kCrossing, "crossing");
+  Result r = plan(scene.problem, scene.options);
+  r.timing = {};
+  const std::string svg = to_svg(motion_figure(scene.problem, r));
+  EXPECT_NE(svg.find("obstruction-arm"), std::string::npos);
+  EXPECT_NE(svg.find("obstruction-obstacle"), std::string::npos);
+  const auto centre_of = [&](const std::string& role) {
+    const std::size_t at = svg.find("class=\"" + role + "\"");
+    EXPECT_NE(at, std::string::npos) << role;
+    const std::size_t start = svg.rfind('<', at), end = svg.find('>', at);
+    const std::string tag = svg.substr(start, end - start);
+    const auto number = [&](const char* name) {
+      const std::size_t p = tag.find(std::string(" ") + name + "=\"");
+      EXPECT_NE(p, std::string::npos) << tag;
+      return std::stod(tag.substr(p + std::strlen(name) + 3));
+    };
+    return std::pair{number("cx"), number("cy")};
+  };
+  const auto [cx, cy] = centre_of("obstruction-contact");
+  const auto [ox, oy] = centre_of("obstruction-obstacle");
+  EXPECT_NEAR(cx, ox, 1.5);
+  EXPECT_NEAR(cy, oy, 1.5);
+  const std::string page = report_html(scene.problem, r);
+  EXPECT_NE(page.find("<ul class=\"obstruction\""), std::string::npos);
+  EXPECT_NE(page.find("<li>link 1 enters obstacles[0] (circle) by 40.0 mm"), std::string::npos);
+  EXPECT_NE(page.find("<li>Try: raise planner.evaluations"), std::string::npos);
+
+  const Result back = from_json(to_json(r), scene.problem);
+  EXPECT_EQ(to_svg(motion_figure(scene.problem, back)), svg);
+  EXPECT_EQ(report_html(scene.problem, back), page);
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace heptaplan {
@@ -18,6 +19,7 @@ using namespace plot;
 constexpr int kInstants = 10, kTraceSamples = 241;
 constexpr Rgb kObstacleFill = rgb(0xc9c9c9), kObstacleEdge = rgb(0x808080), kTrace = kOkabeIto[1];
 constexpr Rgb kLight = rgb(0x9dbad6), kDark = rgb(0x0b3050);  // the arm at the start and at the goal
+constexpr Rgb kBlocked = rgb(0xd7191c);  // a failed search's closest candidate at its deepest contact
 
 Rgb mix(const Rgb& a, const Rgb& b, double u) {
   auto c = [u](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>(std::lround(x + u * (y - x))); };
@@ -44,6 +46,59 @@ void draw_arm(Group& g, const Axes& a, const Problem& s, const std::vector<Vec2>
     g.marks.push_back(DotMark{pts[k], width * 0.9, stroke(color, 1.0), Fill{rgb(0xffffff)}, "joint"});
 }
 
+// The deepest contact of a failed search's closest candidate, when there is one to draw.
+const Contact* deepest(const Problem& s, const Result& r) {
+  const auto& o = r.path.obstruction;
+  if (!o || !o->closest || o->closest->dof() != s.robot.dof() || o->contacts.empty()) return nullptr;
+  return &o->contacts.front();
+}
+
+// The point of link k (joint positions p) deepest in obstacle c, sampled along the link.
+Vec2 contact_point(const Problem& s, const std::vector<Vec2>& p, const Contact& c) {
+  const std::size_t k = static_cast<std::size_t>(c.link - 1);
+  std::vector<Polygon> pieces;
+  const Circle* circle = nullptr;
+  for (std::size_t j = 0; j < (c.circle ? s.world.circles.size() : s.world.polygons.size()); ++j)
+    if (s.world.listed(c.circle, j) == c.obstacle)
+      c.circle ? void(circle = &s.world.circles[j]) : void(pieces = triangulate(s.world.polygons[j]));
+  Vec2 best = 0.5 * (p[k] + p[k + 1]);
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 200 && (circle || !pieces.empty()); ++i) {
+    const Vec2 v = p[k] + (i / 200.0) * (p[k + 1] - p[k]);
+    const double d = circle ? signed_distance(Segment{v, v}, *circle) : signed_distance(Segment{v, v}, pieces);
+    if (d < least) least = d, best = v;
+  }
+  return best;
+}
+
+// The closest candidate's arm at its deepest contact in red, a ring at the contact and the
+// obstacle outlined.
+Group obstruction_group(const Problem& s, const Result& r, const Axes& a, double px) {
+  Group g{"motion-obstruction", "obstruction", "", {}};
+  const Contact* c = deepest(s, r);
+  if (!c) return g;
+  const std::vector<Vec2> p = pose(s, &*r.path.obstruction->closest, c->r);
+  for (std::size_t j = 0; j < (c->circle ? s.world.circles.size() : s.world.polygons.size()); ++j) {
+    if (s.world.listed(c->circle, j) != c->obstacle) continue;
+    if (c->circle) {
+      const Circle& circle = s.world.circles[j];
+      g.marks.push_back(DotMark{a.at(circle.center.x(), circle.center.y()), circle.radius * px, stroke(kBlocked, 2.0),
+                                std::nullopt, "obstruction-obstacle"});
+    } else {
+      PathMark m;
+      for (const Vec2& v : s.world.polygons[j].vertices) m.points.push_back(a.at(v.x(), v.y()));
+      m.closed = true;
+      m.stroke = stroke(kBlocked, 2.0);
+      m.role = "obstruction-obstacle";
+      g.marks.push_back(m);
+    }
+  }
+  draw_arm(g, a, s, p, kBlocked, 2.5, "obstruction-arm");
+  const Vec2 v = contact_point(s, p, *c);
+  g.marks.push_back(DotMark{a.at(v.x(), v.y()), 6.0, stroke(kBlocked, 2.0), std::nullopt, "obstruction-contact"});
+  return g;
+}
+
 // The title and the legend, wrapped to the plot's width; *bottom is the legend's last row.
 Group header(const Problem& s, const Result& r, bool has_path, double left, double right, double* bottom) {
   Group head{"motion-legend", "legend", "", {}};
@@ -67,6 +122,12 @@ Group header(const Problem& s, const Result& r, bool has_path, double left, doub
   } else {
     entries.push_back({"start and goal poses", kDark, {}, 3.0});
   }
+  if (const Contact* c = deepest(s, r)) {
+    char label[96];
+    std::snprintf(label, sizeof label, "closest candidate at r = %.3f: link %d in obstacles[%d]", c->r, c->link,
+                  c->obstacle);
+    entries.push_back({label, kBlocked, {}, 2.5});
+  }
   if (!s.world.empty()) entries.push_back({"obstacle", kObstacleFill, {}, 2.0, Key::square});
   *bottom = legend(head, left, 42, entries, right);
   return head;
@@ -85,6 +146,8 @@ Figure motion_figure(const Problem& s, const Result& r) {
   for (const Polygon& poly : s.world.polygons)
     for (const Vec2& v : poly.vertices) box.add(v);
   for (const Circle& c : s.world.circles) box.add(c.center, c.radius);
+  if (const Contact* c = deepest(s, r))
+    for (const Vec2& v : pose(s, &*r.path.obstruction->closest, c->r)) box.add(v);
   const double pad = 0.06 * std::max(box.width(), box.height());
   box.xlo -= pad, box.xhi += pad, box.ylo -= pad, box.yhi += pad;
 
@@ -167,6 +230,7 @@ Figure motion_figure(const Problem& s, const Result& r) {
   bar.marks.push_back(text({bx0 - 6, by + 1}, metres, kSmall, Anchor::end, kInk, "scale-label"));
 
   f.groups = {std::move(axes), std::move(obstacles), std::move(arm), std::move(trace), std::move(bar), std::move(head)};
+  if (deepest(s, r)) f.groups.insert(f.groups.begin() + 3, obstruction_group(s, r, a, px));
   return f;
 }
 

@@ -115,12 +115,22 @@ std::string limits_table(const Problem& s, const Result& r, const std::vector<Li
   return out + "</tbody></table>\n";
 }
 
+// A failed search's obstruction: what stood in the way of its closest candidate, what to try.
+std::string obstruction_list(const Obstruction& o) {
+  std::string out = "<ul class=\"obstruction\" id=\"obstruction\">\n";
+  for (const Contact& c : o.contacts) out += "<li>" + html(describe(c)) + "</li>\n";
+  for (const JointExcursion& e : o.excursions) out += "<li>" + html(describe(e)) + "</li>\n";
+  for (const std::string& advice : o.advice) out += "<li>Try: " + html(advice) + "</li>\n";
+  return out + "</ul>\n";
+}
+
 std::string verdict(const Problem& s, const Result& r, const std::vector<LimitShare>& shares) {
   if (!r.success())
     return "<p class=\"verdict bad\" id=\"verdict\">No trajectory: " +
            html(r.status == Status::no_collision_free_path ? "the path search found no collision-free path"
                                                            : "no duration meets every limit on the path found") +
-           " (status <code>" + html(to_string(r.status)) + "</code>).</p>\n";
+           " (status <code>" + html(to_string(r.status)) + "</code>).</p>\n" +
+           (r.path.obstruction ? obstruction_list(*r.path.obstruction) : std::string());
   const LimitShare* worst = nullptr;
   for (const LimitShare& l : shares)
     if (!worst || l.share() > worst->share()) worst = &l;
