@@ -8,7 +8,7 @@ set(heptaplan_python_libraries heptaplan_core heptaplan_io heptaplan_report)
 set(heptaplan_python_dir ${CMAKE_BINARY_DIR}/python/heptaplan)
 
 pybind11_add_module(_heptaplan MODULE NO_EXTRAS
-  src/module.cpp src/problem.cpp src/result.cpp src/io.cpp src/report.cpp src/checks.cpp)
+  src/module.cpp src/problem.cpp src/result.cpp src/io.cpp src/report.cpp src/checks.cpp src/obstruction.cpp)
 target_link_libraries(_heptaplan PRIVATE ${heptaplan_python_libraries} heptaplan_internal_headers)  # the scene caps
 target_compile_definitions(_heptaplan PRIVATE HEPTAPLAN_VERSION="${PROJECT_VERSION}")
 # pybind11's templates are heavy to optimise and its glue is not where plans spend their time.

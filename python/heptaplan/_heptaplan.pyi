@@ -239,7 +239,27 @@ class PathReport:
     restarts: int
     samples_added: int
     violation: float | None
+    obstruction: Obstruction | None
     escape_generation: int | None
+
+class Contact:
+    link: int
+    obstacle: int
+    circle: bool
+    depth: float
+    r: float
+
+class JointExcursion:
+    joint: int
+    excess: float
+    above: bool
+    r: float
+
+class Obstruction:
+    closest: JointPath | None
+    contacts: list[Contact]
+    excursions: list[JointExcursion]
+    advice: list[str]
 
 class DurationReport:
     fitness: float

@@ -302,10 +302,11 @@ std::vector<StudyRun> study_runs(const std::vector<std::pair<std::uint64_t, Resu
 // ---- each file's part of the module ----
 
 void bind_enums(py::module_& m);
-void bind_problem(py::module_& m);  // problem.cpp: geometry, robot, world, problem, options, kinematics
-void bind_result(py::module_& m);   // result.cpp: joint path, trajectory, result, plan, verify
-void bind_io(py::module_& m);       // io.cpp: scenes, result.json, trajectory.csv, study rows
-void bind_report(py::module_& m);   // report.cpp: figures and report.html
+void bind_problem(py::module_& m);      // problem.cpp: geometry, robot, world, problem, options, kinematics
+void bind_result(py::module_& m);       // result.cpp: joint path, trajectory, result, plan, verify
+void bind_io(py::module_& m);           // io.cpp: scenes, result.json, trajectory.csv, study rows
+void bind_report(py::module_& m);       // report.cpp: figures and report.html
+void bind_obstruction(py::module_& m);  // obstruction.cpp: PathReport.obstruction's classes
 
 }  // namespace heptaplan::python
 

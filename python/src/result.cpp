@@ -221,6 +221,8 @@ void bind_reports(py::module_& m) {
       .def_readonly("restarts", &PathReport::restarts, "pagmo optimizers: fresh populations after a stall")
       .def_readonly("samples_added", &PathReport::samples_added, "pagmo optimizers: points of r added at contacts")
       .def_readonly("violation", &PathReport::violation, "pagmo optimizers: the best's constraint violation, or None")
+      .def_readonly("obstruction", &PathReport::obstruction,
+                    "no path found: what stood in the way (Obstruction), or None")
       .def_property_readonly("escape_generation", &PathReport::escape_generation,
                              "the first generation whose best fitness is non-zero, or None");
 
@@ -331,6 +333,7 @@ Result plan_problem(const Problem& problem, const std::optional<Options>& option
 void bind_result(py::module_& m) {
   bind_joint_path(m);
   bind_trajectory(m);
+  bind_obstruction(m);
   bind_reports(m);
   bind_result_class(m);
   bind_verify(m);
