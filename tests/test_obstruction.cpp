@@ -260,3 +260,26 @@ TEST(Obstruction, TheReportDrawsAndListsIt) {
   EXPECT_EQ(to_svg(motion_figure(scene.problem, back)), svg);
   EXPECT_EQ(report_html(scene.problem, back), page);
 }
+
+// Every search keeps a closest candidate when it fails: the pagmo lanes their best-ranked
+// champion, the paper's GA its best (or the last candidate its certificate refused).
+TEST(Obstruction, EverySearchKeepsAClosestCandidate) {
+  for (const Optimizer optimizer : {Optimizer::paper_ga, Optimizer::sade, Optimizer::cmaes}) {
+    Scene scene = parse_scene(kCrossing, "crossing");
+    scene.options.path.optimizer = optimizer;
+    scene.options.path.evaluations = 200;
+    scene.options.path.generations = 5;
+    const Result r = plan(scene.problem, scene.options);
+    ASSERT_EQ(r.status, Status::no_collision_free_path) << to_string(optimizer);
+    ASSERT_TRUE(r.path.obstruction) << to_string(optimizer);
+    const Obstruction& o = *r.path.obstruction;
+    ASSERT_TRUE(o.closest) << to_string(optimizer);
+    EXPECT_FALSE(o.contacts.empty() && o.excursions.empty()) << to_string(optimizer);
+    for (const Contact& c : o.contacts) {
+      EXPECT_EQ(c.obstacle, 0) << to_string(optimizer) << ": only the circle is in reach";
+      if (c.link == 1)
+        EXPECT_NEAR(c.depth, link1_depth(*o.closest, c.r, kCentre, kRadius), 1e-12) << to_string(optimizer);
+    }
+    EXPECT_FALSE(o.advice.empty());
+  }
+}
