@@ -85,6 +85,7 @@ std::string outputs(const Case& c) {
   nlohmann::json j = nlohmann::json::parse(to_json(result));
   j.erase("timing");
   j["settings"].erase("path");  // a key newer than the recording
+  j.erase("obstruction");  // failures only, added after these were recorded: test_obstruction.cpp checks it
   const std::string csv = result.trajectory ? fnv1a(trajectory_csv(*result.trajectory)) : std::string("-");
   return fnv1a(j.dump(2)) + "\t" + csv;
 }
@@ -126,6 +127,8 @@ std::vector<std::string> report_scenes() {
 Result planned(const Scene& scene) {
   Result r = plan(scene.problem, scene.options);
   r.timing = {};
+  // Drawn after these were recorded (failures only): test_obstruction.cpp checks the drawing.
+  r.path.obstruction.reset();
   return r;
 }
 

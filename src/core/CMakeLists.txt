@@ -35,6 +35,7 @@ heptaplan_component(core
     certify/torque_enclosure.cpp
     certify/torque_certificate.cpp
     certify/verify.cpp
+    certify/obstruction.cpp
     options.cpp
     result.cpp
     plan.cpp

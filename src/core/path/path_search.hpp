@@ -62,6 +62,9 @@ struct PathSearchResult {
   double waypoint_seconds = 0.0;
   std::string waypoint_failure;
   long single_evaluations = 0;  // planner.path auto: the single polynomial's search, tried first
+  // When none was found: the genes of the candidate nearest to feasible that the search saw
+  // (the least violation; the paper's GA: the last candidate its certificate refused).
+  std::optional<std::vector<double>> closest;
 };
 
 // options.path.optimizer selects the search:
