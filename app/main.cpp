@@ -112,6 +112,8 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
                 o.path.generations);
   else
     std::printf("  path      never escaped zero fitness in %d generations\n", o.path.generations);
+  if (p.family == PathFamily::single && !p.waypoint_failure.empty())  // auto tried pieces too
+    std::printf("  path      %s\n", p.waypoint_failure.c_str());
   if (p.path) {
     std::printf("            fitness %.6f (joint distance", p.fitness);
     for (double f : p.joint_distance) std::printf(" %.4f", f);

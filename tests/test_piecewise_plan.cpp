@@ -1,0 +1,138 @@
+// planner.path and via points: the scene keys and their refusals, auto planning exactly as
+// single where one polynomial succeeds, pieces (OMPL's waypoints made a C3 chain) where it does
+// not, certified, verified and reproducible, and a path through the user's via points.
+#include "heptaplan/io/result.hpp"
+#include "heptaplan/io/scene.hpp"
+#include "heptaplan/plan.hpp"
+#include "heptaplan/verify.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace heptaplan;
+
+namespace {
+
+constexpr std::string_view kThreeLinks = R"(robot:
+  links:
+    - {length: 0.3, mass: 3, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}
+    - {length: 0.25, mass: 2, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 20}
+    - {length: 0.2, mass: 1, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 10}
+obstacles:
+  - circle: {center: [0.0, 0.6], radius: 0.05}
+start: {joints: [0.3, 1.2, 0.8]}
+goal: {joints: [2.1, 0.6, 1.5]}
+)";
+
+std::string with_via(std::string_view via, std::string_view planner = "") {
+  std::string text(kThreeLinks);
+  text.insert(text.find("goal:"), std::string(via));
+  return text + std::string(planner);
+}
+
+std::string refusal(const std::string& text) {
+  try {
+    parse_scene(text, "test.yaml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+// result.json without what may differ between equal plans: timings, and the path family key.
+std::string canonical(const Result& r) {
+  nlohmann::json j = nlohmann::json::parse(to_json(r));
+  j.erase("timing");
+  j["settings"].erase("path");
+  return j.dump();
+}
+
+Scene bundled(const std::string& name) { return load_scene(std::string(HEPTAPLAN_SOURCE_DIR) + "/" + name); }
+
+}  // namespace
+
+TEST(Via, ParsedInOrderAndRefusedWithFileLineAndKey) {
+  const Scene s =
+      parse_scene(with_via("via:\n  - {joints: [1.0, 1.0, 1.0]}\n  - {joints: [1.5, 0.8, 1.2]}\n"), "t.yaml");
+  ASSERT_EQ(s.problem.via.size(), 2u);
+  EXPECT_EQ(s.problem.via[1], (std::vector<double>{1.5, 0.8, 1.2}));
+  // Line 9 holds the first via point.
+  EXPECT_NE(refusal(with_via("via:\n  - {joints: [1.0, 1.0]}\n")).find("test.yaml:10: via[0].joints: expected 3"),
+            std::string::npos)
+      << refusal(with_via("via:\n  - {joints: [1.0, 1.0]}\n"));
+  EXPECT_NE(refusal(with_via("via:\n  - {joints: [1.0, 7.0, 1.0]}\n")).find("outside the joint limits"),
+            std::string::npos);
+  // The circle at (0, 0.6) sits on link 1 at theta_1 = pi / 2.
+  EXPECT_NE(refusal(with_via("via:\n  - {joints: [1.5707963, 0.0, 0.0]}\n")).find("via[0]: the arm collides"),
+            std::string::npos)
+      << refusal(with_via("via:\n  - {joints: [1.5707963, 0.0, 0.0]}\n"));
+  EXPECT_NE(refusal(with_via("via: {joints: [1, 1, 1]}\n")).find("via: expected a list"), std::string::npos);
+  const std::string single = refusal(with_via("via:\n  - {joints: [1.0, 1.0, 1.0]}\n", "planner: {path: single}\n"));
+  EXPECT_NE(single.find("planner.path: 'single' cannot pass through"), std::string::npos) << single;
+  const std::string paper =
+      refusal(with_via("via:\n  - {joints: [1.0, 1.0, 1.0]}\n", "planner: {optimizer: paper-ga}\n"));
+  EXPECT_NE(paper.find("planner.optimizer: paper-ga plans one polynomial"), std::string::npos) << paper;
+  EXPECT_NE(refusal(std::string(kThreeLinks) + "planner: {path: spline}\n").find("planner.path: must be one of"),
+            std::string::npos);
+}
+
+TEST(PathFamily, AutoIsSingleWhereOnePolynomialSucceeds) {
+  for (const char* name : {"examples/paper_case_1.yaml", "examples/five_links.yaml"})
+    for (std::uint64_t seed : {1u, 2u}) {
+      Scene s = bundled(name);
+      s.options.seed = seed;
+      s.options.path.family = PathFamily::automatic;
+      const Result automatic = plan(s.problem, s.options);
+      s.options.path.family = PathFamily::single;
+      const Result single = plan(s.problem, s.options);
+      ASSERT_TRUE(single.success()) << name;
+      EXPECT_EQ(automatic.path.family, PathFamily::single);
+      EXPECT_EQ(canonical(automatic), canonical(single)) << name << " seed " << seed;
+    }
+}
+
+TEST(PathFamily, PiecesWhereOnePolynomialFailsCertifiedVerifiedAndReproducible) {
+  Scene s = bundled("tests/scenes/winding.yaml");  // its straight quintic collides; structured finds no path
+  s.options.path.family = PathFamily::single;
+  ASSERT_FALSE(plan(s.problem, s.options).success());
+  s.options.path.family = PathFamily::automatic;
+  const Result r = plan(s.problem, s.options);
+  ASSERT_TRUE(r.success()) << to_json(r);
+  EXPECT_EQ(r.path.family, PathFamily::pieces);
+  ASSERT_TRUE(r.path.path && r.path.path->piecewise());
+  EXPECT_EQ(path_defect(*r.path.path, s.problem.robot.dof()), "");
+  EXPECT_EQ(r.path.path->pieces.size() + 1, static_cast<std::size_t>(r.path.waypoints));
+  EXPECT_GT(r.path.single_evaluations, 0);
+  const Verification v = verify(s.problem, r);
+  for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
+  EXPECT_EQ(canonical(plan(s.problem, s.options)), canonical(r));  // same seed, same bits
+  // Read back from result.json, it verifies the same.
+  const Result back = from_json(to_json(r), s.problem);
+  EXPECT_TRUE(verify(s.problem, back).passed());
+}
+
+TEST(PathFamily, ThroughTheUsersViaPointsAtKnots) {
+  Scene s = bundled("examples/paper_case_1.yaml");
+  // A configuration on the way that one polynomial takes, off the straight line: free, and reachable.
+  const Result first = plan(s.problem, s.options);
+  ASSERT_TRUE(first.success());
+  std::vector<double> via(3);
+  first.path.path->evaluate(0.4, 0, via);
+  s.problem.via = {via};
+  const Result r = plan(s.problem, s.options);
+  ASSERT_TRUE(r.success()) << to_json(r);
+  ASSERT_TRUE(r.path.path->piecewise());
+  bool passed = false;
+  for (double knot : r.path.path->knots()) {
+    bool here = true;
+    for (int k = 0; k < 3; ++k) here = here && std::abs(r.path.path->value(k, knot) - s.problem.via[0][k]) < 1e-12;
+    passed = passed || here;
+  }
+  EXPECT_TRUE(passed);
+  EXPECT_TRUE(verify(s.problem, r).passed());
+  s.options.path.family = PathFamily::single;
+  EXPECT_THROW(plan(s.problem, s.options), std::invalid_argument);
+}
