@@ -82,7 +82,7 @@ struct PathReport {                    // step 1
   PathFamily family = PathFamily::single;
   int waypoints = 0;
   std::string waypoint_failure;
-  long single_evaluations = 0;  // planner.path auto: what the single polynomial's search spent first
+  long single_evaluations = 0;             // planner.path auto: what the single polynomial's search spent first
   std::optional<Obstruction> obstruction;  // status no_collision_free_path: what stood in the way
 
   // The first step (generation, start) whose best fitness is non-zero.

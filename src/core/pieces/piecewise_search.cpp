@@ -179,7 +179,8 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     out.ga.history.push_back(out.fitness);
   }
   if (out.found) finish_path(problem, options, out, deadline);
-  if (!out.found) out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";
+  if (!out.found)
+    out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";
   return out;
 }
 

@@ -79,7 +79,7 @@ std::string status_text(const ompl_boundary::Answer& answer, const Deadline& dea
     case ompl_boundary::invalid_goal: return "the goal is not valid: the grown robot touches an obstacle there";
     case ompl_boundary::timed_out:
       return deadline.reached() ? "the deadline passed before a path was found"
-                                : "no path found within " + std::to_string(max_seconds) + " s";
+                                : "no path found in the time given it (timing.waypoint_seconds)";
     default: return answer.message;
   }
 }
