@@ -40,6 +40,7 @@ from ._heptaplan import (
     Obstruction,
     Optimizer,
     Options,
+    PathFamily,
     PathOptions,
     PathPiece,
     PathReport,

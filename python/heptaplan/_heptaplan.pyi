@@ -29,6 +29,11 @@ class Objective(enum.StrEnum):
     length = "length"
     time = "time"
 
+class PathFamily(enum.StrEnum):
+    auto = "auto"
+    single = "single"
+    pieces = "pieces"
+
 class Status(enum.StrEnum):
     success = "success"
     no_collision_free_path = "no_collision_free_path"
@@ -109,6 +114,7 @@ class GeneticOptions:
 
 class PathOptions:
     _fields: tuple[str, ...]
+    family: PathFamily  # set from a PathFamily or its name
     optimizer: Optimizer  # set from an Optimizer or its name
     generations: int
     coefficients: tuple[float, float]
@@ -116,7 +122,7 @@ class PathOptions:
     population: int
     lanes: int
     min_clearance: float
-    def __init__(self, optimizer: Optimizer | str = ..., generations: int = ...,
+    def __init__(self, family: PathFamily | str = ..., optimizer: Optimizer | str = ..., generations: int = ...,
                  coefficients: Sequence[float] = ..., evaluations: int = ..., population: int = ...,
                  lanes: int = ..., min_clearance: float = ...) -> None: ...
 

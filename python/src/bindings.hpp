@@ -46,6 +46,11 @@ struct EnumInfo<Objective> {
   static constexpr std::array values = {Objective::length, Objective::time};
 };
 template <>
+struct EnumInfo<PathFamily> {
+  static constexpr const char* name = "PathFamily";
+  static constexpr std::array values = {PathFamily::automatic, PathFamily::single, PathFamily::pieces};
+};
+template <>
 struct EnumInfo<Status> {
   static constexpr const char* name = "Status";
   static constexpr std::array values = {Status::success, Status::no_collision_free_path, Status::no_feasible_duration};
@@ -317,6 +322,8 @@ template <>
 struct type_caster<heptaplan::DurationSearch> : heptaplan::python::StrEnumCaster<heptaplan::DurationSearch> {};
 template <>
 struct type_caster<heptaplan::Objective> : heptaplan::python::StrEnumCaster<heptaplan::Objective> {};
+template <>
+struct type_caster<heptaplan::PathFamily> : heptaplan::python::StrEnumCaster<heptaplan::PathFamily> {};
 template <>
 struct type_caster<heptaplan::Status> : heptaplan::python::StrEnumCaster<heptaplan::Status> {};
 template <>

@@ -179,6 +179,7 @@ void bind_enums(py::module_& m) {
   bind_enum<Optimizer>(m, "The path search: the paper's death-penalty GA ('paper-ga') or a pagmo2 optimizer.");
   bind_enum<DurationSearch>(m, "The duration search: the paper's GA over T ('ga') or the exact optimum ('exact').");
   bind_enum<Objective>(m, "What a plan minimises: the joint distance, then Eq. 11 ('length'), or T ('time').");
+  bind_enum<PathFamily>(m, "The path's family: one polynomial per joint ('single'), a C3 chain ('pieces'), or 'auto'.");
   bind_enum<Status>(m, "How a plan ended.");
   bind_enum<Elbow>(m, "The elbow branch of a 3-link pose.");
 }

@@ -96,7 +96,9 @@ void bind_options(py::module_& m) {
       .finish();
 
   PlainData<PathOptions> path(m, "PathOptions", "Step 1: the joint path.");
-  path.choice("optimizer", &PathOptions::optimizer,
+  path.choice("family", &PathOptions::family,
+              "a PathFamily (or its name): 'auto' by default (pieces where one polynomial finds no path)")
+      .choice("optimizer", &PathOptions::optimizer,
               "an Optimizer (or its name): 'structured' by default, 'paper-ga' the paper's")
       .integer("generations", &PathOptions::generations, 0, kIntMax, "of the paper's GA, >= 1")
       .range("coefficients", &PathOptions::coefficients, "(lo, hi) of a6 and a7 of every joint")

@@ -3,6 +3,7 @@ pieces / piecewise / knots, the one-piece path unchanged, and pieces through pic
 Trajectory and Result.from_json."""
 
 import json
+import os
 import pickle
 
 import numpy as np
@@ -10,7 +11,7 @@ import pytest
 from numpy.polynomial import Polynomial
 
 import heptaplan
-from conftest import scene_path
+from conftest import ROOT, scene_path
 
 KNOTS = (0.37, 0.8)
 
@@ -153,3 +154,16 @@ def test_the_matplotlib_figures_mark_the_knots(planned):
     assert "knot" not in [t.get_text() for t in one.axes[0].get_legend().get_texts()]
     assert not [line for line in heptaplan.plot.motion(scene.problem, result).axes[0].lines
                 if line.get_gid() == "arm-knot"]
+
+
+def test_path_family_option_plans_pieces_where_one_polynomial_fails():
+    scene = heptaplan.load_scene(os.path.join(ROOT, "tests", "scenes", "winding.yaml"))
+    assert scene.options.path.family == heptaplan.PathFamily.auto
+    scene.options.path.family = "single"
+    assert not heptaplan.plan(scene.problem, scene.options).success
+    scene.options.path.family = heptaplan.PathFamily.auto
+    result = heptaplan.plan(scene.problem, scene.options)
+    assert result.success
+    assert result.path.path.piecewise
+    with pytest.raises(ValueError):
+        scene.options.path.family = "spline"
