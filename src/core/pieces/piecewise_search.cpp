@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 
@@ -17,6 +18,13 @@ namespace {
 
 using Configuration = std::vector<double>;
 
+std::uint64_t mix(std::uint64_t seed, int draw) {  // splitmix64's finaliser of seed + draw
+  std::uint64_t x = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(draw);
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
 // Extra clearance asked of OMPL's waypoint path, x the arm's reach: room for the chain to
 // round its corners. Tight passages fall back to the bare min_clearance.
 constexpr double kRoom = 0.02;
@@ -24,11 +32,33 @@ constexpr double kRoom = 0.02;
 constexpr double kWaypointShare = 0.5;
 constexpr double kWaypointSeconds = 5.0;
 constexpr double kRoomySeconds = 0.5;  // of which the search with room to spare may take
+constexpr int kWaysPerLeg = 4;         // RRTConnect runs (seeds) per leg, the fastest way kept
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // Mixes of even knot spacing into the time-proportional one, tried until the chain's knots meet
 // formats.md's continuity tolerance once written (path_defect).
 constexpr double kEvenMixes[] = {0.0, 0.25, 0.5, 1.0};
+constexpr int kRespacings = 3;  // rounds of knot respacing by each piece's own least duration
+
+// The least time of the move from a to b at rest at both ends along the straight segment, by
+// the kinematic limits: the 7th-degree smoothstep's peak slope, acceleration and jerk are
+// 35/16, 7.5132 and 52.5 times the move's.
+double rest_to_rest(const Robot& robot, const Configuration& a, const Configuration& b) {
+  double time = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Link& link = robot.links[k];
+    const double move = std::abs(b[k] - a[k]);
+    time = std::max({time, 2.1875 * move / link.max_velocity, std::sqrt(7.5132 * move / link.max_acceleration),
+                     std::cbrt(52.5 * move / link.max_jerk)});
+  }
+  return time;
+}
+
+double rest_to_rest(const Robot& robot, const std::vector<Configuration>& points) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) total += rest_to_rest(robot, points[i - 1], points[i]);
+  return total;
+}
 
 struct Waypoints {
   std::vector<Configuration> points;
@@ -57,6 +87,13 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
     const double seconds = std::min(kWaypointSeconds, kWaypointShare * deadline.remaining());
     const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
     WaypointSearch found = find_waypoints(problem, a, b, room, seed, std::min(kRoomySeconds, seconds), deadline);
+    // RRTConnect's ways differ from seed to seed: of a few, the fastest to follow at rest.
+    for (int draw = 1; found.found && draw < kWaysPerLeg && !deadline.expired(); ++draw) {
+      WaypointSearch other =
+          find_waypoints(problem, a, b, room, mix(seed, draw), std::min(kRoomySeconds, seconds), deadline);
+      if (other.found && rest_to_rest(problem.robot, other.waypoints) < rest_to_rest(problem.robot, found.waypoints))
+        found = std::move(other);
+    }
     if (!found.found && !deadline.expired())
       found = find_waypoints(problem, a, b, options.path.min_clearance, seed, seconds, deadline);
     if (!found.found) {
@@ -68,14 +105,13 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
   return out;
 }
 
-// Knots in r in proportion to how long each segment takes at the joints' speed limits, mixed
-// with even spacing by `even` in [0, 1]: short pieces amplify rounding in d/dr = (d/du) / L, and
-// even spacing is the best conditioned.
+// Knots in r in proportion to each segment's rest_to_rest time (so a chain that stops at every
+// knot is as fast as the segments timed one by one), mixed with even spacing by `even` in
+// [0, 1]: short pieces amplify rounding in d/dr = (d/du) / L, and even spacing is the best
+// conditioned.
 std::vector<double> knot_positions(const Robot& robot, const std::vector<Configuration>& points, double even) {
-  std::vector<double> time(points.size() - 1, 0.0);
-  for (std::size_t i = 1; i < points.size(); ++i)
-    for (std::size_t k = 0; k < points[i].size(); ++k)
-      time[i - 1] = std::max(time[i - 1], std::abs(points[i][k] - points[i - 1][k]) / robot.links[k].max_velocity);
+  std::vector<double> time;
+  for (std::size_t i = 1; i < points.size(); ++i) time.push_back(rest_to_rest(robot, points[i - 1], points[i]));
   double total = 0.0;
   for (double t : time) total += t;
   const double pieces = static_cast<double>(time.size());
@@ -120,6 +156,30 @@ double least_duration(const Robot& robot, const JointPath& path, const Options& 
   return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
 }
 
+// Knots respaced so that every piece gets the share of T it needs: a piece run on its own at
+// duration D (u = t / D) meets its limits from its own least D_p on, and in the chain it runs for
+// L_p T, so T = max_p D_p / L_p, least with L_p = D_p / sum D (then T = sum D). The chain's
+// shape follows the knots (the blend's slopes are in r), so this is repeated a few times; the
+// spacing is kept only where the format's knot tolerance still holds. Empty when a piece has no
+// feasible duration.
+std::vector<double> respaced(const Robot& robot, const std::vector<Configuration>& points, std::vector<double> r,
+                             double blend, const Options& options, const Deadline& deadline) {
+  for (int round = 0; round < kRespacings && !deadline.expired(); ++round) {
+    const JointPath path = chain(points, r, blend);
+    std::vector<double> next{0.0};
+    for (const PathPiece& piece : path.pieces) {
+      const double d = least_duration(robot, JointPath::single(piece.joints), options, deadline);
+      if (!std::isfinite(d)) return r;
+      next.push_back(next.back() + d);
+    }
+    for (double& x : next) x /= next.back();
+    next.back() = 1.0;
+    if (!path_defect(chain(points, next, blend), robot.dof()).empty()) return r;
+    r = std::move(next);
+  }
+  return r;
+}
+
 }  // namespace
 
 PathFamily first_family(const Problem& problem, const Options& options) {
@@ -157,7 +217,7 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
   double best = std::numeric_limits<double>::infinity();
   for (double blend : kBlends) {
     if (deadline.expired()) break;
-    JointPath path = chain(way.points, r, blend);
+    JointPath path = chain(way.points, respaced(problem.robot, way.points, r, blend, options, deadline), blend);
     ++out.ga.evaluations;
     if (!path_defect(path, problem.robot.dof()).empty() ||
         !certify_candidate(problem, index, options, path, deadline).certified) {
