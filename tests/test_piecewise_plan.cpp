@@ -75,6 +75,10 @@ TEST(Via, ParsedInOrderAndRefusedWithFileLineAndKey) {
   const std::string paper =
       refusal(with_via("via:\n  - {joints: [1.0, 1.0, 1.0]}\n", "planner: {optimizer: paper-ga}\n"));
   EXPECT_NE(paper.find("planner.optimizer: paper-ga plans one polynomial"), std::string::npos) << paper;
+  // Asked for explicitly, pieces pass through them whatever the optimizer (it plans no pieces).
+  EXPECT_EQ(
+      refusal(with_via("via:\n  - {joints: [1.0, 1.0, 1.0]}\n", "planner: {optimizer: paper-ga, path: pieces}\n")),
+      "accepted");
   EXPECT_NE(refusal(std::string(kThreeLinks) + "planner: {path: spline}\n").find("planner.path: must be one of"),
             std::string::npos);
 }

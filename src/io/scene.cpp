@@ -420,8 +420,10 @@ void check_via_family(const Reader& top, const Options& o) {
   const auto family = planner ? planner->find("path") : std::nullopt;
   if (o.path.family == PathFamily::single)
     family->fail("'single' cannot pass through the scene's via points (use pieces or auto)");
-  if (o.path.optimizer == Optimizer::paper_ga)
-    planner->get("optimizer").fail("paper-ga plans one polynomial per joint, which cannot pass through via points");
+  if (o.path.optimizer == Optimizer::paper_ga && o.path.family == PathFamily::automatic)
+    planner->get("optimizer")
+        .fail(
+            "paper-ga plans one polynomial per joint, which cannot pass through via points (or ask for path: pieces)");
 }
 
 std::string read_name(const std::optional<Reader>& r, const std::string& source) {

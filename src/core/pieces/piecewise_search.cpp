@@ -183,10 +183,9 @@ std::vector<double> respaced(const Robot& robot, const std::vector<Configuration
 }  // namespace
 
 PathFamily first_family(const Problem& problem, const Options& options) {
-  if (options.path.optimizer == Optimizer::paper_ga) return PathFamily::single;
-  if (options.path.family == PathFamily::automatic)
-    return problem.via.empty() ? PathFamily::single : PathFamily::pieces;
-  return options.path.family;
+  if (options.path.family != PathFamily::automatic) return options.path.family;
+  const bool paper = options.path.optimizer == Optimizer::paper_ga;  // the paper's mode stays the paper's
+  return paper || problem.via.empty() ? PathFamily::single : PathFamily::pieces;
 }
 
 PathSearchResult piecewise_search(const Problem& problem, const Options& options, const Deadline& deadline) {

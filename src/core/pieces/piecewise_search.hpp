@@ -18,7 +18,8 @@ namespace heptaplan {
 // and PathSearchResult::waypoint_failure says why.
 PathSearchResult piecewise_search(const Problem& problem, const Options& options, const Deadline& deadline);
 
-// The path family a plan uses first: the paper's GA plans one polynomial; via points need pieces.
+// The path family a plan uses first: planner.path when it names one; under auto, one polynomial,
+// or pieces at once for a problem with via points (the paper's GA: always one polynomial).
 PathFamily first_family(const Problem& problem, const Options& options);
 
 }  // namespace heptaplan
