@@ -100,8 +100,8 @@ def test_two_threads_plan_in_less_wall_time_than_one(scene):
     for _ in range(5):  # the machine is shared: each attempt beside a workload known to run in parallel
         hashing_ratio = ratio_of_two_threads(hashing, blocks)
         planning_ratio = ratio_of_two_threads(planning, list(range(1, 9)))
-        if hashing_ratio >= 0.8:
-            continue  # no second core for this process just now
+        if hashing_ratio >= 0.7:
+            continue  # no second core for this process just now (CI once saw 0.73 beside a starved plan)
         measured.append((round(planning_ratio, 2), round(hashing_ratio, 2)))
         if planning_ratio < 0.8 or planning_ratio < hashing_ratio + 0.1:
             return
