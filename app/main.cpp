@@ -91,7 +91,7 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
                                                         : "";
     if (p.path)
       std::printf("  path      pieces: %s%zu pieces through %d waypoints (RRTConnect, %.1f ms), %s tried\n",
-                  before.c_str(), p.path->pieces.size(), p.waypoints, 1e3 * r.timing.waypoint_seconds,
+                  before.c_str(), p.path->pieces.size(), p.path->pieces.size() + 1, 1e3 * r.timing.waypoint_seconds,
                   counted(p.evaluations, "chain").c_str());
     else
       std::printf("  path      pieces: %sno certified path%s%s\n", before.c_str(),

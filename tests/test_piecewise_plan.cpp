@@ -5,6 +5,7 @@
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
+#include "test_texts.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -16,16 +17,7 @@ using namespace heptaplan;
 
 namespace {
 
-constexpr std::string_view kThreeLinks = R"(robot:
-  links:
-    - {length: 0.3, mass: 3, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}
-    - {length: 0.25, mass: 2, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 20}
-    - {length: 0.2, mass: 1, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 10}
-obstacles:
-  - circle: {center: [0.0, 0.6], radius: 0.05}
-start: {joints: [0.3, 1.2, 0.8]}
-goal: {joints: [2.1, 0.6, 1.5]}
-)";
+using test_texts::kThreeLinks;
 
 std::string with_via(std::string_view via, std::string_view planner = "") {
   std::string text(kThreeLinks);
@@ -108,7 +100,6 @@ TEST(PathFamily, PiecesWhereOnePolynomialFailsCertifiedVerifiedAndReproducible) 
   EXPECT_EQ(r.path.family, PathFamily::pieces);
   ASSERT_TRUE(r.path.path && r.path.path->piecewise());
   EXPECT_EQ(path_defect(*r.path.path, s.problem.robot.dof()), "");
-  EXPECT_EQ(r.path.path->pieces.size() + 1, static_cast<std::size_t>(r.path.waypoints));
   EXPECT_GT(r.path.single_evaluations, 0);
   const Verification v = verify(s.problem, r);
   for (const Check& c : v.checks) EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;

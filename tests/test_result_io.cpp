@@ -5,6 +5,7 @@
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
+#include "test_texts.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -141,17 +142,8 @@ TEST(ResultIo, TrajectoryRowsFollowThePathAndTheDynamics) {
   const Scene s = free_space();
   const Result r = plan(s.problem, s.options);
   ASSERT_TRUE(r.trajectory);
-  std::istringstream csv(trajectory_csv(*r.trajectory, 11));
-  std::string line;
-  std::getline(csv, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(csv, line)) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    ASSERT_EQ(row.size(), 1u + 5 * 3 + 2);
-    rows.push_back(row);
-  }
+  const std::vector<std::vector<double>> rows = test_texts::csv_rows(trajectory_csv(*r.trajectory, 11));
+  for (const auto& row : rows) ASSERT_EQ(row.size(), 1u + 5 * 3 + 2);
   ASSERT_EQ(rows.size(), 11u);
   const double t = r.trajectory->duration();
   const JointPath& path = r.trajectory->path();

@@ -8,6 +8,7 @@
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 #include "piecewise_fixture.hpp"
+#include "test_texts.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -294,16 +295,7 @@ TEST(ResultPieces, TrajectoryCsvIsContinuousAcrossAKnot) {
   const JointPath path = test_paths::cut_path(one.path(), {0.37, 0.8}, 2.0);
   ASSERT_EQ(path_defect(path, 3), "");
   const Trajectory trajectory(one.robot(), path, one.duration());
-  std::istringstream csv(trajectory_csv(trajectory, 101));
-  std::string line;
-  std::getline(csv, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(csv, line)) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
+  const std::vector<std::vector<double>> rows = test_texts::csv_rows(trajectory_csv(trajectory, 101));
   ASSERT_EQ(rows.size(), 101u);
   const std::vector<double>& at = rows[37];  // r = 37 / 100 == 0.37
   const double t = trajectory.duration();

@@ -3,6 +3,7 @@
 #include "heptaplan/io/scene.hpp"
 
 #include "heptaplan/kinematics.hpp"
+#include "test_texts.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,17 +32,7 @@ start: {joints: [0.5]}
 goal: {joints: [1.5]}
 )";
 
-// Three links (one per line, lines 3-5), an obstacle on line 7, start line 8, goal line 9.
-constexpr std::string_view kThreeLinks = R"(robot:
-  links:
-    - {length: 0.3, mass: 3, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 30}
-    - {length: 0.25, mass: 2, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 20}
-    - {length: 0.2, mass: 1, max_velocity: 3, max_acceleration: 8, max_jerk: 10, max_torque: 10}
-obstacles:
-  - circle: {center: [0.0, 0.6], radius: 0.05}
-start: {joints: [0.3, 1.2, 0.8]}
-goal: {joints: [2.1, 0.6, 1.5]}
-)";
+using test_texts::kThreeLinks;  // lines 3-5 links, 7 the obstacle, 8 start, 9 goal
 
 // `text` with its first `from` replaced by `to` (which must be there).
 std::string with(std::string_view text, std::string_view from, std::string_view to) {

@@ -26,7 +26,7 @@ struct PathPiece {
 };
 
 struct JointPath {
-  // Tile [0, 1] in order. The paper's path is the one piece [0, 1], where u = r.
+  // Tile [0, 1] in order. The paper's path is the one piece [0, 1] exactly, where u = r.
   std::vector<PathPiece> pieces;
 
   // The one-piece path with these rows (ascending powers of r).
@@ -62,5 +62,10 @@ struct JointPath {
 // derivatives in r jumps by more than 1e-9 relative to max(1, the larger magnitude). Empty when
 // it is valid. The boundary conditions at r = 0 and 1 are the caller's to check.
 std::string path_defect(const JointPath& path, int joints);
+
+// `path` (one path_defect accepts) with its tiling made exact: the first piece begins at 0, each
+// next one where the one before ends, the last ends at 1. A one-piece path is then the paper's
+// form, whose rows are polynomials of r itself (what piecewise() == false means everywhere).
+JointPath with_exact_tiling(JointPath path);
 
 }  // namespace heptaplan

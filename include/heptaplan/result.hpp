@@ -77,10 +77,9 @@ struct PathReport {                    // step 1
   int restarts = 0;                        // pagmo optimizers: fresh populations after a stall
   int samples_added = 0;                   // pagmo optimizers: points of r added where contact was found
   std::optional<double> violation;         // pagmo optimizers: the best's constraint violation
-  // The family the result's path is of (planner.path); for a path of pieces its waypoints
-  // (start, via points and goal included); why pieces found no path where they were tried.
+  // The family the result's path is of (planner.path; a path of pieces has a knot at each of
+  // its waypoints), and why pieces found no path where they were tried.
   PathFamily family = PathFamily::single;
-  int waypoints = 0;
   std::string waypoint_failure;
   long single_evaluations = 0;             // planner.path auto: what the single polynomial's search spent first
   std::optional<Obstruction> obstruction;  // status no_collision_free_path: what stood in the way

@@ -94,7 +94,7 @@ JointPath path_of_pieces(const std::vector<PathPiece>& pieces) {
   JointPath path{pieces};
   if (const std::string defect = path_defect(path, path.dof()); !defect.empty())
     throw py::value_error("JointPath.from_pieces: " + defect);
-  return path;
+  return with_exact_tiling(std::move(path));
 }
 
 // Pickled as the coefficients (a one-piece path, as always) or a list of (begin, end, rows).

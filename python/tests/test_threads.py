@@ -105,8 +105,10 @@ def test_two_threads_plan_in_less_wall_time_than_one(scene):
         measured.append((round(planning_ratio, 2), round(hashing_ratio, 2)))
         if planning_ratio < 0.8 or planning_ratio < hashing_ratio + 0.1:
             return
-    if not measured:
-        pytest.skip("no second core for this process now: two hashing threads took as long as one")
+    # One attempt beside a parallel workload can still be starved (the host's other vCPU comes
+    # and goes): a failure needs two.
+    if len(measured) < 2:
+        pytest.skip(f"a second core for this process in fewer than two attempts: {measured}")
     pytest.fail(f"two planning threads did not beat one as two hashing threads did: (planning, hashing) {measured}")
 
 

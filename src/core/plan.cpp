@@ -51,7 +51,6 @@ void record_path_search(const PathSearchResult& step1, const Options& options, P
   if (options.path.optimizer != Optimizer::paper_ga) out.violation = step1.violation;
   out.family = step1.family;
   out.single_evaluations = step1.single_evaluations;
-  out.waypoints = step1.waypoints;
   out.waypoint_failure = step1.waypoint_failure;
   if (step1.family == PathFamily::pieces) out.history_unit = "candidate";
   if (!step1.found) return;
@@ -103,8 +102,8 @@ PathSearchResult search_path_of_family(const Problem& problem, const Options& op
   const PathFamily first = first_family(problem, options);
   if (first == PathFamily::pieces) return piecewise_search(problem, options, deadline);
   PathSearchResult single = search_path(problem, options, deadline);
-  if (single.found || options.path.family != PathFamily::automatic || first != PathFamily::single ||
-      options.path.optimizer == Optimizer::paper_ga || deadline.expired())
+  if (single.found || options.path.family != PathFamily::automatic || options.path.optimizer == Optimizer::paper_ga ||
+      deadline.expired())
     return single;
   PathSearchResult pieces = piecewise_search(problem, options, deadline);
   if (!pieces.found) {  // the single search's record, and why pieces did not help

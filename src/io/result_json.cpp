@@ -85,7 +85,7 @@ json path_json(const Result& r) {
   out["violation"] = optional_number(p.violation);
   if (p.family == PathFamily::pieces) {  // planner.path: how the pieces came about
     out["family"] = to_string(p.family);
-    out["waypoints"] = p.waypoints;
+    if (p.path) out["waypoints"] = p.path->pieces.size() + 1;  // start, via points, goal: the knots
     if (p.single_evaluations > 0) out["single_evaluations"] = p.single_evaluations;
   }
   if (!p.waypoint_failure.empty()) out["waypoint_failure"] = p.waypoint_failure;
@@ -252,7 +252,7 @@ JointPath read_pieces(const JsonReader& in, const json& pieces, const Problem& p
   }
   if (const std::string defect = path_defect(path, problem.robot.dof()); !defect.empty())
     in.fail("path.pieces", defect);
-  return path;
+  return with_exact_tiling(std::move(path));
 }
 
 // A per-joint list must have one value per joint of the problem.
@@ -304,7 +304,6 @@ void read_path(const JsonReader& in, const json& j, const Problem& problem, Path
       in.fail("path.family", "expected single or pieces, got '" + family + "'");
     p.family = family == "pieces" ? PathFamily::pieces : PathFamily::single;
   }
-  if (const json* v = in.find(path, "waypoints")) p.waypoints = in.integer<int>(*v, "path.waypoints", 0, 1 << 30);
   if (const json* v = in.find(path, "waypoint_failure")) p.waypoint_failure = in.text(*v, "path.waypoint_failure");
   if (const json* v = in.find(path, "single_evaluations"))
     p.single_evaluations = in.integer<long>(*v, "path.single_evaluations", 0, kMax);

@@ -67,7 +67,7 @@ TorqueEncloser::TorqueEncloser(const Robot& robot, const JointPath& path, double
       dtau_(n_),
       links_(n_),
       dual_links_(n_),
-      in_r_(path.pieces.size() == 1 && path.pieces[0].begin == 0.0 && path.pieces[0].end == 1.0) {
+      in_r_(!path.piecewise()) {
   if (path.dof() != robot.dof()) throw std::invalid_argument("certify_torque: the path and the robot differ in joints");
   if (!(duration > 0.0) || !std::isfinite(duration))
     throw std::invalid_argument("certify_torque: the duration must be positive and finite");

@@ -95,7 +95,7 @@ std::vector<double> JointPath::knots() const {
 
 double JointPath::value(int joint, double r, int d) const {
   const auto k = static_cast<std::size_t>(joint);
-  if (pieces.size() == 1 && pieces[0].begin == 0.0 && pieces[0].end == 1.0) return horner(pieces[0].joints[k], r, d);
+  if (!piecewise()) return horner(pieces[0].joints[k], r, d);  // u = r
   const PathPiece& p = pieces[piece_at(r)];
   const double u = (r - p.begin) / (p.end - p.begin);
   return horner(p.joints[k], u, d) * chain(p, d);
@@ -110,8 +110,7 @@ double JointPath::peak(int joint, int d) const {
   for (const PathPiece& p : pieces) {
     const auto [lo, hi] =
         polynomial::extrema(derivative_coefficients(p.joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
-    const double scale = pieces.size() == 1 ? 1.0 : chain(p, d);
-    best = std::max(best, std::max(std::abs(lo), std::abs(hi)) * scale);
+    best = std::max(best, std::max(std::abs(lo), std::abs(hi)) * chain(p, d));  // 1 exactly for [0, 1]
   }
   return best;
 }
@@ -124,6 +123,14 @@ std::pair<double, double> JointPath::range(int joint) const {
     out = {std::min(out.first, lo), std::max(out.second, hi)};
   }
   return out;
+}
+
+JointPath with_exact_tiling(JointPath path) {
+  if (path.pieces.empty()) return path;
+  path.pieces.front().begin = 0.0;
+  for (std::size_t p = 1; p < path.pieces.size(); ++p) path.pieces[p].begin = path.pieces[p - 1].end;
+  path.pieces.back().end = 1.0;
+  return path;
 }
 
 std::string path_defect(const JointPath& path, int joints) {

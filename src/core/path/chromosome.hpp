@@ -26,6 +26,11 @@ inline double angle(const Basis& b, const Problem& problem, std::span<const doub
          genes[2 * k + 1] * b.shape7;
 }
 
+// Joint k's row (ascending powers of r), without building a whole path.
+inline Coefficients row(const Problem& problem, std::span<const double> genes, std::size_t k) {
+  return joint_polynomial(problem.start[k], problem.goal[k], genes[2 * k], genes[2 * k + 1]);
+}
+
 inline JointPath decode(const Problem& problem, std::span<const double> genes) {
   return JointPath::from_genes(problem.start, problem.goal, genes);
 }

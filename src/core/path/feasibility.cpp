@@ -119,8 +119,8 @@ PathEvaluation PathEvaluator::operator()(std::span<const double> genes) const {
   e.violation = deficit / static_cast<double>(std::max<std::size_t>(counted, 1));
   e.feasible = deficit == 0.0 && !contact;
   if (e.feasible) {
-    const JointPath path = chromosome::decode(problem_, genes);
-    for (const Coefficients& c : path.joints()) e.distance += travel_distance(c, intervals_);
+    for (std::size_t k = 0; k < problem_.start.size(); ++k)
+      e.distance += travel_distance(chromosome::row(problem_, genes, k), intervals_);
   }
   return e;
 }

@@ -184,8 +184,7 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
 double GeneModel::distance(std::span<const double> genes, std::span<double> gradient) const {
   double total = 0.0;
   for (std::size_t k = 0; k < dof(); ++k) {
-    const TravelGradient g = travel_distance_gradient(
-        joint_polynomial(problem_.start[k], problem_.goal[k], genes[2 * k], genes[2 * k + 1]), intervals_);
+    const TravelGradient g = travel_distance_gradient(chromosome::row(problem_, genes, k), intervals_);
     total += g.distance;
     if (!gradient.empty()) gradient[2 * k] = g.d_a6, gradient[2 * k + 1] = g.d_a7;
   }

@@ -73,8 +73,7 @@ double PathFitness::operator()(std::span<const double> genes) const {
       if (arm_collides(robot, index_, std::span<const double>(theta.data() + i * n, n))) return 0.0;
   const int intervals = simpson_intervals(static_cast<int>(basis_.size()));
   double total = 0.0;
-  const JointPath path = chromosome::decode(problem_, genes);
-  for (const Coefficients& c : path.joints()) total += travel_distance(c, intervals);
+  for (std::size_t k = 0; k < n; ++k) total += travel_distance(chromosome::row(problem_, genes, k), intervals);
   return 1.0 / total;
 }
 

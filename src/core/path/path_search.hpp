@@ -55,10 +55,9 @@ struct PathSearchResult {
   double violation = 0.0;  // feasibility.hpp's measure of the best (0 when found)
   // Evaluations spent up to the first certified path (the structured search records it).
   std::optional<long> escape_evaluations;
-  // A path of pieces (piecewise_search.hpp): its waypoints (start, via points and goal
-  // included), the wall time the waypoint search took, and why it found none when it did not.
+  // A path of pieces (piecewise_search.hpp): the wall time its waypoint search took, and why it
+  // found none when it did not.
   PathFamily family = PathFamily::single;
-  int waypoints = 0;
   double waypoint_seconds = 0.0;
   std::string waypoint_failure;
   long single_evaluations = 0;  // planner.path auto: the single polynomial's search, tried first

@@ -196,7 +196,6 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
   const Waypoints way = waypoints(problem, options, deadline);
   out.waypoint_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.waypoint_failure = way.failure;
-  out.waypoints = static_cast<int>(way.points.size());
   if (!way.failure.empty() || way.points.size() < 2) {
     if (way.failure.empty()) out.waypoint_failure = "the start is the goal";
     return out;
