@@ -62,7 +62,9 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> out;
-  const int seeds = static_cast<int>(sweep_seeds(kSeeds));
+  // Under the sanitizers one seed per mode reaches every code path at a twentieth of the cost; the
+  // normal build pins the bits of all twenty.
+  const int seeds = kSanitized ? 1 : kSeeds;
   for (const char* scene : kScenes)
     for (Optimizer optimizer : kOptimizers)
       for (DurationSearch duration : kDurations)
@@ -85,7 +87,7 @@ std::string outputs(const Case& c) {
   nlohmann::json j = nlohmann::json::parse(to_json(result));
   j.erase("timing");
   j["settings"].erase("path");  // a key newer than the recording
-  j.erase("obstruction");  // failures only, added after these were recorded: test_obstruction.cpp checks it
+  j.erase("obstruction");       // failures only, added after these were recorded: test_obstruction.cpp checks it
   const std::string csv = result.trajectory ? fnv1a(trajectory_csv(*result.trajectory)) : std::string("-");
   return fnv1a(j.dump(2)) + "\t" + csv;
 }

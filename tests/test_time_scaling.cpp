@@ -297,7 +297,7 @@ TEST(TimeScalingWithoutGrid, ShortestTIsTheBruteForceOptimumOnA100001PointGrid) 
     double lo = d.duration * (1 - 1e-5), hi = d.duration * (1 + 1e-5);
     ASSERT_FALSE(feasible_fine(robot, p, lo)) << trial;
     ASSERT_TRUE(feasible_fine(robot, p, hi)) << trial;
-    for (int i = 0; i < 40; ++i) {
+    while (hi - lo > 1e-10 * hi) {  // 18 halvings of the 2e-5 bracket, well inside the tolerance below
       const double mid = 0.5 * (lo + hi);
       (feasible_fine(robot, p, mid) ? hi : lo) = mid;
     }
