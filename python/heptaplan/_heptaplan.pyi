@@ -101,8 +101,9 @@ class Problem:
     world: World
     start: Vector
     goal: Vector
+    via: tuple[Vector, ...]  # set from any list of configurations
     def __init__(self, name: str = ..., robot: Robot | Mapping[str, Any] = ..., world: World | Mapping[str, Any] = ...,
-                 start: ArrayLike = ..., goal: ArrayLike = ...) -> None: ...
+                 start: ArrayLike = ..., goal: ArrayLike = ..., via: Iterable[ArrayLike] = ...) -> None: ...
     def check(self) -> None: ...
 
 class GeneticOptions:
@@ -262,6 +263,7 @@ class PathReport:
     restarts: int
     samples_added: int
     violation: float | None
+    family: PathFamily
     obstruction: Obstruction | None
     escape_generation: int | None
 

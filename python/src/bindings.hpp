@@ -194,6 +194,27 @@ class PlainData {
         [member, what](T& t, py::handle v) { t.*member = to_vector(v, what); }, doc);
   }
 
+  // A list of configurations, read as a tuple of 1-D array copies (assign a new list to change
+  // it, as for items); each is set from numbers as `vector` sets one, its errors naming [i].
+  PlainData& configurations(const char* name, std::vector<std::vector<double>> T::*member, const char* doc) {
+    const std::string what = name_ + "." + name;
+    return field(
+        name,
+        [member](const T& t) {
+          py::tuple out((t.*member).size());
+          for (std::size_t i = 0; i < (t.*member).size(); ++i) out[i] = array_of((t.*member)[i]);
+          return out;
+        },
+        [member, what](T& t, py::handle v) {
+          if (py::isinstance<py::str>(v) || !py::hasattr(v, "__iter__"))
+            throw py::type_error(what + ": expected a list of configurations, got " + type_name(v));
+          std::vector<std::vector<double>> out;
+          for (py::handle item : v) out.push_back(to_vector(item, what + "[" + std::to_string(out.size()) + "]"));
+          t.*member = std::move(out);
+        },
+        doc);
+  }
+
   template <class E>
   PlainData& choice(const char* name, E T::*member, const char* doc) {
     const std::string what = name_ + "." + name;
@@ -290,10 +311,20 @@ class PlainData {
     for (py::handle name : self.attr("_fields")) {
       py::object value = self.attr(name);
       if (py::isinstance<py::array>(value)) value = value.attr("tolist")();  // one line, and valid input
+      if (py::isinstance<py::tuple>(value)) value = tuple_of_lists(value);
       out += (first ? "" : ", ") + name.cast<std::string>() + "=" + py::repr(value).cast<std::string>();
       first = false;
     }
     return out + ")";
+  }
+
+  // Problem.via's arrays as lists, as a single array is shown; other items unchanged.
+  static py::tuple tuple_of_lists(py::handle items) {
+    py::tuple out(py::len(items));
+    std::size_t i = 0;
+    for (py::handle item : items)
+      out[i++] = py::isinstance<py::array>(item) ? item.attr("tolist")() : py::reinterpret_borrow<py::object>(item);
+    return out;
   }
 
   py::class_<T> cls_;

@@ -60,6 +60,16 @@ void check_configuration(const Robot& robot, const std::vector<double>& theta, c
   }
 }
 
+// Each via point as the start and goal, and free of obstacles as a scene file requires it:
+// C++'s plan() refuses a colliding one too, but without saying which.
+void check_via(const Problem& p) {
+  for (std::size_t i = 0; i < p.via.size(); ++i) {
+    const std::string what = "Problem.via[" + std::to_string(i) + "]";
+    check_configuration(p.robot, p.via[i], what);
+    if (arm_collides(p.robot, p.world, p.via[i])) fail(what, "the arm collides with an obstacle in this configuration");
+  }
+}
+
 }  // namespace
 
 void check_problem(const Problem& p) {
@@ -78,7 +88,18 @@ void check_problem(const Problem& p) {
     require(p.world.circles[i].radius > 0, "Problem.world.circles[" + std::to_string(i) + "].radius", "must be > 0",
             p.world.circles[i].radius);
   check_configuration(robot, p.start, "Problem.start");
+  check_via(p);
   check_configuration(robot, p.goal, "Problem.goal");
+}
+
+void check_family(const Problem& p, const Options& o) {
+  if (p.via.empty()) return;
+  if (o.path.family == PathFamily::single)
+    fail("Options.path.family", "'single' cannot pass through Problem.via (use 'pieces' or 'auto')");
+  if (o.path.family == PathFamily::automatic && o.path.optimizer == Optimizer::paper_ga)
+    fail("Options.path.optimizer",
+         "'paper-ga' plans one polynomial per joint, which cannot pass through Problem.via (or set path.family "
+         "'pieces')");
 }
 
 void check_options(const Options& o) {

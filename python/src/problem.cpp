@@ -68,7 +68,8 @@ void bind_robot(py::module_& m) {
   world.cls().def("empty", &World::empty, "True when there are no obstacles.");
   world.finish();
 
-  PlainData<Problem> problem(m, "Problem", "What to plan: an arm among obstacles, from start to goal.");
+  PlainData<Problem> problem(m, "Problem",
+                             "What to plan: an arm among obstacles, from start to goal through any via points.");
   problem
       .field(
           "name", [](const Problem& p) { return p.name; },
@@ -80,7 +81,10 @@ void bind_robot(py::module_& m) {
       .nested("robot", &Problem::robot, "the Robot")
       .nested("world", &Problem::world, "the World")
       .vector("start", &Problem::start, "relative joint angles, rad, one per link")
-      .vector("goal", &Problem::goal, "relative joint angles, rad, one per link");
+      .vector("goal", &Problem::goal, "relative joint angles, rad, one per link")
+      .configurations("via", &Problem::via,
+                      "configurations passed through in order, each as start (a tuple of copies: assign a list to "
+                      "change); plans a path of pieces");
   problem.cls().def(
       "check", [](const Problem& p) { check_problem(p); },
       "Raises ValueError naming the first field a scene file would refuse (plan() checks the same).");

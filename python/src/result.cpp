@@ -303,6 +303,8 @@ void bind_reports(py::module_& m) {
       .def_readonly("restarts", &PathReport::restarts, "pagmo optimizers: fresh populations after a stall")
       .def_readonly("samples_added", &PathReport::samples_added, "pagmo optimizers: points of r added at contacts")
       .def_readonly("violation", &PathReport::violation, "pagmo optimizers: the best's constraint violation, or None")
+      .def_readonly("family", &PathReport::family,
+                    "the PathFamily the path is of: 'single' (one polynomial per joint) or 'pieces'")
       .def_readonly("obstruction", &PathReport::obstruction,
                     "no path found: what stood in the way (Obstruction), or None")
       .def_property_readonly("escape_generation", &PathReport::escape_generation,
@@ -406,6 +408,7 @@ Result plan_problem(const Problem& problem, const std::optional<Options>& option
   if (!seed.is_none()) o.seed = to_seed(seed, "plan: seed");
   check_problem(p);
   check_options(o);
+  check_family(p, o);
   py::gil_scoped_release release;
   return plan(p, o);
 }

@@ -176,7 +176,8 @@ values = [None, "", "x", b"x", 0, -1, 2**70, -2**70, 1.5, math.nan, math.inf, Tr
 calls = [
     lambda v: h.Link(length=v), lambda v: h.Robot(links=v), lambda v: h.Robot(base=v), lambda v: h.Polygon(v),
     lambda v: h.World(polygons=v), lambda v: h.World(circles=[v]), lambda v: h.Problem(start=v),
-    lambda v: h.Problem(robot=v), lambda v: h.Options(seed=v), lambda v: h.Options(path=v),
+    lambda v: h.Problem(robot=v), lambda v: h.Problem(via=v), lambda v: h.Problem(via=[v]),
+    lambda v: h.plan(h.Problem(robot=good.robot, start=good.start, goal=good.goal, via=[v])), lambda v: h.Options(seed=v), lambda v: h.Options(path=v),
     lambda v: h.Options(duration={"range": v}), lambda v: h.plan(v), lambda v: h.plan(good, v),
     lambda v: h.plan(good, seed=v), lambda v: h.load_scene(v), lambda v: h.parse_scene(v),
     lambda v: h.JointPath(v), lambda v: h.JointPath.from_pieces(v), lambda v: h.JointPath.from_pieces([v]),
