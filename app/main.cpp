@@ -86,11 +86,13 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
                 r.success() ? " (the result is certified all the same)" : "");
   const PathReport& p = r.path;
   if (p.family == PathFamily::pieces) {
-    const std::string before = p.single_evaluations > 0 ? "one polynomial found none in " +
-                                                              std::to_string(p.single_evaluations) + " evaluations; "
-                                                        : "";
+    const std::string before = p.single_evaluations > 0
+                                   ? "one polynomial found none in " + std::to_string(p.single_evaluations) +
+                                         " evaluations" +
+                                         (p.single_cut_short ? " (its half of planner.time_limit)" : "") + "; "
+                                   : "";
     if (p.path)
-      std::printf("  path      pieces: %s%zu pieces through %d waypoints (RRTConnect, %.1f ms), %s tried\n",
+      std::printf("  path      pieces: %s%zu pieces through %zu waypoints (RRTConnect, %.1f ms), %s tried\n",
                   before.c_str(), p.path->pieces.size(), p.path->pieces.size() + 1, 1e3 * r.timing.waypoint_seconds,
                   counted(p.evaluations, "chain").c_str());
     else

@@ -5,6 +5,7 @@
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
+#include "sweep.hpp"
 #include "test_texts.hpp"
 
 #include <gtest/gtest.h>
@@ -107,6 +108,28 @@ TEST(PathFamily, PiecesWhereOnePolynomialFailsCertifiedVerifiedAndReproducible) 
   // Read back from result.json, it verifies the same.
   const Result back = from_json(to_json(r), s.problem);
   EXPECT_TRUE(verify(s.problem, back).passed());
+}
+
+TEST(PathFamily, AutoGivesOnePolynomialHalfTheTimeLimitThenPieces) {
+  Scene s = bundled("tests/scenes/winding.yaml");
+  s.options.path.evaluations = 1000000;  // one polynomial searches until its time is up (67,000 evaluations in 2 s)
+  s.options.time_limit = kSanitized ? 8.0 : 2.0;  // half for it, half left for the pieces (~0.05 s)
+  s.options.path.family = PathFamily::automatic;
+  const Result r = plan(s.problem, s.options);
+  ASSERT_TRUE(r.success()) << to_json(r);
+  EXPECT_EQ(r.path.family, PathFamily::pieces);
+  EXPECT_TRUE(r.path.single_cut_short);
+  EXPECT_FALSE(r.time_limit_reached);  // only the first try's half was used up
+  EXPECT_GT(r.timing.total_seconds, 0.5 * s.options.time_limit);
+  EXPECT_EQ(nlohmann::json::parse(to_json(r))["path"].value("single_cut_short", false), true);
+  EXPECT_TRUE(from_json(to_json(r), s.problem).path.single_cut_short);
+  // Without the cut nothing is said.
+  s.options.path.evaluations = 0;
+  s.options.time_limit = 60;
+  const Result full = plan(s.problem, s.options);
+  ASSERT_TRUE(full.success());
+  EXPECT_FALSE(full.path.single_cut_short);
+  EXPECT_FALSE(nlohmann::json::parse(to_json(full))["path"].contains("single_cut_short"));
 }
 
 TEST(PathFamily, ThroughTheUsersViaPointsAtKnots) {

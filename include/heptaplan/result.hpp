@@ -82,6 +82,7 @@ struct PathReport {                    // step 1
   PathFamily family = PathFamily::single;
   std::string waypoint_failure;
   long single_evaluations = 0;             // planner.path auto: what the single polynomial's search spent first
+  bool single_cut_short = false;           // ... and whether it stopped at its half of planner.time_limit
   std::optional<Obstruction> obstruction;  // status no_collision_free_path: what stood in the way
 
   // The first step (generation, start) whose best fitness is non-zero.

@@ -51,6 +51,7 @@ void record_path_search(const PathSearchResult& step1, const Options& options, P
   if (options.path.optimizer != Optimizer::paper_ga) out.violation = step1.violation;
   out.family = step1.family;
   out.single_evaluations = step1.single_evaluations;
+  out.single_cut_short = step1.single_cut_short;
   out.waypoint_failure = step1.waypoint_failure;
   if (step1.family == PathFamily::pieces) out.history_unit = "candidate";
   if (!step1.found) return;
@@ -98,13 +99,17 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
 
 // Step 1 in the family planner.path asks for: auto tries one polynomial first and turns to
 // pieces only where that finds no path, so a scene one polynomial solves plans as with single.
+// The first try may spend half of what is left of planner.time_limit: where it is that slow
+// (ten links, a constricted scene), pieces still get their turn.
 PathSearchResult search_path_of_family(const Problem& problem, const Options& options, const Deadline& deadline) {
   const PathFamily first = first_family(problem, options);
   if (first == PathFamily::pieces) return piecewise_search(problem, options, deadline);
-  PathSearchResult single = search_path(problem, options, deadline);
-  if (single.found || options.path.family != PathFamily::automatic || options.path.optimizer == Optimizer::paper_ga ||
-      deadline.expired())
-    return single;
+  const bool pieces_may_follow =
+      options.path.family == PathFamily::automatic && options.path.optimizer != Optimizer::paper_ga;
+  const Deadline first_try = pieces_may_follow ? Deadline(deadline.remaining() / 2) : Deadline();
+  PathSearchResult single = search_path(problem, options, pieces_may_follow ? first_try : deadline);
+  if (single.found || !pieces_may_follow || deadline.expired()) return single;
+  single.single_cut_short = first_try.reached();
   PathSearchResult pieces = piecewise_search(problem, options, deadline);
   if (!pieces.found) {  // the single search's record, and why pieces did not help
     single.waypoint_failure = "pieces: " + pieces.waypoint_failure;
@@ -112,6 +117,7 @@ PathSearchResult search_path_of_family(const Problem& problem, const Options& op
     return single;
   }
   pieces.single_evaluations = single.ga.evaluations;
+  pieces.single_cut_short = single.single_cut_short;
   return pieces;
 }
 

@@ -88,6 +88,7 @@ json path_json(const Result& r) {
     if (p.path) out["waypoints"] = p.path->pieces.size() + 1;  // start, via points, goal: the knots
     if (p.single_evaluations > 0) out["single_evaluations"] = p.single_evaluations;
   }
+  if (p.single_cut_short) out["single_cut_short"] = true;
   if (!p.waypoint_failure.empty()) out["waypoint_failure"] = p.waypoint_failure;
   return out;
 }
@@ -307,6 +308,7 @@ void read_path(const JsonReader& in, const json& j, const Problem& problem, Path
   if (const json* v = in.find(path, "waypoint_failure")) p.waypoint_failure = in.text(*v, "path.waypoint_failure");
   if (const json* v = in.find(path, "single_evaluations"))
     p.single_evaluations = in.integer<long>(*v, "path.single_evaluations", 0, kMax);
+  if (const json* v = in.find(path, "single_cut_short")) p.single_cut_short = in.boolean(*v, "path.single_cut_short");
 }
 
 Peaks read_peaks(const JsonReader& in, const json& peak, const Problem& problem) {

@@ -60,7 +60,8 @@ struct PathSearchResult {
   PathFamily family = PathFamily::single;
   double waypoint_seconds = 0.0;
   std::string waypoint_failure;
-  long single_evaluations = 0;  // planner.path auto: the single polynomial's search, tried first
+  long single_evaluations = 0;    // planner.path auto: the single polynomial's search, tried first
+  bool single_cut_short = false;  // ... stopped at its half of the time limit
   // When none was found: the genes of the candidate nearest to feasible that the search saw
   // (the least violation; the paper's GA: the last candidate its certificate refused).
   std::optional<std::vector<double>> closest;
