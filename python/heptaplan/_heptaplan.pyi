@@ -264,6 +264,9 @@ class PathReport:
     samples_added: int
     violation: float | None
     family: PathFamily
+    single_evaluations: int
+    single_cut_short: bool
+    waypoint_failure: str
     obstruction: Obstruction | None
     escape_generation: int | None
 

@@ -305,6 +305,12 @@ void bind_reports(py::module_& m) {
       .def_readonly("violation", &PathReport::violation, "pagmo optimizers: the best's constraint violation, or None")
       .def_readonly("family", &PathReport::family,
                     "the PathFamily the path is of: 'single' (one polynomial per joint) or 'pieces'")
+      .def_readonly("single_evaluations", &PathReport::single_evaluations,
+                    "path family auto: evaluations the one-polynomial search tried first spent (0 if not tried)")
+      .def_readonly("single_cut_short", &PathReport::single_cut_short,
+                    "path family auto: the first try stopped at its half of the time limit")
+      .def_readonly("waypoint_failure", &PathReport::waypoint_failure,
+                    "why no chain of pieces was found where one was tried ('' otherwise)")
       .def_readonly("obstruction", &PathReport::obstruction,
                     "no path found: what stood in the way (Obstruction), or None")
       .def_property_readonly("escape_generation", &PathReport::escape_generation,

@@ -54,6 +54,9 @@ def test_a_plan_passes_through_its_via_point_at_a_knot(scene):
     # Without the via point the same scene plans one polynomial, which does not pass through it.
     alone = heptaplan.plan(heptaplan.load_scene(scene_path("paper_case_1")).problem, scene.options)
     assert alone.path.family == "single" and not alone.path.path.piecewise
+    # Via points plan pieces at once: no one-polynomial try before them.
+    assert result.path.single_evaluations == 0 and not result.path.single_cut_short
+    assert result.path.waypoint_failure == ""
 
 
 def test_the_plan_equals_the_cli_s(tmp_path, run_cli, scene):
