@@ -8,6 +8,7 @@
 #include "core/pieces/ompl_boundary.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <mutex>
 
@@ -78,8 +79,13 @@ std::string status_text(const ompl_boundary::Answer& answer, const Deadline& dea
     case ompl_boundary::invalid_start: return "the start is not valid: the grown robot touches an obstacle there";
     case ompl_boundary::invalid_goal: return "the goal is not valid: the grown robot touches an obstacle there";
     case ompl_boundary::timed_out:
-      return deadline.reached() ? "the deadline passed before a path was found"
-                                : "no path found in the time given it (timing.waypoint_seconds)";
+      if (deadline.reached()) return "the deadline passed before a path was found";
+      {
+        char text[96];
+        std::snprintf(text, sizeof text,
+                      "no path found in the %.3g s given it (a larger planner.time_limit gives more)", max_seconds);
+        return text;
+      }
     default: return answer.message;
   }
 }
