@@ -130,7 +130,7 @@ TEST(WaypointSearch, AnEnclosedGoalIsNotFoundWithinTheTimeLimit) {
   const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 1, 0.3, Deadline());
   EXPECT_FALSE(s.found);
   EXPECT_TRUE(s.waypoints.empty());
-  EXPECT_NE(s.why.find("no path found in the 0.3 s given it"), std::string::npos) << s.why;
+  EXPECT_NE(s.why.find("no path found in the time given it"), std::string::npos) << s.why;
   EXPECT_LT(s.seconds, 30.0) << "the time limit (0.3 s) is kept, give or take one certificate";
 }
 

@@ -8,7 +8,6 @@
 #include "core/pieces/ompl_boundary.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <limits>
 #include <mutex>
 
@@ -74,18 +73,13 @@ void waypoint(const double* q, void* context) {
   c.waypoints.emplace_back(q, q + c.dof);
 }
 
-std::string status_text(const ompl_boundary::Answer& answer, const Deadline& deadline, double max_seconds) {
+std::string status_text(const ompl_boundary::Answer& answer, const Deadline& deadline) {
   switch (answer.status) {
     case ompl_boundary::invalid_start: return "the start is not valid: the grown robot touches an obstacle there";
     case ompl_boundary::invalid_goal: return "the goal is not valid: the grown robot touches an obstacle there";
-    case ompl_boundary::timed_out:
-      if (deadline.reached()) return "the deadline passed before a path was found";
-      {
-        char text[96];
-        std::snprintf(text, sizeof text,
-                      "no path found in the %.3g s given it (a larger planner.time_limit gives more)", max_seconds);
-        return text;
-      }
+    case ompl_boundary::timed_out:  // no seconds here: result.json's text must not depend on the machine
+      return deadline.reached() ? "the deadline passed before a path was found"
+                                : "no path found in the time given it (a larger planner.time_limit gives more)";
     default: return answer.message;
   }
 }
@@ -157,7 +151,7 @@ WaypointSearch find_waypoints(const Problem& problem, std::span<const double> fr
   ompl_boundary::Answer answer;
   module->find(query, answer);
   if (answer.status != ompl_boundary::found) {
-    out.why = status_text(answer, deadline, max_seconds);
+    out.why = status_text(answer, deadline);
     return finish();
   }
   out.why = defect(checks, problem, from, to);
