@@ -42,10 +42,18 @@ Problem two_links(World world) {
 
 // A disc where the stretched arm points straight up: the straight joint path (through (pi/2, 0))
 // hits it, a bent elbow passes it.
-Problem blocked_straight() { return two_links(World{{}, {Circle{{0.0, 0.85}, 0.1}}}); }
+Problem blocked_straight() {
+  World w;
+  w.circles = {Circle{{0.0, 0.85}, 0.1}};
+  return two_links(w);
+}
 
 // Discs that link 1 meets at pi/2 and at -pi/2 whatever link 2 does: the goal is out of reach.
-Problem goal_enclosed() { return two_links(World{{}, {Circle{{0.0, 0.3}, 0.05}, Circle{{0.0, -0.3}, 0.05}}}); }
+Problem goal_enclosed() {
+  World w;
+  w.circles = {Circle{{0.0, 0.3}, 0.05}, Circle{{0.0, -0.3}, 0.05}};
+  return two_links(w);
+}
 
 Problem paper_case_1() { return load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml").problem; }
 
