@@ -37,6 +37,7 @@ figures: build
 bench: build
 	$(BUILD)/bench/heptaplan_bench
 	python3 bench/process_start.py --cli $(BUILD)/heptaplan  # the CLI as a whole process
+	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python_threads.py  # plans in two Python threads
 
 compare: build  # every mode on every bundled scene, 100 seeds, one thread (a few minutes)
 	$(BUILD)/bench/heptaplan_compare --seeds 100 --markdown docs/benchmarks.md
