@@ -182,7 +182,13 @@ TEST(GoldenOutputs, FiguresAndReportByteIdentical) {
   for (std::string line; std::getline(in, line);)
     if (!line.empty() && line[0] != '#') golden.push_back(line);
   ASSERT_EQ(golden.size(), lines.size());
-  for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_EQ(lines[i], golden[i]) << files[i];
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    // Under the sanitizers (~15x slower, beside other tests) the blocked scene's failing first
+    // try can reach its half of the time limit (path.single_cut_short), which depends on the
+    // machine by design; the normal build pins it.
+    if (kSanitized && files[i].ends_with("/blocked.yaml")) continue;
+    EXPECT_EQ(lines[i], golden[i]) << files[i];
+  }
 }
 
 // What `heptaplan report` relies on: a Result read back from its result.json draws exactly what
