@@ -85,6 +85,9 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
     std::printf("  time      planner.time_limit of %g s reached: the search was cut short%s\n", o.time_limit,
                 r.success() ? " (the result is certified all the same)" : "");
   const PathReport& p = r.path;
+  if (p.single_cut_short && p.family == PathFamily::single)
+    std::printf("  time      the one-polynomial search stopped at its half of planner.time_limit (%g s)\n",
+                o.time_limit);
   if (p.family == PathFamily::pieces) {
     const std::string before = p.single_evaluations > 0
                                    ? "one polynomial found none in " + std::to_string(p.single_evaluations) +

@@ -108,8 +108,8 @@ PathSearchResult search_path_of_family(const Problem& problem, const Options& op
       options.path.family == PathFamily::automatic && options.path.optimizer != Optimizer::paper_ga;
   const Deadline first_try = pieces_may_follow ? Deadline(deadline.remaining() / 2) : Deadline();
   PathSearchResult single = search_path(problem, options, pieces_may_follow ? first_try : deadline);
+  single.single_cut_short = first_try.reached();  // also when it found a path: one it could not improve
   if (single.found || !pieces_may_follow || deadline.expired()) return single;
-  single.single_cut_short = first_try.reached();
   PathSearchResult pieces = piecewise_search(problem, options, deadline);
   if (!pieces.found) {  // the single search's record, and why pieces did not help
     single.waypoint_failure = "pieces: " + pieces.waypoint_failure;
