@@ -4,6 +4,7 @@
 // Options, where a scene file has no way to write it.
 #include "checks.hpp"
 
+#include "core/pieces/piecewise_search.hpp"
 #include "io/option_keys.hpp"
 
 #include <cstdio>
@@ -93,13 +94,12 @@ void check_problem(const Problem& p) {
 }
 
 void check_family(const Problem& p, const Options& o) {
-  if (p.via.empty()) return;
+  if (p.via.empty() || first_family(p, o) != PathFamily::single) return;  // plan()'s own rule
   if (o.path.family == PathFamily::single)
     fail("Options.path.family", "'single' cannot pass through Problem.via (use 'pieces' or 'auto')");
-  if (o.path.family == PathFamily::automatic && o.path.optimizer == Optimizer::paper_ga)
-    fail("Options.path.optimizer",
-         "'paper-ga' plans one polynomial per joint, which cannot pass through Problem.via (or set path.family "
-         "'pieces')");
+  fail("Options.path.optimizer",
+       "'paper-ga' plans one polynomial per joint, which cannot pass through Problem.via (or set path.family "
+       "'pieces')");
 }
 
 void check_options(const Options& o) {
