@@ -124,8 +124,8 @@ std::vector<double> knot_positions(const Robot& robot, const std::vector<Configu
 
 // The chain through the points at these knots, each interior point crossed at `blend` times the
 // harmonic mean of its two segments' slopes in r (zero where a joint turns back there) and
-// `blend` times their second divided difference as acceleration (the bend the points ask for:
-// T 4-7% shorter than with none, on 10 scenes x 3 seeds), with zero jerk; at rest at both ends.
+// `blend` times their second divided difference as acceleration (the bend the points ask for;
+// docs/benchmarks-ompl.md measures T before and after), with zero jerk; at rest at both ends.
 // Blend 0 is the straight segments, at rest at every point.
 JointPath chain(const std::vector<Configuration>& points, const std::vector<double>& r, double blend) {
   std::vector<Knot> knots;
