@@ -154,3 +154,21 @@ TEST(PathFamily, ThroughTheUsersViaPointsAtKnots) {
   s.options.path.family = PathFamily::single;
   EXPECT_THROW(plan(s.problem, s.options), std::invalid_argument);
 }
+
+// plan() refuses a bad via point of a Problem made in code (no scene file to name), saying which.
+TEST(PathFamily, PlanNamesTheViaPointItRefuses) {
+  Scene s = parse_scene(std::string(kThreeLinks), "t.yaml");  // its via points above: free, and colliding
+  const auto refusal = [&](std::vector<std::vector<double>> via) {
+    s.problem.via = std::move(via);
+    try {
+      (void)plan(s.problem, s.options);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::vector<double> free = {1.0, 1.0, 1.0};
+  EXPECT_EQ(refusal({free, {1.0, 1.0}}), "plan: via point 1 needs one angle per link");
+  EXPECT_EQ(refusal({free, free, {1.0, 7.0, 1.0}}), "plan: via point 2: joint 1 is outside the joint limits");
+  EXPECT_EQ(refusal({{1.5707963, 0.0, 0.0}}), "plan: via point 0: the arm collides with an obstacle there");
+}

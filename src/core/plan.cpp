@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 namespace heptaplan {
 namespace {
@@ -26,12 +27,15 @@ void check_input(const Problem& problem, const Options& options) {
     throw std::invalid_argument("plan: the start and the goal need one angle per link");
   if (options.objective == Objective::time && options.duration.search != DurationSearch::exact)
     throw std::invalid_argument("plan: objective time needs the exact duration search");
-  for (const auto& via : problem.via) {
-    if (via.size() != n) throw std::invalid_argument("plan: a via point needs one angle per link");
+  for (std::size_t i = 0; i < problem.via.size(); ++i) {
+    const auto& via = problem.via[i];
+    const std::string which = "plan: via point " + std::to_string(i);
+    if (via.size() != n) throw std::invalid_argument(which + " needs one angle per link");
     for (std::size_t k = 0; k < n; ++k)
       if (!(via[k] >= problem.robot.links[k].joint_min && via[k] <= problem.robot.links[k].joint_max))
-        throw std::invalid_argument("plan: a via point is outside the joint limits");
-    if (arm_collides(problem.robot, problem.world, via)) throw std::invalid_argument("plan: a via point collides");
+        throw std::invalid_argument(which + ": joint " + std::to_string(k) + " is outside the joint limits");
+    if (arm_collides(problem.robot, problem.world, via))
+      throw std::invalid_argument(which + ": the arm collides with an obstacle there");
   }
   if (!problem.via.empty() && first_family(problem, options) == PathFamily::single)
     throw std::invalid_argument("plan: via points need a path of pieces (planner.path pieces or auto, not paper-ga)");
