@@ -61,8 +61,8 @@ void check_configuration(const Robot& robot, const std::vector<double>& theta, c
   }
 }
 
-// Each via point as the start and goal, and free of obstacles as a scene file requires it:
-// C++'s plan() refuses a colliding one too, but without saying which.
+// Each via point as the start and goal, and free of obstacles as a scene file requires it.
+// C++'s plan() refuses such points too; checking here names them as Python sees them.
 void check_via(const Problem& p) {
   for (std::size_t i = 0; i < p.via.size(); ++i) {
     const std::string what = "Problem.via[" + std::to_string(i) + "]";
