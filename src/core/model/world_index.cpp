@@ -2,9 +2,11 @@
 
 #include "core/model/arm_probes.hpp"
 
-#include <boost/function_output_iterator.hpp>
+// Boost.Geometry's R-tree still includes a header Boost has deprecated; nothing to act on here.
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -85,21 +87,37 @@ const Near& near_arm(const WorldIndex::Tree& tree, const Robot& robot, std::span
   return near;
 }
 
+// The obstacle nearest to each probe slot the last time (per thread): the next query starts its
+// search there. Only the cost depends on it; the result is the exact minimum whatever it holds.
+std::size_t& nearest_hint(std::size_t slot) {
+  thread_local std::vector<std::size_t> hints;
+  if (slot >= hints.size()) hints.resize(slot + 1, 0);
+  return hints[slot];
+}
+
 // min over the obstacles of the distance to the probe (the circles' only, without polygons).
-// The obstacle with the nearest box gives an upper bound; only boxes within it can hold a
-// nearer one.
-double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l, bool polygons) {
+// Any obstacle's distance is an upper bound, and only boxes within it can hold a nearer one:
+// the bound comes from the obstacle nearest to the same slot last time (a query of a box
+// grown by it costs far less than the tree's nearest-box search), or, where that one is not of
+// the kind wanted, from the obstacle with the nearest box.
+double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l, bool polygons, std::size_t slot) {
   double best = inf;
-  auto visit = boost::make_function_output_iterator([&](const Entry& e) {
-    const std::size_t id = e.second;
+  std::size_t& hint = nearest_hint(2 * slot + (polygons ? 0 : 1));
+  auto look = [&](std::size_t id) {
+    const double before = best;
     if (id < tree.circles)
       best = std::min(best, distance(l.s, world.circles[id]));
     else if (polygons)
       best = polygon_distance(l, world.polygons[id - tree.circles], tree.polygon_boxes[id - tree.circles], best);
-  });
-  const TreeBox box = tree_box(l.box);
-  auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };
-  tree.rtree.query(bgi::nearest(box, 1) && bgi::satisfies(wanted), visit);
+    if (best < before) hint = id;
+  };
+  auto visit = boost::make_function_output_iterator([&](const Entry& e) { look(e.second); });
+  const std::size_t obstacles = tree.circles + tree.polygon_boxes.size();
+  if (hint < obstacles && (polygons || hint < tree.circles)) look(hint);
+  if (best == inf) {
+    auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };
+    tree.rtree.query(bgi::nearest(tree_box(l.box), 1) && bgi::satisfies(wanted), visit);
+  }
   if (best == inf) return best;  // no obstacle of the kind wanted
   const double grow = best + rounding_margin(l.box, best);
   const Box& b = l.box;
@@ -115,7 +133,7 @@ WorldIndex::WorldIndex(const World& world, std::size_t min_indexed) : world_(&wo
 
 double distance_to_world(const Segment& segment, const WorldIndex& index) {
   if (!index.indexed()) return distance_to_world(segment, index.world());
-  return nearest(index.tree(), index.world(), probe(segment), true);
+  return nearest(index.tree(), index.world(), probe(segment), true, 0);
 }
 
 void link_clearances(const Robot& robot, const WorldIndex& index, std::span<const double> theta,
@@ -124,7 +142,7 @@ void link_clearances(const Robot& robot, const WorldIndex& index, std::span<cons
   const auto links = Links(robot, theta);
   const auto probes = links.probes();
   for (std::size_t k = 0; k < probes.size(); ++k)
-    out[k] = nearest(index.tree(), index.world(), probes[k], true) - robot.links[k].radius;
+    out[k] = nearest(index.tree(), index.world(), probes[k], true, k) - robot.links[k].radius;
 }
 
 double arm_clearance(const Robot& robot, const WorldIndex& index, std::span<const double> theta) {
@@ -134,7 +152,7 @@ double arm_clearance(const Robot& robot, const WorldIndex& index, std::span<cons
   // min over circles and links of distance - radius = min over links of (nearest circle - radius).
   double clearance = inf;
   for (std::size_t k = 0; k < probes.size(); ++k)
-    clearance = std::min(clearance, nearest(index.tree(), index.world(), probes[k], false) - robot.links[k].radius);
+    clearance = std::min(clearance, nearest(index.tree(), index.world(), probes[k], false, k) - robot.links[k].radius);
   // The polygons' part rounds through (clearance + radius) - radius for every polygon, near or
   // not: kept as the full scan, with the boxes made once.
   const auto& boxes = index.tree().polygon_boxes;

@@ -150,7 +150,7 @@ CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world
 
 namespace {
 
-PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadline& deadline) {
+PathSearchResult paper_ga(const Problem& problem, const WorldIndex& world, const Options& o, const Deadline& deadline) {
   const PathFitness fitness(problem, o);
   const GaOptions ga{.genetic = o.ga,
                      .generations = o.path.generations,
@@ -160,7 +160,6 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
   const Fitness evaluate = [&](std::span<const double> genes) { return fitness(genes); };
   const Robot robot = inflated(problem.robot, o.path.min_clearance);
   const CertificateOptions certify_options = proof_only(deadline);
-  const WorldIndex world(problem.world);
   std::optional<std::vector<double>> refused;  // the last candidate the certificate refused
   const Certify certify = [&](std::span<const double> genes) {
     const JointPath p = chromosome::decode(problem, genes);
@@ -184,24 +183,30 @@ PathSearchResult paper_ga(const Problem& problem, const Options& o, const Deadli
 }  // namespace
 
 PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline) {
-  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga ? paper_ga(problem, options, deadline)
+  const WorldIndex world(problem.world);  // built once: the search and the final certificate share it
+  PathSearchResult out = options.path.optimizer == Optimizer::paper_ga ? paper_ga(problem, world, options, deadline)
                          : options.path.optimizer == Optimizer::structured
-                             ? structured_search(problem, options, deadline)
+                             ? structured_search(problem, world, options, deadline)
                              : evolutionary_search(problem, options, deadline);
   if (out.found) {
-    finish_path(problem, options, out, deadline);
+    finish_path(problem, world, options, out, deadline);
     if (!out.found) out.closest = out.ga.best.genes;  // found, but the tight certificate could not prove it
   }
   return out;
 }
 
 void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline) {
+  finish_path(problem, WorldIndex(problem.world), options, out, deadline);
+}
+
+void finish_path(const Problem& problem, const WorldIndex& world, const Options& options, PathSearchResult& out,
+                 const Deadline& deadline) {
   const int intervals = simpson_intervals(options.samples);
   out.joint_distance.clear();
   for (int k = 0; k < out.path.dof(); ++k) out.joint_distance.push_back(travel_distance(out.path, k, intervals));
   CertificateOptions tight;
   tight.deadline = &deadline;
-  out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), problem.world, out.path, tight);
+  out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), world, out.path, tight);
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
   // confirm the path then.

@@ -83,6 +83,8 @@ PathSearchResult evolutionary_search(const Problem& problem, const Options& opti
 // What search_path adds to a found path: Eq. 9's distances and the tight final certificate
 // (found becomes false when that certificate cannot prove the path).
 void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline);
+void finish_path(const Problem& problem, const WorldIndex& world, const Options& options, PathSearchResult& out,
+                 const Deadline& deadline);
 
 // Proof-only certification of a candidate: joint ranges exact, and the continuous certificate
 // of the robot grown by min_clearance. On failure, `witness` is an r where it fails.

@@ -59,13 +59,13 @@ struct Candidate {
 
 class Search {
  public:
-  Search(const Problem& problem, const Options& options, const Deadline& deadline)
+  Search(const Problem& problem, const WorldIndex& world, const Options& options, const Deadline& deadline)
       : problem_(problem),
         options_(options),
         deadline_(deadline),
         reach_(arm_reach(problem.robot)),
         model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_),
-        index_(problem.world),
+        index_(world),
         n_(2 * problem.start.size()),
         budget_(options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations),
         margin_(options.path.min_clearance) {}
@@ -337,7 +337,12 @@ class Search {
 }  // namespace
 
 PathSearchResult structured_search(const Problem& problem, const Options& options, const Deadline& deadline) {
-  return Search(problem, options, deadline).run();
+  return structured_search(problem, WorldIndex(problem.world), options, deadline);
+}
+
+PathSearchResult structured_search(const Problem& problem, const WorldIndex& world, const Options& options,
+                                   const Deadline& deadline) {
+  return Search(problem, world, options, deadline).run();
 }
 
 }  // namespace heptaplan

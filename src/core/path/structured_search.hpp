@@ -18,5 +18,8 @@
 namespace heptaplan {
 
 PathSearchResult structured_search(const Problem& problem, const Options& options, const Deadline& deadline = {});
+// The same with the problem's world indexed once by the caller.
+PathSearchResult structured_search(const Problem& problem, const WorldIndex& world, const Options& options,
+                                   const Deadline& deadline = {});
 
 }  // namespace heptaplan
