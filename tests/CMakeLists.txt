@@ -6,6 +6,10 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
+  # The tests' own code is not what is measured or shipped: -O1 compiles it a quarter faster
+  # than Release's -O3 (the headers' parsing and instantiation cost the rest). The library
+  # under test keeps the build's flags.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_link_libraries(${name} PRIVATE heptaplan::report heptaplan_internal_headers GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
   target_compile_definitions(${name} PRIVATE
     HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -29,7 +33,9 @@ if(HEPTAPLAN_PYTHON)
     set(heptaplan_have_yaml TRUE)
   endif()
 endif()
-if(NOT heptaplan_have_yaml)
+if(HEPTAPLAN_SANITIZE)
+  # The checker is Python, which the sanitizers do not watch; the normal build runs these.
+elseif(NOT heptaplan_have_yaml)
   message(STATUS "python3 with PyYAML not found: the independent result checks are not added")
 else()
   # test_result_pieces runs the checker on piecewise results it writes.
@@ -89,7 +95,9 @@ if(HEPTAPLAN_PYTHON)
   endforeach()
 
   find_program(HEPTAPLAN_CHROMIUM NAMES chromium chromium-browser)
-  if(HEPTAPLAN_CHROMIUM)
+  if(HEPTAPLAN_SANITIZE)
+    # The browser runs report.js, not heptaplan's code: nothing for the sanitizers to watch.
+  elseif(HEPTAPLAN_CHROMIUM)
     foreach(name paper_case_1 no_path)
       add_test(NAME browser_report_${name}
         COMMAND ${HEPTAPLAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_report_browser.py ${HEPTAPLAN_CHROMIUM}
@@ -112,22 +120,24 @@ endif()
 
 # The installed package as a user sees it: find_package(heptaplan COMPONENTS core) and a plan,
 # with the io and report dependencies unfindable; and the installed headers checked
-# (tests/cmake/consumer.cmake). Built with the flags this build gives every target (warnings,
-# sanitizers), so that a sanitized install links.
-get_directory_property(consumer_options DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)
-get_directory_property(consumer_definitions DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_DEFINITIONS)
-get_directory_property(consumer_link_options DIRECTORY ${PROJECT_SOURCE_DIR} LINK_OPTIONS)
-list(TRANSFORM consumer_definitions PREPEND -D)
-string(JOIN " " consumer_cxx_flags ${CMAKE_CXX_FLAGS} ${consumer_options} ${consumer_definitions})
-string(JOIN " " consumer_linker_flags ${CMAKE_EXE_LINKER_FLAGS} ${consumer_link_options})
-add_test(NAME consumer_of_installed_core
-  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/consumer/prefix
-    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DBINARY=${CMAKE_BINARY_DIR}/consumer/build
-    -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
-    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-    "-DCXX_FLAGS=${consumer_cxx_flags}" "-DLINKER_FLAGS=${consumer_linker_flags}"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer.cmake)
-set_tests_properties(consumer_of_installed_core PROPERTIES TIMEOUT 300 LABELS install)
+# (tests/cmake/consumer.cmake), built with the flags this build gives every target (warnings).
+# Not in the sanitizer build: it would build and install again what the normal build checks.
+if(NOT HEPTAPLAN_SANITIZE)
+  get_directory_property(consumer_options DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)
+  get_directory_property(consumer_definitions DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_DEFINITIONS)
+  get_directory_property(consumer_link_options DIRECTORY ${PROJECT_SOURCE_DIR} LINK_OPTIONS)
+  list(TRANSFORM consumer_definitions PREPEND -D)
+  string(JOIN " " consumer_cxx_flags ${CMAKE_CXX_FLAGS} ${consumer_options} ${consumer_definitions})
+  string(JOIN " " consumer_linker_flags ${CMAKE_EXE_LINKER_FLAGS} ${consumer_link_options})
+  add_test(NAME consumer_of_installed_core
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/consumer/prefix
+      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DBINARY=${CMAKE_BINARY_DIR}/consumer/build
+      -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+      -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      "-DCXX_FLAGS=${consumer_cxx_flags}" "-DLINKER_FLAGS=${consumer_linker_flags}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer.cmake)
+  set_tests_properties(consumer_of_installed_core PROPERTIES TIMEOUT 300 LABELS install)
+endif()
 
 # The code stays in the house style (.clang-format); listed as disabled without clang-format.
 find_program(HEPTAPLAN_CLANG_FORMAT NAMES clang-format clang-format-14)

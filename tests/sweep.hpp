@@ -1,7 +1,7 @@
 // How many seeds a statistical sweep runs. Under the sanitizers (HEPTAPLAN_SANITIZE, about 5x
-// slower) a sweep keeps a fifth of its seeds: that run is there to catch memory errors and
-// undefined behaviour on every code path, which a few seeds reach as well as twenty; the
-// statistics are the normal build's.
+// slower) a sweep keeps a tenth of its seeds, at least two: that run is there to catch memory
+// errors and undefined behaviour on every code path, which a few seeds reach as well as twenty;
+// the statistics are the normal build's.
 #pragma once
 
 #include <algorithm>
@@ -14,5 +14,5 @@ inline constexpr bool kSanitized = false;
 #endif
 
 constexpr std::uint64_t sweep_seeds(std::uint64_t seeds) {
-  return kSanitized ? std::max<std::uint64_t>(2, seeds / 5) : seeds;
+  return kSanitized ? std::max<std::uint64_t>(2, seeds / 10) : seeds;
 }

@@ -26,7 +26,8 @@ namespace {
 // Link 1 must sweep from 0.3 to 2.1 rad, and joint 1's range [0, 2 pi] forbids going round the
 // other way: it crosses the circle's centre (0.2 m out at 1.2 rad) whatever the path. Link 2
 // (from 0.3 m out, turned 0.5 rad further) never comes near it, nor the far polygon. The circle
-// is listed first: obstacles[0].
+// is listed first: obstacles[0]. No path exists, so RRTConnect (path: auto, after one
+// polynomial) searches for its whole share of the time limit: 1 s keeps that share short.
 const char* const kCrossing = R"(name: crossing
 robot:
   links:
@@ -37,7 +38,7 @@ obstacles:
   - polygon: [[-0.9, -0.9], [-0.8, -0.9], [-0.8, -0.8]]
 start: {joints: [0.3, 0.5]}
 goal: {joints: [2.1, 0.5]}
-planner: {evaluations: 1}
+planner: {evaluations: 1, time_limit: 1}
 )";
 const Vec2 kCentre(0.2 * std::cos(1.2), 0.2 * std::sin(1.2));
 constexpr double kRadius = 0.04;

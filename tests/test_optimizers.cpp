@@ -131,6 +131,7 @@ TEST(DefaultOptimizer, AnUnsolvableSceneFailsWithItsLeastViolation) {
   s.goal = {2.0};
   Options o;
   o.path.evaluations = 1000;
+  o.path.family = PathFamily::single;  // the structured search's own spending (auto would try pieces next)
   const Result r = plan(s, o);
   EXPECT_EQ(r.status, Status::no_collision_free_path);
   ASSERT_TRUE(r.path.violation);

@@ -4,6 +4,7 @@
 #include "core/model/dynamics.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
+#include "sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -98,7 +99,7 @@ TEST(TimeScaling, ShortestTIsTheBisectionOptimumForTimeOnlyWeight) {
     for (Link& l : robot.links) l.max_torque *= 3;  // statically feasible in a vertical plane
     Options o;
     o.duration.torque_weight = 1.0;
-    for (int trial = 0; trial < 5; ++trial) {
+    for (int trial = 0; trial < static_cast<int>(sweep_seeds(5)); ++trial) {
       const JointPath p = random_path(rng);
       const DurationResult d = exact_duration(robot, duration_profile(robot, p, 101), o);
       ASSERT_TRUE(d.found);
@@ -288,6 +289,7 @@ TEST(TimeScalingWithoutGrid, ShortestTIsTheBruteForceOptimumOnA100001PointGrid) 
     if (trial >= 4)  // torque binds: kinematic limits out of the way
       for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;
     const JointPath p = random_path(rng);
+    if (kSanitized && trial % 4 != 0) continue;  // one trial of each kind there (sweep.hpp)
     Options o;
     o.duration.torque_weight = 1.0;
     const DurationResult d = exact_duration(robot, sparse_profile(robot, p), o);
@@ -305,7 +307,7 @@ TEST(TimeScalingWithoutGrid, ShortestTIsTheBruteForceOptimumOnA100001PointGrid) 
     EXPECT_NEAR(d.duration, hi, 2e-9 * hi) << trial << " " << d.binding;
     EXPECT_EQ(certify_torque(robot, p, d.duration, 0.0).verdict, Verdict::proven) << trial;
   }
-  EXPECT_GE(torque_bound, 4) << "torque should bind in half the trials";
+  EXPECT_GE(torque_bound, kSanitized ? 1 : 4) << "torque should bind in half the trials";
 }
 
 TEST(TimeScalingWithoutGrid, AgreesWithTheDenseGridSolver) {
