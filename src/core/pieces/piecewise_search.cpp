@@ -31,7 +31,7 @@ constexpr double kRoom = 0.02;
 // The waypoint search's share of what is left of the plan's time limit, and its cap.
 constexpr double kWaypointShare = 0.5;
 constexpr double kWaypointSeconds = 5.0;
-constexpr double kRoomySeconds = 0.5;  // of which the search with room to spare may take
+constexpr double kRoomySeconds = 0.5;  // of which the search with room to spare may take (up to half)
 constexpr int kWaysPerLeg = 4;         // RRTConnect runs (seeds) per leg, the fastest way kept
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
@@ -83,19 +83,21 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
       out.points.push_back(b);
       continue;
     }
-    // With room to spare first, briefly: a way that exists is found in milliseconds (bench/waypoints.cpp).
+    // With room to spare first, briefly: a way that exists is found in milliseconds
+    // (bench/waypoints.cpp). The leg's searches together keep within the share.
     const double seconds = std::min(kWaypointSeconds, kWaypointShare * deadline.remaining());
+    const double roomy_seconds = std::min(kRoomySeconds, 0.5 * seconds);
     const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
-    WaypointSearch found = find_waypoints(problem, a, b, room, seed, std::min(kRoomySeconds, seconds), deadline);
+    WaypointSearch found = find_waypoints(problem, a, b, room, seed, roomy_seconds, deadline);
+    double spent = found.seconds;
     // RRTConnect's ways differ from seed to seed: of a few, the fastest to follow at rest.
     for (int draw = 1; found.found && draw < kWaysPerLeg && !deadline.expired(); ++draw) {
-      WaypointSearch other =
-          find_waypoints(problem, a, b, room, mix(seed, draw), std::min(kRoomySeconds, seconds), deadline);
+      WaypointSearch other = find_waypoints(problem, a, b, room, mix(seed, draw), roomy_seconds, deadline);
       if (other.found && rest_to_rest(problem.robot, other.waypoints) < rest_to_rest(problem.robot, found.waypoints))
         found = std::move(other);
     }
     if (!found.found && !deadline.expired())
-      found = find_waypoints(problem, a, b, options.path.min_clearance, seed, seconds, deadline);
+      found = find_waypoints(problem, a, b, options.path.min_clearance, seed, std::max(0.0, seconds - spent), deadline);
     if (!found.found) {
       out.failure = "leg " + std::to_string(leg) + " of " + std::to_string(stops.size() - 1) + ": " + found.why;
       return out;
