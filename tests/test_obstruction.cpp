@@ -278,8 +278,9 @@ TEST(Obstruction, EverySearchKeepsAClosestCandidate) {
     EXPECT_FALSE(o.contacts.empty() && o.excursions.empty()) << to_string(optimizer);
     for (const Contact& c : o.contacts) {
       EXPECT_EQ(c.obstacle, 0) << to_string(optimizer) << ": only the circle is in reach";
-      if (c.link == 1)
+      if (c.link == 1) {
         EXPECT_NEAR(c.depth, link1_depth(*o.closest, c.r, kCentre, kRadius), 1e-12) << to_string(optimizer);
+      }
     }
     EXPECT_FALSE(o.advice.empty());
   }

@@ -14,7 +14,7 @@ struct World {
   // Each obstacle's place (0-based) in the scene's `obstacles:` list: the polygons' first, then
   // the circles'. The scene reader fills it; anything else may leave it empty (listed() then
   // counts the polygons first, then the circles).
-  std::vector<int> order;
+  std::vector<int> order = {};  // (= {}: initialisers may leave it out without a warning)
 
   bool empty() const { return polygons.empty() && circles.empty(); }
   // The place in the scene's list of polygon i (circle == false) or circle i.
