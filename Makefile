@@ -42,9 +42,10 @@ bench: build
 compare: build  # every mode on every bundled scene, 100 seeds, one thread (a few minutes)
 	$(BUILD)/bench/heptaplan_compare --seeds 100 --markdown docs/benchmarks.md
 
-# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any
-# report fails the test), -O1 with line tables and assertions on; the benchmarks and the OMPL
-# comparison (bench/, not the library) are left out to keep CI short; docs/reliability.md.
+# The suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any report
+# fails the test), -O1 with line tables and assertions on; the benchmarks and the OMPL
+# comparison (bench/, not the library), the Python module and what the sanitizers cannot watch
+# are left out to keep CI short; docs/reliability.md, "Sanitizers".
 sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
 	  -DHEPTAPLAN_SANITIZE=ON -DHEPTAPLAN_BUILD_BENCH=OFF -DHEPTAPLAN_BUILD_OMPL_BASELINE=OFF
