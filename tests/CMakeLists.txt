@@ -1,21 +1,35 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the sanitizers (make sanitize) the numeric cross-checks, each formula against an
+# independent derivation (finite differences, dense sampling, brute force), are left out: the
+# code they check runs under the sanitizers in every plan the other tests make, and they are
+# among its slowest files to compile. The normal build runs them; -DHEPTAPLAN_SANITIZE_CROSS_CHECKS=ON
+# keeps them.
+option(HEPTAPLAN_SANITIZE_CROSS_CHECKS "Build the numeric cross-check tests in the sanitizer build too" OFF)
+set(heptaplan_cross_checks test_dynamics test_gradients test_joint_path test_kinematics test_limit_constraints
+    test_time_scaling test_torque_certificate test_trajectory)
+
 # One executable per test file, so a failing file is easy to find and files build in parallel.
+# The tests that run the CLI (HEPTAPLAN_CLI) need it built, as `cmake --build` (all) and
+# `make test` do; it is not a dependency of each test target, which would hold every test's
+# compilation back until the CLI is linked.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
+  if(HEPTAPLAN_SANITIZE AND NOT HEPTAPLAN_SANITIZE_CROSS_CHECKS AND name IN_LIST heptaplan_cross_checks)
+    continue()
+  endif()
   add_executable(${name} ${source})
-  # The tests' own code is not what is measured or shipped: -O1 compiles it a quarter faster
-  # than Release's -O3 (the headers' parsing and instantiation cost the rest). The library
-  # under test keeps the build's flags.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # The tests' own code is neither measured nor shipped: at -Og it compiles in little more than
+  # half the time -O3 takes, and in three quarters of the sanitizer build's -O1 time
+  # (docs/reliability.md, "CI time"). The library under test keeps the build's flags.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
   target_link_libraries(${name} PRIVATE heptaplan::report heptaplan_internal_headers GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
   target_compile_definitions(${name} PRIVATE
     HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>"
     $<$<BOOL:${HEPTAPLAN_SANITIZE}>:HEPTAPLAN_SANITIZED>)  # sweep.hpp
-  add_dependencies(${name} heptaplan_cli)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
 endforeach()
 target_link_libraries(test_figures PRIVATE PkgConfig::CAIRO)  # reads the PNGs back
