@@ -89,7 +89,7 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
     const double roomy_seconds = std::min(kRoomySeconds, 0.5 * seconds);
     const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
     WaypointSearch found = find_waypoints(problem, a, b, room, seed, roomy_seconds, deadline);
-    double spent = found.seconds;
+    const double spent = found.seconds;  // the roomy search's, when it found nothing
     // RRTConnect's ways differ from seed to seed: of a few, the fastest to follow at rest.
     for (int draw = 1; found.found && draw < kWaysPerLeg && !deadline.expired(); ++draw) {
       WaypointSearch other = find_waypoints(problem, a, b, room, mix(seed, draw), roomy_seconds, deadline);
