@@ -67,11 +67,10 @@ struct Waypoints {
 
 // Start, via points and goal, each leg straight where that is certified with `room` to spare,
 // else OMPL's waypoints for it.
-Waypoints waypoints(const Problem& problem, const Options& options, const Deadline& deadline) {
+Waypoints waypoints(const Problem& problem, const WorldIndex& index, const Options& options, const Deadline& deadline) {
   std::vector<Configuration> stops{problem.start};
   stops.insert(stops.end(), problem.via.begin(), problem.via.end());
   stops.push_back(problem.goal);
-  const WorldIndex index(problem.world);
   const double room = options.path.min_clearance + kRoom * arm_reach(problem.robot);
   Options roomy = options;
   roomy.path.min_clearance = room;
@@ -88,16 +87,17 @@ Waypoints waypoints(const Problem& problem, const Options& options, const Deadli
     const double seconds = std::min(kWaypointSeconds, kWaypointShare * deadline.remaining());
     const double roomy_seconds = std::min(kRoomySeconds, 0.5 * seconds);
     const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
-    WaypointSearch found = find_waypoints(problem, a, b, room, seed, roomy_seconds, deadline);
+    WaypointSearch found = find_waypoints(problem, index, a, b, room, seed, roomy_seconds, deadline);
     const double spent = found.seconds;  // the roomy search's, when it found nothing
     // RRTConnect's ways differ from seed to seed: of a few, the fastest to follow at rest.
     for (int draw = 1; found.found && draw < kWaysPerLeg && !deadline.expired(); ++draw) {
-      WaypointSearch other = find_waypoints(problem, a, b, room, mix(seed, draw), roomy_seconds, deadline);
+      WaypointSearch other = find_waypoints(problem, index, a, b, room, mix(seed, draw), roomy_seconds, deadline);
       if (other.found && rest_to_rest(problem.robot, other.waypoints) < rest_to_rest(problem.robot, found.waypoints))
         found = std::move(other);
     }
     if (!found.found && !deadline.expired())
-      found = find_waypoints(problem, a, b, options.path.min_clearance, seed, std::max(0.0, seconds - spent), deadline);
+      found = find_waypoints(problem, index, a, b, options.path.min_clearance, seed, std::max(0.0, seconds - spent),
+                             deadline);
     if (!found.found) {
       out.failure = "leg " + std::to_string(leg) + " of " + std::to_string(stops.size() - 1) + ": " + found.why;
       return out;
@@ -198,7 +198,9 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
   out.family = PathFamily::pieces;
   out.optimizer = options.path.optimizer;
   const auto start = std::chrono::steady_clock::now();
-  const Waypoints way = waypoints(problem, options, deadline);
+  // Built once: the waypoint searches, the chains' certificates and the final one share it.
+  const WorldIndex index(problem.world);
+  const Waypoints way = waypoints(problem, index, options, deadline);
   out.waypoint_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.waypoint_failure = way.failure;
   if (!way.failure.empty() || way.points.size() < 2) {
@@ -216,7 +218,6 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
                            " waypoints' knots meets the format's continuity tolerance";
     return out;
   }
-  const WorldIndex index(problem.world);
   double best = std::numeric_limits<double>::infinity();
   for (double blend : kBlends) {
     if (deadline.expired()) break;
@@ -241,7 +242,7 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     }
     out.ga.history.push_back(out.fitness);
   }
-  if (out.found) finish_path(problem, options, out, deadline);
+  if (out.found) finish_path(problem, index, options, out, deadline);
   if (!out.found)
     out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";
   return out;

@@ -111,6 +111,12 @@ JointPath segment_path(std::span<const double> a, std::span<const double> b) {
 
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
                               double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline) {
+  return find_waypoints(problem, WorldIndex(problem.world), from, to, margin, seed, max_seconds, deadline);
+}
+
+WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, std::span<const double> from,
+                              std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
+                              const Deadline& deadline) {
   const auto begin = std::chrono::steady_clock::now();
   WaypointSearch out;
   const auto finish = [&] {
@@ -127,7 +133,6 @@ WaypointSearch find_waypoints(const Problem& problem, std::span<const double> fr
   if (!module) return finish();
 
   const Robot grown = inflated(problem.robot, margin);
-  const WorldIndex world(problem.world);
   const CertificateOptions certify = proof_only(deadline);
   Checks checks{grown, world, certify, deadline, dof, out.waypoints};
   std::vector<double> low, high;

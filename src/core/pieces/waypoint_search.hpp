@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/deadline.hpp"
+#include "core/model/world_index.hpp"
 #include "heptaplan/joint_path.hpp"
 #include "heptaplan/problem.hpp"
 
@@ -31,6 +32,10 @@ struct WaypointSearch {
 // search or at the deadline. Never throws for a missing module: `why` names where it looked.
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
                               double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline);
+// The same with the problem's world indexed once by the caller.
+WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, std::span<const double> from,
+                              std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
+                              const Deadline& deadline);
 
 // The straight segment from a to b as a one-piece path (theta(r) = a + (b - a) r), as certified.
 JointPath segment_path(std::span<const double> a, std::span<const double> b);
