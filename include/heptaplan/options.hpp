@@ -44,7 +44,7 @@ struct PathOptions {
   Optimizer optimizer = Optimizer::structured;
   int generations = 100;              // of the paper's GA
   Range coefficients{-100.0, 100.0};  // range of a6 and a7 of every joint
-  long evaluations = 0;               // of a pagmo optimizer; 0 = its default budget
+  long evaluations = 0;               // path evaluations; 0 = the default (structured: until its first certified path)
   int population = 0;                 // of a pagmo optimizer; 0 = its default
   int lanes = 1;                      // independent restart chains sharing the evaluations
   double min_clearance = 0.0;         // m: the certified clearance a success must keep

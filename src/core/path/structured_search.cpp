@@ -17,7 +17,7 @@
 namespace heptaplan {
 namespace {
 
-constexpr long kDefaultEvaluations = 300;  // objective calls per plan (bench/structured.cpp measured)
+constexpr long kDefaultEvaluations = 300;  // objective calls per plan without a path (bench/structured.cpp measured)
 constexpr long kNoPathExtension = 8;       // without a certified path the search may spend this many budgets
 constexpr int kPatience = 3;               // certified starts in a row that improve nothing: converged
 constexpr int kRefinements = 8;            // certify, add the witness, solve again: at most this often
@@ -74,7 +74,8 @@ class Search {
     PathSearchResult out;
     out.optimizer = Optimizer::structured;
     int fruitless = 0;
-    for (int start = 1; !deadline_.expired() && evaluations_ < limit() && fruitless < kPatience; ++start) {
+    for (int start = 1; !deadline_.expired() && !settled() && evaluations_ < limit() && fruitless < kPatience;
+         ++start) {
       std::vector<double> x = start_genes(start);
       const std::optional<Candidate> found = descend(x, start);
       if (found && (!best_ || found->distance < best_->distance * (1 - 1e-9))) {
@@ -107,6 +108,11 @@ class Search {
 
  private:
   long limit() const { return best_ ? budget_ : kNoPathExtension * budget_; }
+  // With the default budget the first certified path ends the search: phase 2 has taken it to
+  // a local optimum already, and on 300 (scene, seed) pairs the further starts shortened Eq. 9
+  // by 0.007% on average (0.14% at most) for 3.5x the evaluations (docs/method.md). An explicit
+  // planner.evaluations buys those restarts.
+  bool settled() const { return best_ && options_.path.evaluations == 0; }
   double delta() const { return delta_scale_ * kDelta * reach_; }
   double target() const { return margin_ + delta(); }
   bool out_of_time() const { return deadline_.expired() || evaluations_ >= limit() + kSolveEvaluations; }
