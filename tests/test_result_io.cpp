@@ -138,6 +138,86 @@ TEST(ResultIo, AClaimTheFileOmitsFailsItsCheck) {
   }
 }
 
+// The claimed clearance is a certified lower bound within certificate.tolerance (1e-4 m by
+// default, 1e-6 m in the paper's mode). verify refuses a claim above the true minimum, even one
+// below every sampled clearance, and one further below it than the stated tolerance.
+TEST(ResultIo, TheClearanceClaimIsALowerBoundWithinItsTolerance) {
+  const Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
+  const Result planned = plan(s.problem, s.options);
+  ASSERT_TRUE(planned.success());
+  ASSERT_TRUE(planned.certificates.clearance);
+  EXPECT_EQ(planned.certificates.tolerance, 1e-4);
+  const std::string text = to_json(planned);
+  EXPECT_EQ(nlohmann::json::parse(text)["certificate"]["tolerance"], 1e-4);
+  ASSERT_TRUE(verify(s.problem, from_json(text, s.problem)).passed());
+  auto claiming = [&](double shift, double tolerance) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    j["clearance"] = *planned.certificates.clearance + shift;
+    j["certificate"]["tolerance"] = tolerance;
+    return verify(s.problem, from_json(j.dump(), s.problem));
+  };
+  // This path's bound is more than 1e-6 m below the truth: it does not keep a tolerance of 1e-6.
+  EXPECT_FALSE(claiming(0.0, 1e-6).passed());
+  EXPECT_FALSE(claiming(-3e-4, 1e-4).passed());  // more than the tolerance below the truth
+  // The truth is at most the tolerance above the bound: 5e-5 m more than that is above it, a
+  // claim that may still be below every sampled clearance but not below verify's certificate.
+  EXPECT_FALSE(claiming(planned.certificates.tolerance + 5e-5, 1e-4).passed());
+
+  Options paper = s.options;
+  paper.path.optimizer = Optimizer::paper_ga;
+  paper.duration.search = DurationSearch::ga;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    paper.seed = seed;
+    const Result r = plan(s.problem, paper);
+    if (!r.success()) continue;
+    EXPECT_EQ(r.certificates.tolerance, 1e-6);
+    break;
+  }
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["certificate"]["tolerance"] = 0.01;
+  EXPECT_THROW(from_json(j.dump(), s.problem), ResultError);
+}
+
+// A claim between the true minimum clearance and the smallest sampled one is above the truth:
+// verify's certificate refuses it where the samples cannot. One link turns from 0.5 to 2.5 rad
+// along the straight quintic; its tip passes 1e-3 m from a disc halfway between two of verify's
+// 10,001 samples, where the samples see about 9e-6 m more.
+TEST(ResultIo, AClearanceClaimBetweenTheTruthAndTheSamplesIsRefused) {
+  Problem p;
+  p.name = "grazing";
+  Link l;
+  l.length = 1.0, l.mass = 1.0;
+  l.max_velocity = 100, l.max_acceleration = 1000, l.max_jerk = 1e5, l.max_torque = 1e4;
+  p.robot.links = {l};
+  p.start = {0.5};
+  p.goal = {2.5};
+  const Coefficients quintic{0.5, 0, 0, 20, -30, 12, 0, 0};  // 0.5 + 2 (10r^3 - 15r^4 + 6r^5)
+  const double between = 0.5 + 0.5e-4, radius = 1e-3, passing = 2e-3;
+  double angle = 0;
+  for (int i = 7; i >= 0; --i) angle = angle * between + quintic[static_cast<std::size_t>(i)];
+  p.world.circles.push_back({(1 + passing) * Vec2(std::cos(angle), std::sin(angle)), radius});
+  const Result planned = plan(p, Options{});
+  ASSERT_TRUE(planned.success());
+  nlohmann::json j = nlohmann::json::parse(to_json(planned));
+  j["path"]["coefficients"] = {std::vector<double>(quintic.begin(), quintic.end())};
+  const double truth = passing - radius;  // at r = between
+  auto check = [](const Verification& v, const std::string& name) {
+    for (const Check& c : v.checks)
+      if (c.name == name) return c.passed;
+    ADD_FAILURE() << "no check " << name;
+    return false;
+  };
+  j["clearance"] = truth - 1e-7;
+  const Verification honest = verify(p, from_json(j.dump(), p));
+  EXPECT_TRUE(check(honest, "claimed clearance is not above the measured"));
+  EXPECT_TRUE(check(honest, "claimed clearance is not above the certified"));
+  j["clearance"] = truth + 4e-6;
+  const Verification over = verify(p, from_json(j.dump(), p));
+  EXPECT_TRUE(check(over, "claimed clearance is not above the measured"));  // the samples miss it
+  EXPECT_FALSE(check(over, "claimed clearance is not above the certified"));
+  EXPECT_FALSE(over.passed());
+}
+
 TEST(ResultIo, TrajectoryRowsFollowThePathAndTheDynamics) {
   const Scene s = free_space();
   const Result r = plan(s.problem, s.options);

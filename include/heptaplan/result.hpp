@@ -102,7 +102,8 @@ struct DurationReport {         // step 2
 };
 
 struct Certificates {
-  std::optional<double> clearance;  // m, certified lower bound (within 1e-6); none without obstacles
+  std::optional<double> clearance;  // m, certified lower bound (within tolerance); none without obstacles
+  double tolerance = 1e-6;          // m: the true clearance is at most this above `clearance`
   long intervals = 0;               // sub-intervals of r the collision certificate examined
   bool torque = false;              // torque proven within its limit for all r
 };

@@ -361,9 +361,15 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
   if (const json* v = in.find(j, "scene")) r.problem = in.text(*v, "scene");
   if (const json* v = in.find(j, "seed")) r.options.seed = in.seed(*v, "seed");
   if (const json* v = in.find(j, "clearance")) r.certificates.clearance = in.number(*v, "clearance");
-  if (const json* c = in.find(j, "certificate"))
+  if (const json* c = in.find(j, "certificate")) {
     if (const json* v = in.find(*c, "intervals"))
       r.certificates.intervals = in.integer<long>(*v, "certificate.intervals", 0, std::numeric_limits<long>::max());
+    if (const json* v = in.find(*c, "tolerance")) {
+      r.certificates.tolerance = in.number(*v, "certificate.tolerance");
+      if (!(r.certificates.tolerance >= 0 && r.certificates.tolerance <= 1e-3))
+        in.fail("certificate.tolerance", "expected a number in [0, 0.001] (m)");
+    }
+  }
   if (const json* v = in.find(j, "time_limit_reached")) r.time_limit_reached = in.boolean(*v, "time_limit_reached");
   if (const json* t = in.find(j, "timing")) {
     if (const json* v = in.find(*t, "path_seconds")) r.timing.path_seconds = in.number(*v, "timing.path_seconds");
@@ -378,21 +384,22 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
 }  // namespace
 
 std::string to_json(const Result& r) {
-  json out = {
-      {"scene", r.problem},
-      {"status", to_string(r.status)},
-      {"seed", r.options.seed},
-      {"path", path_json(r)},
-      {"trajectory", trajectory_json(r)},
-      {"clearance", optional_number(r.certificates.clearance)},
-      {"certificate",
-       {{"intervals", r.certificates.intervals}, {"tolerance", 1e-6}, {"min_clearance", r.options.path.min_clearance}}},
-      {"settings", settings_json(r.options)},
-      {"time_limit_reached", r.time_limit_reached},
-      {"timing",
-       {{"path_seconds", r.timing.path_seconds},
-        {"duration_seconds", r.timing.duration_seconds},
-        {"total_seconds", r.timing.total_seconds}}}};
+  json out = {{"scene", r.problem},
+              {"status", to_string(r.status)},
+              {"seed", r.options.seed},
+              {"path", path_json(r)},
+              {"trajectory", trajectory_json(r)},
+              {"clearance", optional_number(r.certificates.clearance)},
+              {"certificate",
+               {{"intervals", r.certificates.intervals},
+                {"tolerance", r.certificates.tolerance},
+                {"min_clearance", r.options.path.min_clearance}}},
+              {"settings", settings_json(r.options)},
+              {"time_limit_reached", r.time_limit_reached},
+              {"timing",
+               {{"path_seconds", r.timing.path_seconds},
+                {"duration_seconds", r.timing.duration_seconds},
+                {"total_seconds", r.timing.total_seconds}}}};
   if (r.timing.waypoint_seconds > 0) out["timing"]["waypoint_seconds"] = r.timing.waypoint_seconds;
   if (r.path.obstruction) out["obstruction"] = obstruction_json(*r.path.obstruction);  // failures only
   return out.dump(2) + "\n";

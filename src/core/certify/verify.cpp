@@ -107,9 +107,13 @@ void check_collisions(Checks& c, const Problem& s, const JointPath& p, const Res
       c.at_least("claimed clearance is at least min_clearance", *r.certificates.clearance, margin);
   }
   if (const auto& claimed = r.certificates.clearance) {
-    // The claim must be a lower bound of the true minimum, and within the tolerance of it.
+    // The claim must be a lower bound of the true minimum, and within the result's tolerance of it.
+    const double tolerance = r.certificates.tolerance;
     c.at_most("claimed clearance is not above the measured", *claimed, sampled + kClaimTolerance);
-    c.at_least("claimed clearance is within 1e-6 m of the certified", *claimed, cert.clearance_lower - kClaimTolerance);
+    // This certificate is within 1e-6 m of the true minimum, so a true lower bound passes.
+    c.at_most("claimed clearance is not above the certified", *claimed, cert.clearance_lower + kClaimTolerance);
+    c.at_least("claimed clearance is within certificate.tolerance of the certified", *claimed,
+               cert.clearance_lower - tolerance - kClaimTolerance);
   }
 }
 
