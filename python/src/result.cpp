@@ -331,6 +331,7 @@ void bind_reports(py::module_& m) {
 
   py::class_<Certificates>(m, "Certificates", "What was proven of the trajectory.")
       .def_readonly("clearance", &Certificates::clearance, "m, certified lower bound; None without obstacles")
+      .def_readonly("tolerance", &Certificates::tolerance, "m: the true clearance is at most this above `clearance`")
       .def_readonly("intervals", &Certificates::intervals, "sub-intervals of r the collision certificate examined")
       .def_readonly("torque", &Certificates::torque, "torque proven within its limit for all r");
 

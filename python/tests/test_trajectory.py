@@ -70,6 +70,7 @@ def test_peaks_and_certificates_are_attributes():
     assert r.status == heptaplan.Status.success == "success" and r.success
     assert r.duration.peak.jerk.shape == (3,) and r.duration.peak.jerk[0] == pytest.approx(10.0, rel=1e-6)
     assert r.certificates.clearance > 0 and r.certificates.torque and r.certificates.intervals > 0
+    assert r.certificates.tolerance == 1e-4  # 1e-6 in the paper mode
     assert r.path.escape_generation >= 1 and r.path.evolved.genes.shape == (6,)
     lo, hi = r.duration.feasible
     assert lo == pytest.approx(r.trajectory.duration) and hi > lo
