@@ -86,6 +86,11 @@ TEST(WorldIndex, EveryQueryEqualsTheFullScanBitForBit) {
     const Robot robot = random_arm(rng);
     const World world = random_world(rng, reach_of(robot));
     const WorldIndex index(world, 0);  // a tree for every world, however small
+    // Obstacles beyond twice the reach in a second tree, built when a query needs it; in every
+    // other scene the arm's base is moved, so that most of the world lies out of its reach.
+    Robot based = robot;
+    if (scene % 2) based.base = Vec2(angle(rng) - pi, angle(rng) - pi);
+    const WorldIndex split(world, based, 0);
     const auto pieces = convex_pieces(world);
     const double margin = std::vector<double>{0.0, 0.02, 0.2}[rng() % 3];
     const auto n = static_cast<std::size_t>(robot.dof());
@@ -104,6 +109,17 @@ TEST(WorldIndex, EveryQueryEqualsTheFullScanBitForBit) {
       ASSERT_EQ(a.collides, b.collides);
       const Segment s{Vec2(angle(rng) - pi, angle(rng) - pi), Vec2(angle(rng) - pi, angle(rng) - pi)};
       ASSERT_EQ(bits(distance_to_world(s, world)), bits(distance_to_world(s, index)));
+      // The split index, for the arm it was made for and for any segment.
+      link_clearances(based, world, theta, scanned);
+      link_clearances(based, split, theta, indexed);
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(bits(scanned[k]), bits(indexed[k])) << scene << " " << pose;
+      ASSERT_EQ(bits(arm_clearance(based, world, theta)), bits(arm_clearance(based, split, theta)));
+      ASSERT_EQ(arm_collides(based, world, theta), arm_collides(based, split, theta));
+      const ArmDeficit c = arm_deficit(based, world, pieces, theta, margin);
+      const ArmDeficit d = arm_deficit(based, split, pieces, theta, margin);
+      ASSERT_EQ(bits(c.deficit), bits(d.deficit));
+      ASSERT_EQ(c.collides, d.collides);
+      ASSERT_EQ(bits(distance_to_world(s, world)), bits(distance_to_world(s, split)));
       collisions += collides;
       deficits += a.deficit > 0;
     }
@@ -112,6 +128,26 @@ TEST(WorldIndex, EveryQueryEqualsTheFullScanBitForBit) {
   EXPECT_GT(collisions, poses / 20);
   EXPECT_LT(collisions, poses - poses / 20);
   EXPECT_GT(deficits, collisions);
+}
+
+// A world of nothing but obstacles out of reach: every query needs the far tree, built once
+// (by whichever thread asks first) and shared by the index's copies.
+TEST(WorldIndex, AWorldOutOfReachIsIndexedWhenFirstNeeded) {
+  Robot robot;
+  robot.links = {Link{.length = 0.5}, Link{.length = 0.5}};
+  World world;
+  for (int i = 0; i < 200; ++i) world.circles.push_back({Vec2(3.0 + 0.01 * i, 2.0), 0.05});
+  world.polygons.push_back({{Vec2(-4, -4), Vec2(-3, -4), Vec2(-3, -3)}});
+  const WorldIndex split(world, robot, 0);
+  const WorldIndex copy = split;
+  const std::vector<double> theta{0.3, 0.4};
+  std::vector<double> scanned(2), indexed(2);
+  link_clearances(robot, world, theta, scanned);
+  link_clearances(robot, copy, theta, indexed);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(bits(scanned[k]), bits(indexed[k]));
+  EXPECT_GT(indexed[0], 2.0);  // the far obstacles were looked at: the answer is finite
+  EXPECT_EQ(bits(arm_clearance(robot, world, theta)), bits(arm_clearance(robot, split, theta)));
+  EXPECT_FALSE(arm_collides(robot, split, theta));
 }
 
 TEST(WorldIndex, TenThousandFarCirclesChangeNoPlan) {

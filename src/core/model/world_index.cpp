@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -24,10 +25,25 @@ using TreePoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using TreeBox = bg::model::box<TreePoint>;
 using Entry = std::pair<TreeBox, std::size_t>;  // an obstacle's box; circles first, then polygons
 
+using RTree = bgi::rtree<Entry, bgi::rstar<16>>;
+
 struct WorldIndex::Tree {
-  bgi::rtree<Entry, bgi::rstar<16>> rtree;
+  RTree rtree;  // every obstacle, or those in reach when the index has one
   std::vector<Box> polygon_boxes;
   std::size_t circles = 0;
+  // The obstacles out of reach of `centre`: no point of their boxes is nearer to it than
+  // far_floor, so a query box nearer throughout cannot meet one. Their tree is built on first need.
+  Vec2 centre = Vec2::Zero();
+  double far_floor = inf;
+  std::vector<Entry> far_entries;
+  mutable std::once_flag far_built;
+  mutable RTree far_rtree;
+
+  bool has_far() const { return !far_entries.empty(); }
+  const RTree& far() const {
+    std::call_once(far_built, [this] { far_rtree = RTree(far_entries); });
+    return far_rtree;
+  }
 };
 
 namespace {
@@ -40,21 +56,56 @@ double rounding_margin(const Box& b, double reach) {
   return 1e-9 * (1.0 + scale);
 }
 
-std::shared_ptr<const WorldIndex::Tree> build(const World& world) {
+// The distances from c to the nearest and the farthest point of b, less and more a margin for
+// rounding: a lower and an upper bound.
+double distance_from(const Vec2& c, const Box& b) {
+  const double dx = std::max({b.xlo - c.x(), 0.0, c.x() - b.xhi}), dy = std::max({b.ylo - c.y(), 0.0, c.y() - b.yhi});
+  return std::hypot(dx, dy) - rounding_margin(b, c.lpNorm<Eigen::Infinity>());
+}
+double farthest_from(const Vec2& c, const Box& b) {
+  const double dx = std::max(std::abs(b.xlo - c.x()), std::abs(b.xhi - c.x()));
+  const double dy = std::max(std::abs(b.ylo - c.y()), std::abs(b.yhi - c.y()));
+  return std::hypot(dx, dy) + rounding_margin(b, c.lpNorm<Eigen::Infinity>());
+}
+
+// Every obstacle's box into one tree; with a reach, those beyond it kept aside for the far tree.
+std::shared_ptr<const WorldIndex::Tree> build(const World& world, const Vec2& centre, double reach) {
   auto tree = std::make_shared<WorldIndex::Tree>();
+  tree->centre = centre;
   std::vector<Entry> entries;
+  auto add = [&](const Box& b) {
+    const std::size_t id = entries.size() + tree->far_entries.size();
+    const double from = distance_from(centre, b);
+    if (from > reach) {
+      tree->far_entries.emplace_back(tree_box(b), id);
+      tree->far_floor = std::min(tree->far_floor, from);
+    } else {
+      entries.emplace_back(tree_box(b), id);
+    }
+  };
   for (const Circle& c : world.circles) {
     const double r = c.radius;
-    entries.emplace_back(tree_box({c.center.x() - r, c.center.x() + r, c.center.y() - r, c.center.y() + r}),
-                         entries.size());
+    add({c.center.x() - r, c.center.x() + r, c.center.y() - r, c.center.y() + r});
   }
   for (const Polygon& p : world.polygons) {
     tree->polygon_boxes.push_back(probes::bounds_of(p));
-    entries.emplace_back(tree_box(tree->polygon_boxes.back()), entries.size());
+    add(tree->polygon_boxes.back());
   }
   tree->circles = world.circles.size();
-  tree->rtree = decltype(tree->rtree)(entries);  // bulk-loaded (packed)
+  tree->rtree = RTree(entries);  // bulk-loaded (packed)
   return tree;
+}
+
+// The far tree is looked at only where box b may meet one of its boxes.
+bool may_reach_far(const WorldIndex::Tree& tree, const Box& b) {
+  return tree.has_far() && farthest_from(tree.centre, b) >= tree.far_floor;
+}
+
+// Calls visit on every entry whose box intersects b, in either tree.
+template <class Visit>
+void query_intersecting(const WorldIndex::Tree& tree, const Box& b, Visit visit) {
+  tree.rtree.query(bgi::intersects(tree_box(b)), visit);
+  if (may_reach_far(tree, b)) tree.far().query(bgi::intersects(tree_box(b)), visit);
 }
 
 // The obstacles whose boxes come within links[k]'s radius + extra of some link's box, as
@@ -77,8 +128,8 @@ const Near& near_arm(const WorldIndex::Tree& tree, const Robot& robot, std::span
     const Box& b = links[k].box;
     const double reach = robot.links[k].radius + extra;
     const double grow = reach + rounding_margin(b, reach);
-    const TreeBox query = tree_box({b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow});
-    tree.rtree.query(bgi::intersects(query), boost::make_function_output_iterator(keep));
+    query_intersecting(tree, {b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow},
+                       boost::make_function_output_iterator(keep));
   }
   for (auto* ids : {&near.circles, &near.polygons}) {
     std::sort(ids->begin(), ids->end());
@@ -117,18 +168,28 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
   if (best == inf) {
     auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };
     tree.rtree.query(bgi::nearest(tree_box(l.box), 1) && bgi::satisfies(wanted), visit);
+    if (best == inf && tree.has_far())
+      tree.far().query(bgi::nearest(tree_box(l.box), 1) && bgi::satisfies(wanted), visit);
   }
   if (best == inf) return best;  // no obstacle of the kind wanted
   const double grow = best + rounding_margin(l.box, best);
   const Box& b = l.box;
-  tree.rtree.query(bgi::intersects(tree_box({b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow})), visit);
+  query_intersecting(tree, {b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow}, visit);
   return best;
 }
 
 }  // namespace
 
 WorldIndex::WorldIndex(const World& world, std::size_t min_indexed) : world_(&world) {
-  if (world.circles.size() + world.polygons.size() >= min_indexed && !world.empty()) tree_ = build(world);
+  if (world.circles.size() + world.polygons.size() >= min_indexed && !world.empty())
+    tree_ = build(world, Vec2::Zero(), inf);
+}
+
+WorldIndex::WorldIndex(const World& world, const Robot& robot, std::size_t min_indexed) : world_(&world) {
+  double reach = 0.0;
+  for (const Link& link : robot.links) reach += link.length + link.radius;
+  if (world.circles.size() + world.polygons.size() >= min_indexed && !world.empty())
+    tree_ = build(world, robot.base, 2 * reach);
 }
 
 double distance_to_world(const Segment& segment, const WorldIndex& index) {

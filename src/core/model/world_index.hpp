@@ -23,6 +23,10 @@ class WorldIndex {
   // Keeps a reference to world. Worlds with fewer than min_indexed obstacles get no tree and
   // every query runs world.hpp's full scan.
   explicit WorldIndex(const World& world, std::size_t min_indexed = kMinIndexed);
+  // The same for queries about `robot`'s links: the obstacles farther than twice its reach from
+  // its base go into a second tree, built only when a query's box comes near them (the arm's
+  // own queries seldom do), so far obstacles cost a plan little more than their boxes.
+  WorldIndex(const World& world, const Robot& robot, std::size_t min_indexed = kMinIndexed);
 
   const World& world() const { return *world_; }
   bool indexed() const { return tree_ != nullptr; }

@@ -183,7 +183,7 @@ PathSearchResult paper_ga(const Problem& problem, const WorldIndex& world, const
 }  // namespace
 
 PathSearchResult search_path(const Problem& problem, const Options& options, const Deadline& deadline) {
-  const WorldIndex world(problem.world);  // built once: the search and the final certificate share it
+  const WorldIndex world(problem.world, problem.robot);  // built once: the search and the final certificate share it
   PathSearchResult out = options.path.optimizer == Optimizer::paper_ga ? paper_ga(problem, world, options, deadline)
                          : options.path.optimizer == Optimizer::structured
                              ? structured_search(problem, world, options, deadline)

@@ -199,7 +199,7 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
   out.optimizer = options.path.optimizer;
   const auto start = std::chrono::steady_clock::now();
   // Built once: the waypoint searches, the chains' certificates and the final one share it.
-  const WorldIndex index(problem.world);
+  const WorldIndex index(problem.world, problem.robot);
   const Waypoints way = waypoints(problem, index, options, deadline);
   out.waypoint_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.waypoint_failure = way.failure;
