@@ -123,7 +123,9 @@ void print_summary(const Problem& s, const Result& r, const fs::path& out) {
     std::printf("            fitness %.6f (joint distance", p.fitness);
     for (double f : p.joint_distance) std::printf(" %.4f", f);
     std::printf("), %s rejected by the continuous certificate\n", counted(p.rejected, "path").c_str());
-    if (r.certificates.clearance) std::printf("            certified clearance %.6f m\n", *r.certificates.clearance);
+    if (r.certificates.clearance)  // a certified lower bound, within the certificate's tolerance of the minimum
+      std::printf("            certified clearance >= %.6f m (within %g m)\n", *r.certificates.clearance,
+                  r.certificates.tolerance);
   }
   if (p.obstruction) print_obstruction(*p.obstruction);
   const DurationReport& d = r.duration;

@@ -106,7 +106,8 @@ void bind_options(py::module_& m) {
               "an Optimizer (or its name): 'structured' by default, 'paper-ga' the paper's")
       .integer("generations", &PathOptions::generations, 0, kIntMax, "of the paper's GA, >= 1")
       .range("coefficients", &PathOptions::coefficients, "(lo, hi) of a6 and a7 of every joint")
-      .integer("evaluations", &PathOptions::evaluations, 0, kLongMax, "of a pagmo optimizer; 0 = its default budget")
+      .integer("evaluations", &PathOptions::evaluations, 0, kLongMax,
+               "path evaluations; 0 = the default (structured: until its first certified path; pagmo: 2500)")
       .integer("population", &PathOptions::population, 0, kIntMax, "of a pagmo optimizer; 0 = its default, else >= 7")
       .integer("lanes", &PathOptions::lanes, 0, kIntMax,
                "independent restart chains sharing the evaluations, 1 .. 1024")

@@ -161,9 +161,11 @@ std::string summary_table(const Problem& s, const Result& r) {
   if (has_path && r.path.path->piecewise()) out += row("path", pieces_text(*r.path.path));
   if (r.trajectory) out += row("trajectory fitness F2 (Eq. 11)", format("%.6f", r.duration.fitness));
   const auto& clearance = r.certificates.clearance;
-  out += row("certified clearance", clearance         ? format("%.6f m", *clearance)
-                                    : s.world.empty() ? "no obstacles"
-                                                      : "none");
+  // A certified lower bound, within the certificate's tolerance of the true minimum.
+  out += row("certified clearance",
+             clearance ? "&ge; " + format("%.6f m", *clearance) + format(" (within %g m)", r.certificates.tolerance)
+             : s.world.empty() ? "no obstacles"
+                               : "none");
   const auto escape = r.path.escape_generation();
   out += row("path search escape", escape        ? html(r.path.history_unit) + " " + std::to_string(*escape)
                                    : r.path.path ? "not recorded"
