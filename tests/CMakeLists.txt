@@ -22,7 +22,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # includes what it uses.
 option(HEPTAPLAN_TEST_PCH "Compile the tests with a shared precompiled header" ON)
 if(HEPTAPLAN_TEST_PCH)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp "// the precompiled header's own translation unit\n")
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "// the precompiled header's own translation unit\n")
   add_library(heptaplan_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
 endif()
 set(heptaplan_test_targets)
