@@ -16,16 +16,33 @@ set(heptaplan_cross_checks test_dynamics test_gradients test_joint_path test_kin
 # compilation back until the CLI is linked.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 
+# What every test file is compiled and linked with, in one place, so that the precompiled
+# header below is made with exactly the flags of the tests that reuse it.
+add_library(heptaplan_test_settings INTERFACE)
+# The tests' own code is neither measured nor shipped: at -Og it compiles in little more than
+# half the time -O3 takes, and in three quarters of the sanitizer build's -O1 time
+# (docs/reliability.md, "CI time"). The library under test keeps the build's flags.
+target_compile_options(heptaplan_test_settings INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
+target_link_libraries(heptaplan_test_settings INTERFACE heptaplan::report heptaplan_internal_headers GTest::gtest nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
+target_compile_definitions(heptaplan_test_settings INTERFACE
+  HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>"
+  $<$<BOOL:${HEPTAPLAN_SANITIZE}>:HEPTAPLAN_SANITIZED>)  # sweep.hpp
+
 # The headers most test files include, parsed once into a precompiled header that every test
-# reuses: a test file then compiles in 55-70% of the time (docs/reliability.md, "CI time").
+# reuses: a test file then compiles in 55-71% of the time (docs/reliability.md, "CI time").
 # -DHEPTAPLAN_TEST_PCH=OFF compiles each file on its own, as a check that every one still
 # includes what it uses.
 option(HEPTAPLAN_TEST_PCH "Compile the tests with a shared precompiled header" ON)
 if(HEPTAPLAN_TEST_PCH)
   file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "// the precompiled header's own translation unit\n")
   add_library(heptaplan_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+  target_link_libraries(heptaplan_test_pch PRIVATE heptaplan_test_settings)
+  target_precompile_headers(heptaplan_test_pch PRIVATE
+    <gtest/gtest.h> <nlohmann/json.hpp>
+    [["heptaplan/heptaplan.hpp"]] [["heptaplan/io/result.hpp"]] [["heptaplan/io/scene.hpp"]] [["heptaplan/verify.hpp"]]
+    <algorithm> <cmath> <filesystem> <fstream> <numbers> <random> <sstream> <string> <vector>)
 endif()
-set(heptaplan_test_targets)
 
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
@@ -33,34 +50,12 @@ foreach(source ${test_sources})
     continue()
   endif()
   add_executable(${name} ${source})
-  list(APPEND heptaplan_test_targets ${name})
-  # The tests' own code is neither measured nor shipped: at -Og it compiles in little more than
-  # half the time -O3 takes, and in three quarters of the sanitizer build's -O1 time
-  # (docs/reliability.md, "CI time"). The library under test keeps the build's flags.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
-  target_link_libraries(${name} PRIVATE heptaplan::report heptaplan_internal_headers GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
-  target_compile_definitions(${name} PRIVATE
-    HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>"
-    $<$<BOOL:${HEPTAPLAN_SANITIZE}>:HEPTAPLAN_SANITIZED>)  # sweep.hpp
+  target_link_libraries(${name} PRIVATE heptaplan_test_settings GTest::gtest_main)
+  if(HEPTAPLAN_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM heptaplan_test_pch)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
 endforeach()
-if(HEPTAPLAN_TEST_PCH)
-  # The same flags, libraries and definitions as the tests, so that each of them can reuse it.
-  target_compile_options(heptaplan_test_pch PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
-  target_link_libraries(heptaplan_test_pch PRIVATE heptaplan::report heptaplan_internal_headers GTest::gtest nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
-  target_compile_definitions(heptaplan_test_pch PRIVATE
-    HEPTAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HEPTAPLAN_CLI="$<TARGET_FILE:heptaplan_cli>"
-    $<$<BOOL:${HEPTAPLAN_SANITIZE}>:HEPTAPLAN_SANITIZED>)
-  target_precompile_headers(heptaplan_test_pch PRIVATE
-    <gtest/gtest.h> <nlohmann/json.hpp>
-    [["heptaplan/heptaplan.hpp"]] [["heptaplan/io/result.hpp"]] [["heptaplan/io/scene.hpp"]] [["heptaplan/verify.hpp"]]
-    <algorithm> <cmath> <filesystem> <fstream> <numbers> <random> <sstream> <string> <vector>)
-  foreach(name ${heptaplan_test_targets})
-    target_precompile_headers(${name} REUSE_FROM heptaplan_test_pch)
-  endforeach()
-endif()
 target_link_libraries(test_figures PRIVATE PkgConfig::CAIRO)  # reads the PNGs back
 
 # Independent check: plan each bundled scene with the CLI, then re-check the output with

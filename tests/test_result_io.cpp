@@ -166,13 +166,15 @@ TEST(ResultIo, TheClearanceClaimIsALowerBoundWithinItsTolerance) {
   Options paper = s.options;
   paper.path.optimizer = Optimizer::paper_ga;
   paper.duration.search = DurationSearch::ga;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+  bool planned_in_paper_mode = false;  // the paper's GA escapes on about half the seeds
+  for (std::uint64_t seed = 1; seed <= 20 && !planned_in_paper_mode; ++seed) {
     paper.seed = seed;
     const Result r = plan(s.problem, paper);
     if (!r.success()) continue;
+    planned_in_paper_mode = true;
     EXPECT_EQ(r.certificates.tolerance, 1e-6);
-    break;
   }
+  EXPECT_TRUE(planned_in_paper_mode);
   nlohmann::json j = nlohmann::json::parse(text);
   j["certificate"]["tolerance"] = 0.01;
   EXPECT_THROW(from_json(j.dump(), s.problem), ResultError);

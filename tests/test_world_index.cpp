@@ -130,8 +130,8 @@ TEST(WorldIndex, EveryQueryEqualsTheFullScanBitForBit) {
   EXPECT_GT(deficits, collisions);
 }
 
-// A world of nothing but obstacles out of reach: every query needs the far tree, built once
-// (by whichever thread asks first) and shared by the index's copies.
+// A world of nothing but obstacles out of reach: every query needs the far tree, built by the
+// first query (here through a copy of the index) and used by the original too.
 TEST(WorldIndex, AWorldOutOfReachIsIndexedWhenFirstNeeded) {
   Robot robot;
   robot.links = {Link{.length = 0.5}, Link{.length = 0.5}};

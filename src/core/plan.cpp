@@ -157,7 +157,7 @@ Result plan(const Problem& problem, const Options& options) {
   if (!problem.world.empty())
     result.certificates.clearance = step1.certificate.clearance_lower + options.path.min_clearance;
   result.certificates.intervals = step1.certificate.intervals;
-  result.certificates.tolerance = clearance_tolerance(options);
+  result.certificates.tolerance = step1.certificate.tolerance;
 
   const auto step2_start = Clock::now();
   // The paper's mode checks torque on the dense grid; the exact solver needs none.

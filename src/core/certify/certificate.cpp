@@ -65,6 +65,7 @@ Certificate certify_path(const Robot& robot, const World& world, const JointPath
 Certificate certify_path(const Robot& robot, const WorldIndex& world, const JointPath& path,
                          const CertificateOptions& options) {
   Certificate cert;
+  cert.tolerance = options.tolerance;
   if (world.world().empty()) {
     cert.verdict = Verdict::proven;
     cert.clearance_lower = cert.clearance_upper = inf;

@@ -27,7 +27,8 @@ struct Certificate {
   double clearance_lower = 0.0;
   double clearance_upper = 0.0;  // smallest clearance actually measured, at r = witness
   double witness = 0.0;
-  long intervals = 0;  // sub-intervals examined
+  long intervals = 0;      // sub-intervals examined
+  double tolerance = 0.0;  // m: CertificateOptions::tolerance, the one it was tightened to
 };
 
 // Bounds how far any point of each link can move within a sub-interval of r (from the exact

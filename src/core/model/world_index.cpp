@@ -1,6 +1,7 @@
 #include "core/model/world_index.hpp"
 
 #include "core/model/arm_probes.hpp"
+#include "core/model/arm_reach.hpp"
 
 // Boost.Geometry's R-tree still includes a header Boost has deprecated; nothing to act on here.
 #define BOOST_ALLOW_DEPRECATED_HEADERS
@@ -180,16 +181,16 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
 
 }  // namespace
 
-WorldIndex::WorldIndex(const World& world, std::size_t min_indexed) : world_(&world) {
-  if (world.circles.size() + world.polygons.size() >= min_indexed && !world.empty())
-    tree_ = build(world, Vec2::Zero(), inf);
-}
+WorldIndex::WorldIndex(const World& world, std::size_t min_indexed)
+    : WorldIndex(world, Vec2::Zero(), inf, min_indexed) {}
 
-WorldIndex::WorldIndex(const World& world, const Robot& robot, std::size_t min_indexed) : world_(&world) {
-  double reach = 0.0;
-  for (const Link& link : robot.links) reach += link.length + link.radius;
+WorldIndex::WorldIndex(const World& world, const Robot& robot, std::size_t min_indexed)
+    : WorldIndex(world, robot.base, 2 * arm_reach(robot), min_indexed) {}
+
+WorldIndex::WorldIndex(const World& world, const Vec2& centre, double far_beyond, std::size_t min_indexed)
+    : world_(&world) {
   if (world.circles.size() + world.polygons.size() >= min_indexed && !world.empty())
-    tree_ = build(world, robot.base, 2 * reach);
+    tree_ = build(world, centre, far_beyond);
 }
 
 double distance_to_world(const Segment& segment, const WorldIndex& index) {

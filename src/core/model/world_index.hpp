@@ -35,6 +35,9 @@ class WorldIndex {
   const Tree& tree() const { return *tree_; }
 
  private:
+  // Obstacles whose boxes are farther than far_beyond from centre go into the far tree.
+  WorldIndex(const World& world, const Vec2& centre, double far_beyond, std::size_t min_indexed);
+
   const World* world_;
   std::shared_ptr<const Tree> tree_;  // shared: copies of an index share its tree
 };

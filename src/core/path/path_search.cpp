@@ -195,10 +195,6 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
   return out;
 }
 
-double clearance_tolerance(const Options& options) {
-  return options.path.optimizer == Optimizer::paper_ga ? 1e-6 : 1e-4;
-}
-
 void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline) {
   finish_path(problem, WorldIndex(problem.world), options, out, deadline);
 }
@@ -210,7 +206,7 @@ void finish_path(const Problem& problem, const WorldIndex& world, const Options&
   for (int k = 0; k < out.path.dof(); ++k) out.joint_distance.push_back(travel_distance(out.path, k, intervals));
   CertificateOptions tight;
   tight.deadline = &deadline;
-  tight.tolerance = clearance_tolerance(options);
+  tight.tolerance = options.path.optimizer == Optimizer::paper_ga ? 1e-6 : 1e-4;
   out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), world, out.path, tight);
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not

@@ -80,14 +80,11 @@ PathSearchResult search_path(const Problem& problem, const Options& options, con
 // search_path adds to whatever either search found.
 PathSearchResult evolutionary_search(const Problem& problem, const Options& options, const Deadline& deadline = {});
 
-// How tightly the final certificate pins the clearance it reports (formats.md allows a certified
-// lower bound): 1e-4 m, ample for a clearance, where 1e-6 m took 3-6x the bisection's intervals
-// (10x where the clearance stays at its minimum over a stretch of r; docs/method.md). The
-// paper's mode keeps 1e-6 m: its outputs are a fixed point.
-double clearance_tolerance(const Options& options);
-
 // What search_path adds to a found path: Eq. 9's distances and the tight final certificate
-// (found becomes false when that certificate cannot prove the path).
+// (found becomes false when that certificate cannot prove the path). The certificate pins the
+// clearance to 1e-4 m (formats.md allows a certified lower bound; 1e-6 m took 3-7x the
+// intervals, 10x where the clearance stays at its minimum over a stretch of r: docs/method.md),
+// and to 1e-6 m in the paper's mode, whose outputs are a fixed point.
 void finish_path(const Problem& problem, const Options& options, PathSearchResult& out, const Deadline& deadline);
 void finish_path(const Problem& problem, const WorldIndex& world, const Options& options, PathSearchResult& out,
                  const Deadline& deadline);

@@ -17,7 +17,7 @@
 namespace heptaplan {
 namespace {
 
-constexpr long kDefaultEvaluations = 300;  // objective calls per plan without a path (bench/structured.cpp measured)
+constexpr long kDefaultEvaluations = 300;  // the default budget, x kNoPathExtension while no path is found
 constexpr long kNoPathExtension = 8;       // without a certified path the search may spend this many budgets
 constexpr int kPatience = 3;               // certified starts in a row that improve nothing: converged
 constexpr int kRefinements = 8;            // certify, add the witness, solve again: at most this often
