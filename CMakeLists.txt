@@ -35,7 +35,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-# PNG figures, confined to src/report/png.cpp (fontconfig only to hand cairo's fonts back at exit)
+# PNG figures: the module heptaplan_png (src/report/CMakeLists.txt; fontconfig only to hand cairo's
+# fonts back at exit)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 find_package(Pagmo REQUIRED)   # the path search's optimizers: the module heptaplan_pagmo (src/core/CMakeLists.txt)
 find_package(TBB REQUIRED)     # parallel lanes of the path search; --threads
@@ -63,7 +64,7 @@ option(HEPTAPLAN_BUILD_PYTHON "Build the Python module (needs pybind11-dev and p
 # Three libraries, one a folder: core (the method), io (files), report (figures and
 # report.html), each building on the ones before it. Static, as before the split: nothing to
 # find at run time and no PIC or interposition cost in the search's hot loops. The price: a
-# static library's private dependencies (pagmo, TBB, yaml-cpp, cairo...) are link dependencies
+# static library's private dependencies (TBB, NLopt, yaml-cpp...) are link dependencies
 # of its users, so the installed config finds them, for the components asked for only
 # (cmake/heptaplanConfig.cmake.in).
 set(HEPTAPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/heptaplan)

@@ -335,6 +335,25 @@ TEST_F(Cli, TheCliDoesNotLinkPagmo) {
   EXPECT_NE(libraries.out.find("libc.so"), std::string::npos) << libraries.out;  // the listing is there
   EXPECT_EQ(libraries.out.find("pagmo"), std::string::npos) << libraries.out;
   EXPECT_EQ(libraries.out.find("boost_serialization"), std::string::npos) << libraries.out;
+  // Nor cairo: PNGs are drawn in the module heptaplan_png, loaded by `report --png` only.
+  EXPECT_EQ(libraries.out.find("cairo"), std::string::npos) << libraries.out;
+  EXPECT_EQ(libraries.out.find("fontconfig"), std::string::npos) << libraries.out;
+}
+
+TEST_F(Cli, PngsWithoutTheirModuleFailNamingWhereItLookedAndWriteNothing) {
+  const std::string scene = example("paper_case_1.yaml");
+  ASSERT_EQ(run("plan " + scene + " -q -o " + (dir_ / "plan").string()).status, 0);
+  const std::string result = (dir_ / "plan" / "result.json").string();
+  const fs::path missing = dir_ / "nowhere" / "heptaplan_png.so";
+  const Outcome report = run("report " + scene + " " + result + " -o " + (dir_ / "figures").string() + " --png",
+                             "HEPTAPLAN_PNG_MODULE=" + missing.string() + " ");
+  EXPECT_EQ(report.status, 2) << report.out;
+  EXPECT_NE(report.out.find(missing.string() + " ($HEPTAPLAN_PNG_MODULE): no such file"), std::string::npos)
+      << report.out;
+  EXPECT_FALSE(fs::exists(dir_ / "figures")) << "nothing is written, not even the SVGs";
+  // With the module found, the same command draws them.
+  EXPECT_EQ(run("report " + scene + " " + result + " -o " + (dir_ / "figures").string() + " --png").status, 0);
+  EXPECT_TRUE(fs::exists(dir_ / "figures" / "joints.png"));
 }
 
 TEST_F(Cli, APagmoOptimizerWithoutItsModuleFailsNamingWhereItLooked) {

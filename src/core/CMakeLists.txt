@@ -45,27 +45,17 @@ target_link_libraries(heptaplan_core PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt T
 # heptaplan_pagmo: one lane of the search by pagmo2's optimizers (path/pagmo_lane.hpp), a module
 # the core loads with dlopen when such an optimizer is selected, so that libpagmo's static
 # initialisers (~9 ms of CPU, ~16 MB of pages) cost nothing to a process that does not use it.
-# It links pagmo alone, not the core (--no-undefined proves it), and exports one symbol.
-add_library(heptaplan_pagmo MODULE path/pagmo_lane.cpp)
-target_link_libraries(heptaplan_pagmo PRIVATE Pagmo::pagmo)
-target_include_directories(heptaplan_pagmo PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
-target_compile_features(heptaplan_pagmo PRIVATE cxx_std_20)
-set_target_properties(heptaplan_pagmo PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${HEPTAPLAN_PAGMO_BUILD_DIR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-if(NOT HEPTAPLAN_SANITIZE AND NOT HEPTAPLAN_FUZZ)  # clang's sanitizer runtimes live in the executable
-  target_link_options(heptaplan_pagmo PRIVATE LINKER:--no-undefined)
-endif()
-install(TARGETS heptaplan_pagmo LIBRARY DESTINATION ${HEPTAPLAN_PAGMO_INSTALL_DIR})
-# Whatever links the core finds the module built (a build-order dependency, not a link one).
-add_dependencies(heptaplan_core heptaplan_pagmo)
-# The loader (path/pagmo_module.hpp) takes a module of this build tree only: both sides are
-# compiled with its build id. An installed static core gives its users the installed module's
-# folder as run path, so that a relocated install finds its own.
+# It links pagmo alone (heptaplan_module, cmake/heptaplan_component.cmake).
+# The loaders take a module of this build tree only: both sides are compiled with its build id.
+# An installed static core gives its users the installed modules' folder as run path, so that a
+# relocated install finds its own.
 if(NOT HEPTAPLAN_BUILD_ID)
   string(RANDOM LENGTH 16 HEPTAPLAN_BUILD_ID)
-  set(HEPTAPLAN_BUILD_ID ${HEPTAPLAN_BUILD_ID} CACHE INTERNAL "Pairs the core with the heptaplan_pagmo of its build")
+  set(HEPTAPLAN_BUILD_ID ${HEPTAPLAN_BUILD_ID} CACHE INTERNAL "Pairs the libraries with the modules of their build")
 endif()
-target_compile_definitions(heptaplan_pagmo PRIVATE HEPTAPLAN_BUILD_ID="${HEPTAPLAN_BUILD_ID}")
+heptaplan_module(heptaplan_pagmo path/pagmo_lane.cpp Pagmo::pagmo)
+# Whatever links the core finds the module built (a build-order dependency, not a link one).
+add_dependencies(heptaplan_core heptaplan_pagmo)
 set_source_files_properties(path/pagmo_module.cpp PROPERTIES COMPILE_DEFINITIONS
   "HEPTAPLAN_PAGMO_FILE=\"heptaplan_pagmo${CMAKE_SHARED_MODULE_SUFFIX}\"")
 # Where the modules are looked for (modules/module_loader.hpp), for both of them.
@@ -82,18 +72,8 @@ if(OMPL_FOUND)
   # Debian's omplConfig.cmake also lists libboost_filesystem.so and friends, which libompl-dev
   # does not install; libompl.so already links them (as in bench/ompl).
   find_library(HEPTAPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
-  add_library(heptaplan_ompl MODULE pieces/ompl_rrt.cpp)
-  target_link_libraries(heptaplan_ompl PRIVATE ${HEPTAPLAN_OMPL_LIBRARY})
-  target_include_directories(heptaplan_ompl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+  heptaplan_module(heptaplan_ompl pieces/ompl_rrt.cpp ${HEPTAPLAN_OMPL_LIBRARY})
   target_include_directories(heptaplan_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_compile_features(heptaplan_ompl PRIVATE cxx_std_20)
-  set_target_properties(heptaplan_ompl PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${HEPTAPLAN_PAGMO_BUILD_DIR}
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  if(NOT HEPTAPLAN_SANITIZE AND NOT HEPTAPLAN_FUZZ)
-    target_link_options(heptaplan_ompl PRIVATE LINKER:--no-undefined)
-  endif()
-  target_compile_definitions(heptaplan_ompl PRIVATE HEPTAPLAN_BUILD_ID="${HEPTAPLAN_BUILD_ID}")
-  install(TARGETS heptaplan_ompl LIBRARY DESTINATION ${HEPTAPLAN_PAGMO_INSTALL_DIR})
   add_dependencies(heptaplan_core heptaplan_ompl)
 else()
   message(STATUS "OMPL not found: heptaplan_ompl is not built (find_waypoints reports it missing)")

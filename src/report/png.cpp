@@ -1,5 +1,6 @@
-// The PNG backend: the same marks through cairo's image surface (cairo stays in this file).
-#include "report/figure.hpp"
+// heptaplan_png, the PNG backend: the same marks through cairo's image surface. Built as a module
+// that links cairo alone (png_boundary.hpp); to_png (png_module.cpp) loads it on first use.
+#include "report/png_boundary.hpp"
 
 #include <cairo.h>
 #include <fontconfig/fontconfig.h>
@@ -77,9 +78,7 @@ void release_fonts_at_exit() {
   (void)registered;
 }
 
-}  // namespace
-
-std::string to_png(const Figure& f, double scale) {
+bool draw(const Figure& f, double scale, std::string& png, std::string& error) try {
   release_fonts_at_exit();
   const int w = static_cast<int>(std::lround(f.width * scale)), h = static_cast<int>(std::lround(f.height * scale));
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
@@ -92,11 +91,23 @@ std::string to_png(const Figure& f, double scale) {
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const Group& g : f.groups)
     for (const Mark& m : g.marks) std::visit([&](const auto& x) { mark(cr, x); }, m);
-  std::string png;
+  png.clear();
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS ||
-      cairo_surface_write_to_png_stream(surface.get(), append, &png) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot draw the PNG: " + std::string(cairo_status_to_string(cairo_status(cr))));
-  return png;
+      cairo_surface_write_to_png_stream(surface.get(), append, &png) != CAIRO_STATUS_SUCCESS) {
+    error = cairo_status_to_string(cairo_status(cr));
+    return false;
+  }
+  return true;
+} catch (const std::exception& e) {  // no exception crosses the module's boundary
+  error = e.what();
+  return false;
 }
 
+}  // namespace
 }  // namespace heptaplan
+
+extern "C" __attribute__((visibility("default"))) const heptaplan::png_boundary::Entry* heptaplan_png_entry() {
+  static constexpr heptaplan::png_boundary::Entry entry{heptaplan::png_boundary::kVersion, HEPTAPLAN_BUILD_ID,
+                                                        heptaplan::png_boundary::layout(), &heptaplan::draw};
+  return &entry;
+}
