@@ -23,9 +23,14 @@ constexpr int kPatience = 3;               // certified starts in a row that imp
 constexpr int kRefinements = 8;            // certify, add the witness, solve again: at most this often
 constexpr int kRounds = 6;                 // phase 2's working-set rounds per refinement
 constexpr int kSolveEvaluations = 400;     // objective calls per NLopt solve
-constexpr double kDelta = 1e-3;            // clearance kept above the margin at the samples, x the arm's reach
-constexpr double kBand = 0.05;             // working-set band above the target, x the arm's reach
-constexpr double kJointBand = 0.2;         // rad: joint bounds within this are in the working set
+// Phase 1 gives a start up once its worst deficit has not fallen by kStallGain in kStall
+// evaluations: L-BFGS is then circling a local minimum of the penalty that a new start escapes
+// sooner (docs/method.md, "When phase 1 gives a start up").
+constexpr int kStall = 30;
+constexpr double kStallGain = 0.01;
+constexpr double kDelta = 1e-3;     // clearance kept above the margin at the samples, x the arm's reach
+constexpr double kBand = 0.05;      // working-set band above the target, x the arm's reach
+constexpr double kJointBand = 0.2;  // rad: joint bounds within this are in the working set
 // Random starts draw genes from the coefficient range shrunk by these factors, in turn: most
 // full-range genes leave the joint ranges (docs/method.md).
 constexpr double kScales[] = {0.05, 0.1, 0.2, 0.4, 1.0};
@@ -167,6 +172,7 @@ class Search {
       nlopt_opt opt;
       std::optional<std::vector<double>> feasible;
       double least = std::numeric_limits<double>::infinity();
+      long calls = 0, improved = 0;  // evaluations so far, and at the last kStallGain gain
     };
     Solver solver(NLOPT_LD_LBFGS, static_cast<unsigned>(n_));
     Data data{this, solver.get(), std::nullopt};
@@ -177,6 +183,8 @@ class Search {
       double worst = 0.0;
       const double value =
           s.model_.penalty({x, n}, s.margin_ + 2 * s.delta(), s.target(), worst, {grad, grad ? n : 0u});
+      if (worst < d.least * (1 - kStallGain)) d.improved = d.calls + 1;
+      ++d.calls;
       if (worst < d.least) {
         d.least = worst;
         if (worst < s.least_worst_) s.least_worst_ = worst, s.least_genes_.assign(x, x + n);
@@ -184,7 +192,7 @@ class Search {
       if (worst == 0.0) {
         d.feasible.emplace(x, x + n);
         nlopt_force_stop(d.opt);
-      } else if (s.out_of_time()) {
+      } else if (s.out_of_time() || d.calls - d.improved > kStall) {
         nlopt_force_stop(d.opt);
       }
       return value;
