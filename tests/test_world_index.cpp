@@ -150,6 +150,36 @@ TEST(WorldIndex, AWorldOutOfReachIsIndexedWhenFirstNeeded) {
   EXPECT_FALSE(arm_collides(robot, split, theta));
 }
 
+// Nothing in reach and thousands of obstacles on a ring far out, as in docs/scaling.md: every
+// nearest obstacle is a far one, and the hints hold one that was nearest to another pose, so a
+// far tree skipped or searched too briefly returns a distance that is not the least.
+TEST(WorldIndex, AFarRingEqualsTheFullScanBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(0.0, 2 * pi), spread(-0.5, 0.5);
+  Robot robot;
+  robot.links = {Link{.length = 0.4, .radius = 0.02}, Link{.length = 0.4}};
+  World world;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = angle(rng), d = 5.0 + spread(rng);
+    const Vec2 c(d * std::cos(a), d * std::sin(a));
+    if (i % 10)
+      world.circles.push_back({c, 0.01});
+    else
+      add_obstacle(world, c, 0.05, rng);
+  }
+  const WorldIndex split(world, robot);
+  std::vector<double> theta(2), scanned(2), indexed(2);
+  for (int pose = 0; pose < 100; ++pose) {
+    for (double& t : theta) t = angle(rng);
+    link_clearances(robot, world, theta, scanned);
+    link_clearances(robot, split, theta, indexed);
+    for (std::size_t k = 0; k < 2; ++k) ASSERT_EQ(bits(scanned[k]), bits(indexed[k])) << pose;
+    ASSERT_EQ(bits(arm_clearance(robot, world, theta)), bits(arm_clearance(robot, split, theta))) << pose;
+    const Segment s{Vec2(spread(rng), spread(rng)), Vec2(spread(rng), spread(rng))};
+    ASSERT_EQ(bits(distance_to_world(s, world)), bits(distance_to_world(s, split))) << pose;
+  }
+}
+
 TEST(WorldIndex, TenThousandFarCirclesChangeNoPlan) {
   Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
   Result bare = plan(s.problem, s.options);
