@@ -166,8 +166,8 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
   auto visit = boost::make_function_output_iterator([&](const Entry& e) { look(e.second); });
   const std::size_t obstacles = tree.circles + tree.polygon_boxes.size();
   if (hint < obstacles && (polygons || hint < tree.circles)) look(hint);
+  auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };
   if (best == inf) {
-    auto wanted = [&](const Entry& e) { return polygons || e.second < tree.circles; };
     tree.rtree.query(bgi::nearest(tree_box(l.box), 1) && bgi::satisfies(wanted), visit);
     if (best == inf && tree.has_far())
       tree.far().query(bgi::nearest(tree_box(l.box), 1) && bgi::satisfies(wanted), visit);
@@ -175,8 +175,25 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
   if (best == inf) return best;  // no obstacle of the kind wanted
   const double grow = best + rounding_margin(l.box, best);
   const Box& b = l.box;
-  query_intersecting(tree, {b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow}, visit);
-  return best;
+  const Box grown{b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow};
+  tree.rtree.query(bgi::intersects(tree_box(grown)), visit);
+  if (!may_reach_far(tree, grown)) return best;
+  // The far tree k nearest boxes at a time, k doubling, until the farthest of them lies beyond the
+  // best found: where nothing is in reach, the grown box would take in most of that tree. (Boost
+  // 1.74's incremental nearest iterator, unbounded, walks it depth first and sorts all it has seen
+  // at each leaf: far slower than the grown box.)
+  const RTree& far = tree.far();
+  for (std::size_t k = 8;; k *= 2) {
+    std::size_t found = 0;
+    double farthest = 0.0;
+    far.query(bgi::nearest(tree_box(b), static_cast<unsigned>(k)) && bgi::satisfies(wanted),
+              boost::make_function_output_iterator([&](const Entry& e) {
+                ++found;
+                farthest = std::max(farthest, bg::distance(tree_box(b), e.first));
+                look(e.second);
+              }));
+    if (found < k || farthest - rounding_margin(b, best) > best) return best;
+  }
 }
 
 }  // namespace
