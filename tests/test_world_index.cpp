@@ -153,13 +153,17 @@ TEST(WorldIndex, AWorldOutOfReachIsIndexedWhenFirstNeeded) {
 // Nothing in reach and thousands of obstacles on a ring far out, as in docs/scaling.md: every
 // nearest obstacle is a far one, and the hints hold one that was nearest to another pose, so a
 // far tree skipped or searched too briefly returns a distance that is not the least.
-TEST(WorldIndex, AFarRingEqualsTheFullScanBitForBit) {
+// Rings of 200 and of 2,000: below and above the count from which the far tree is searched by
+// its nearest boxes.
+class FarRing : public ::testing::TestWithParam<int> {};
+
+TEST_P(FarRing, EqualsTheFullScanBitForBit) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(0.0, 2 * pi), spread(-0.5, 0.5);
   Robot robot;
   robot.links = {Link{.length = 0.4, .radius = 0.02}, Link{.length = 0.4}};
   World world;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < GetParam(); ++i) {
     const double a = angle(rng), d = 5.0 + spread(rng);
     const Vec2 c(d * std::cos(a), d * std::sin(a));
     if (i % 10)
@@ -179,6 +183,7 @@ TEST(WorldIndex, AFarRingEqualsTheFullScanBitForBit) {
     ASSERT_EQ(bits(distance_to_world(s, world)), bits(distance_to_world(s, split))) << pose;
   }
 }
+INSTANTIATE_TEST_SUITE_P(WorldIndex, FarRing, ::testing::Values(200, 2000));
 
 TEST(WorldIndex, TenThousandFarCirclesChangeNoPlan) {
   Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");

@@ -49,6 +49,11 @@ struct WorldIndex::Tree {
 
 namespace {
 
+// From this many far obstacles on, a nearest query searches the far tree by its nearest boxes
+// rather than by a box grown by the best distance, which takes in most of a far ring: 10,000
+// far circles 131 -> 54 ms a plan, 1,000 7.9 -> 6.3 ms, but 100 1.4 -> 2.3 ms (docs/scaling.md).
+constexpr std::size_t kFarByNearest = 500;
+
 TreeBox tree_box(const Box& b) { return {{b.xlo, b.ylo}, {b.xhi, b.yhi}}; }
 
 // Boxes and distances are rounded; anything within this of a cut-off is looked at.
@@ -178,11 +183,15 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
   const Box grown{b.xlo - grow, b.xhi + grow, b.ylo - grow, b.yhi + grow};
   tree.rtree.query(bgi::intersects(tree_box(grown)), visit);
   if (!may_reach_far(tree, grown)) return best;
+  const RTree& far = tree.far();
+  if (tree.far_entries.size() < kFarByNearest) {
+    far.query(bgi::intersects(tree_box(grown)), visit);
+    return best;
+  }
   // The far tree k nearest boxes at a time, k doubling, until the farthest of them lies beyond the
   // best found: where nothing is in reach, the grown box would take in most of that tree. (Boost
   // 1.74's incremental nearest iterator, unbounded, walks it depth first and sorts all it has seen
   // at each leaf: far slower than the grown box.)
-  const RTree& far = tree.far();
   for (std::size_t k = 8;; k *= 2) {
     std::size_t found = 0;
     double farthest = 0.0;
