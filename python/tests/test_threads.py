@@ -34,39 +34,35 @@ def test_python_runs_while_a_plan_runs(scene):
     assert ticks > 20
 
 
-def both_inside(intervals):
-    """Seconds during which both threads were inside plan() at once."""
-    events = sorted([(t, +1) for a, b in intervals for t in (a,)] + [(t, -1) for a, b in intervals for t in (b,)])
-    inside, since, total = 0, 0.0, 0.0
-    for t, change in events:
-        if inside == 2:
-            total += t - since
-        inside += change
-        since = t
-    return total
+# Long enough (about 0.1 s of C++ on the development machine) that a short plan started in another
+# thread while it runs has ample time to finish first.
+LONGER = heptaplan.Options(path={"optimizer": "paper-ga", "generations": 2000}, duration={"search": "ga"})
 
 
-def timed_plans(scene, seeds, intervals):
-    for seed in seeds:
-        started = time.perf_counter()
-        heptaplan.plan(scene.problem, LONG, seed=seed)
-        intervals.append((started, time.perf_counter()))
+def test_a_short_plan_finishes_while_a_long_one_runs(scene):
+    # Were the GIL held while C++ plans, the second thread could not even return from its sleep
+    # until the long plan was over, and would finish after it. Time-sliced on one busy core or
+    # not, a plan of about 1 ms started 5 ms into one of about 100 ms finishes first. (An earlier
+    # form of this test measured how long both threads were between entering and leaving
+    # plan(), which waiting for the GIL also counts: it passed with the GIL held.)
+    finished = {}
+    entering = threading.Event()
 
+    def long_plan():
+        entering.set()
+        heptaplan.plan(scene.problem, LONGER, seed=1)
+        finished["long"] = time.perf_counter()
 
-def in_two_threads(scene, seeds):
-    intervals = [[], []]
-    threads = [threading.Thread(target=timed_plans, args=(scene, seeds[i::2], intervals[i])) for i in range(2)]
-    started = time.perf_counter()
+    def short_plan():
+        entering.wait()
+        time.sleep(0.005)
+        heptaplan.plan(scene.problem, scene.options, seed=1)
+        finished["short"] = time.perf_counter()
+
+    threads = [threading.Thread(target=long_plan), threading.Thread(target=short_plan)]
     [t.start() for t in threads]
     [t.join() for t in threads]
-    return time.perf_counter() - started, intervals[0] + intervals[1]
-
-
-def test_plans_in_two_threads_run_at_the_same_time(scene):
-    # Were the GIL held while C++ plans, one thread could not even call plan() while the other
-    # is in it. Whatever the cores are doing, the two threads are inside plan() together.
-    wall, intervals = in_two_threads(scene, list(range(1, 9)))
-    assert both_inside(intervals) > 0.6 * wall
+    assert finished["short"] < finished["long"]
 
 
 # The speed-up of two threads over one is a bench (bench/python_threads.py), not a test: timed
