@@ -1,4 +1,5 @@
 #include "core/certify/certificate.hpp"
+#include "core/model/world_index.hpp"
 
 #include <gtest/gtest.h>
 
@@ -143,6 +144,50 @@ TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const Certificate c = certify_path(robot, world, path, {.initial_intervals = 4, .max_intervals = 5});
   EXPECT_EQ(c.verdict, Verdict::undecided);
   EXPECT_LE(c.clearance_lower, c.clearance_upper);
+}
+
+// verdict_only measures a clearance only as far as its bound: the bisection must still split the
+// same leaves in the same order, so the verdict and the intervals examined are the full
+// certificate's, with or without a limit that leaves it undecided, scanned or indexed.
+TEST(Certificate, VerdictOnlyDecidesTheSameLeavesInTheSameOrder) {
+  const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> gene(-20, 20), coordinate(-1.3, 1.3), size(0.02, 0.15);
+  World sparse{
+      .polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}, {{{-0.3, -0.9}, {0.3, -0.9}, {0.0, -0.6}}}},
+      .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
+  World dense = sparse;  // indexed: more than WorldIndex::kMinIndexed obstacles
+  for (int i = 0; i < 120; ++i) {
+    const Vec2 c(coordinate(rng), coordinate(rng));
+    if (c.norm() < 0.3) continue;  // keep the base free
+    if (i % 3)
+      dense.circles.push_back({c, 0.3 * size(rng)});
+    else
+      dense.polygons.push_back({{c, c + Vec2(size(rng), 0), c + Vec2(0, size(rng))}});
+  }
+  int counts[3] = {};
+  for (const World* world : {&sparse, &dense}) {
+    const WorldIndex index(*world);
+    for (int trial = 0; trial < 150; ++trial) {
+      std::vector<double> genes(6);
+      for (double& g : genes) g = gene(rng);
+      const JointPath path = JointPath::from_genes(start, goal, genes);
+      for (const long limit : {2'000'000L, 101L}) {
+        CertificateOptions full{.tolerance = inf, .max_intervals = limit};
+        CertificateOptions verdict = full;
+        verdict.verdict_only = true;
+        const Certificate a = certify_path(robot, index, path, full), b = certify_path(robot, index, path, verdict);
+        ASSERT_EQ(a.verdict, b.verdict) << trial << " " << limit;
+        ASSERT_EQ(a.intervals, b.intervals) << trial << " " << limit;
+        if (a.verdict == Verdict::violated) {
+          ASSERT_EQ(a.witness, b.witness) << trial;
+        }
+        ++counts[static_cast<int>(a.verdict)];
+      }
+    }
+  }
+  std::cout << counts[0] << " proven, " << counts[1] << " violated, " << counts[2] << " undecided\n";
+  for (int c : counts) EXPECT_GT(c, 5);  // each verdict met
 }
 
 TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {

@@ -185,6 +185,41 @@ TEST_P(FarRing, EqualsTheFullScanBitForBit) {
 }
 INSTANTIATE_TEST_SUITE_P(WorldIndex, FarRing, ::testing::Values(200, 2000));
 
+// A cap per link: the exact clearance, bit for bit, where it is below the cap, and the cap (to
+// rounding) where it is not, whether the world is scanned, indexed or split.
+TEST(WorldIndex, CappedClearancesAreExactBelowTheCapAndTheCapAbove) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> angle(0.0, 2 * pi), fraction(0.0, 1.5);
+  int below = 0, above = 0;
+  for (int scene = 0; scene < 100; ++scene) {
+    const Robot robot = random_arm(rng);
+    const World world = random_world(rng, reach_of(robot));
+    const WorldIndex index(world, 0), split(world, robot, 0);
+    const auto n = static_cast<std::size_t>(robot.dof());
+    std::vector<double> theta(n), exact(n), caps(n), scanned(n), indexed(n), far(n);
+    for (int pose = 0; pose < 30; ++pose) {
+      for (double& t : theta) t = angle(rng);
+      link_clearances(robot, world, theta, exact);
+      for (std::size_t k = 0; k < n; ++k) caps[k] = std::isfinite(exact[k]) ? std::abs(exact[k]) * fraction(rng) : 1.0;
+      link_clearances(robot, world, theta, scanned, caps);
+      link_clearances(robot, index, theta, indexed, caps);
+      link_clearances(robot, split, theta, far, caps);
+      for (std::size_t k = 0; k < n; ++k)
+        for (double got : {scanned[k], indexed[k], far[k]}) {
+          if (exact[k] < caps[k]) {
+            ++below;
+            ASSERT_EQ(bits(got), bits(exact[k])) << scene << " " << pose << " " << k;
+          } else {
+            ++above;
+            ASSERT_NEAR(got, caps[k], 1e-12 * (1 + caps[k])) << scene << " " << pose << " " << k;
+          }
+        }
+    }
+  }
+  EXPECT_GT(below, 1000);
+  EXPECT_GT(above, 1000);
+}
+
 TEST(WorldIndex, TenThousandFarCirclesChangeNoPlan) {
   Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");
   Result bare = plan(s.problem, s.options);

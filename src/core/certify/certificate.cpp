@@ -74,7 +74,9 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
   if (path.dof() != robot.dof()) throw std::invalid_argument("certify_path: the path and the robot differ in joints");
 
   Sweep sweep(robot, path);
-  std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof());
+  std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof()), caps;
+  const bool capped = options.verdict_only && options.tolerance == inf;
+  if (capped) caps.resize(robot.dof());
   cert.clearance_upper = inf;
 
   // Measures the clearance at the midpoint and bounds it over [a, b] (the key); none on a collision.
@@ -82,8 +84,13 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
     const double mid = 0.5 * (a + b);
     const double half = 0.5 * (b - a);
     path.evaluate(mid, 0, theta);
-    link_clearances(robot, world, theta, clearance);
     sweep.link_bounds(mid, half, moves);
+    // Verdict only: a clearance above 2 x its bound reads as that cap, and its leaf's key stays
+    // positive (bound + 1e-12 at least). Every key <= 0 is the exact one, so the best-first
+    // bisection splits the same leaves in the same order, finds the same collisions (a clearance
+    // <= 0 is below any cap) and stops at the same leaf (tests/test_certificate.cpp).
+    for (std::size_t k = 0; k < caps.size(); ++k) caps[k] = 2 * moves[k] + 1e-12;
+    link_clearances(robot, world, theta, clearance, caps);
     double measured = inf;
     double lower = inf;
     for (int k = 0; k < robot.dof(); ++k) {

@@ -47,9 +47,14 @@ double distance_to_world(const Segment& segment, const World& world) {
 // The loops run obstacle by obstacle so that each polygon's box is computed once per pose.
 
 void link_clearances(const Robot& robot, const World& world, std::span<const double> theta, std::span<double> out) {
+  link_clearances(robot, world, theta, out, {});
+}
+
+void link_clearances(const Robot& robot, const World& world, std::span<const double> theta, std::span<double> out,
+                     std::span<const double> caps) {
   const auto links = Links(robot, theta);
   const auto probes = links.probes();
-  std::fill(out.begin(), out.end(), inf);
+  for (std::size_t k = 0; k < probes.size(); ++k) out[k] = caps.empty() ? inf : caps[k] + robot.links[k].radius;
   for (const Circle& c : world.circles)
     for (std::size_t k = 0; k < probes.size(); ++k) out[k] = std::min(out[k], distance(probes[k].s, c));
   for (const Polygon& p : world.polygons) {

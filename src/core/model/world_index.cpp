@@ -157,8 +157,10 @@ std::size_t& nearest_hint(std::size_t slot) {
 // the bound comes from the obstacle nearest to the same slot last time (a query of a box
 // grown by it costs far less than the tree's nearest-box search), or, where that one is not of
 // the kind wanted, from the obstacle with the nearest box.
-double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l, bool polygons, std::size_t slot) {
-  double best = inf;
+// Nothing farther than `cap` is looked for: the result is then min(distance, cap).
+double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l, bool polygons, std::size_t slot,
+               double cap = inf) {
+  double best = cap;
   std::size_t& hint = nearest_hint(2 * slot + (polygons ? 0 : 1));
   auto look = [&](std::size_t id) {
     const double before = best;
@@ -226,11 +228,18 @@ double distance_to_world(const Segment& segment, const WorldIndex& index) {
 
 void link_clearances(const Robot& robot, const WorldIndex& index, std::span<const double> theta,
                      std::span<double> out) {
-  if (!index.indexed()) return link_clearances(robot, index.world(), theta, out);
+  link_clearances(robot, index, theta, out, {});
+}
+
+void link_clearances(const Robot& robot, const WorldIndex& index, std::span<const double> theta, std::span<double> out,
+                     std::span<const double> caps) {
+  if (!index.indexed()) return link_clearances(robot, index.world(), theta, out, caps);
   const auto links = Links(robot, theta);
   const auto probes = links.probes();
-  for (std::size_t k = 0; k < probes.size(); ++k)
-    out[k] = nearest(index.tree(), index.world(), probes[k], true, k) - robot.links[k].radius;
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    const double r = robot.links[k].radius;
+    out[k] = nearest(index.tree(), index.world(), probes[k], true, k, caps.empty() ? inf : caps[k] + r) - r;
+  }
 }
 
 double arm_clearance(const Robot& robot, const WorldIndex& index, std::span<const double> theta) {

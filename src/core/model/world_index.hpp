@@ -45,6 +45,9 @@ class WorldIndex {
 // world.hpp's queries through the index.
 double distance_to_world(const Segment& segment, const WorldIndex& index);
 void link_clearances(const Robot& robot, const WorldIndex& index, std::span<const double> theta, std::span<double> out);
+// With a cap per link, as world_queries.hpp's.
+void link_clearances(const Robot& robot, const WorldIndex& index, std::span<const double> theta, std::span<double> out,
+                     std::span<const double> caps);
 double arm_clearance(const Robot& robot, const WorldIndex& index, std::span<const double> theta);
 bool arm_collides(const Robot& robot, const WorldIndex& index, std::span<const double> theta);
 ArmDeficit arm_deficit(const Robot& robot, const WorldIndex& index, std::span<const std::vector<Polygon>> pieces,

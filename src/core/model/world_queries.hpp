@@ -8,6 +8,13 @@
 
 namespace heptaplan {
 
+// link_clearances (world.hpp) with a cap per link: out[k] is link k's clearance where that is
+// below caps[k], and caps[k] (to rounding) where it is not; the obstacles a cap shows to be
+// farther are skipped. For a certificate that only needs to know whether each clearance
+// exceeds a bound. Bit for bit the uncapped value where that is below the cap.
+void link_clearances(const Robot& robot, const World& world, std::span<const double> theta, std::span<double> out,
+                     std::span<const double> caps);
+
 // Distance from a segment to the nearest obstacle; +infinity when there is none.
 double distance_to_world(const Segment& segment, const World& world);
 

@@ -38,9 +38,11 @@ const ompl_boundary::Entry* ompl_module(std::string& why) {
 }
 
 // Proof only: any positive clearance of the grown robot, undecided (so refused) at the deadline.
+// A motion check needs the verdict alone, so clearances are measured only as far as they decide it.
 CertificateOptions proof_only(const Deadline& deadline) {
   CertificateOptions o;
   o.tolerance = std::numeric_limits<double>::infinity();
+  o.verdict_only = true;
   o.deadline = &deadline;
   return o;
 }
