@@ -31,8 +31,11 @@ constexpr double kRoom = 0.02;
 // The waypoint search's share of what is left of the plan's time limit, and its cap.
 constexpr double kWaypointShare = 0.5;
 constexpr double kWaypointSeconds = 5.0;
-constexpr double kRoomySeconds = 0.5;  // of which the search with room to spare may take (up to half)
-constexpr int kWaysPerLeg = 4;         // RRTConnect runs (seeds) per leg, the fastest way kept
+// Of which the search with room to spare may take (up to half). Where such a way exists it is
+// found in 10-20 ms (but up to 0.5 s on OMPL's constricted-10); where none does, the whole cap
+// is spent before the search at the bare margin (docs/benchmarks-ompl.md).
+constexpr double kRoomySeconds = 0.1;
+constexpr int kWaysPerLeg = 4;  // RRTConnect runs (seeds) per leg, the fastest way kept
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // Mixes of even knot spacing into the time-proportional one, tried until the chain's knots meet
