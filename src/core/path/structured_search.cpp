@@ -183,8 +183,8 @@ class Search {
       double worst = 0.0;
       const double value =
           s.model_.penalty({x, n}, s.margin_ + 2 * s.delta(), s.target(), worst, {grad, grad ? n : 0u});
-      if (worst < d.least * (1 - kStallGain)) d.improved = d.calls + 1;
       ++d.calls;
+      if (worst < d.least * (1 - kStallGain)) d.improved = d.calls;
       if (worst < d.least) {
         d.least = worst;
         if (worst < s.least_worst_) s.least_worst_ = worst, s.least_genes_.assign(x, x + n);
