@@ -173,9 +173,9 @@ TEST(Certificate, VerdictOnlyDecidesTheSameLeavesInTheSameOrder) {
       for (double& g : genes) g = gene(rng);
       const JointPath path = JointPath::from_genes(start, goal, genes);
       for (const long limit : {2'000'000L, 101L}) {
-        CertificateOptions full{.tolerance = inf, .max_intervals = limit};
-        CertificateOptions verdict = full;
-        verdict.verdict_only = true;
+        const CertificateOptions full{.tolerance = inf, .max_intervals = limit};
+        // The default (finite) tolerance: verdict_only implies an infinite one.
+        const CertificateOptions verdict{.max_intervals = limit, .verdict_only = true};
         const Certificate a = certify_path(robot, index, path, full), b = certify_path(robot, index, path, verdict);
         ASSERT_EQ(a.verdict, b.verdict) << trial << " " << limit;
         ASSERT_EQ(a.intervals, b.intervals) << trial << " " << limit;

@@ -12,6 +12,7 @@
 
 #include "report/figure.hpp"
 
+#include <array>
 #include <cstddef>
 #include <string>
 
@@ -25,12 +26,9 @@ using Draw = bool (*)(const Figure& figure, double scale, std::string& png, std:
 inline constexpr int kVersion = 1;
 
 // The layout both sides must agree on: the sizes of the types that cross.
-struct Layout {
-  std::size_t sizes[6];
-  bool operator==(const Layout&) const = default;
-};
+using Layout = std::array<std::size_t, 6>;
 inline constexpr Layout layout() {
-  return {{sizeof(Figure), sizeof(Group), sizeof(Mark), sizeof(PathMark), sizeof(TextMark), sizeof(std::string)}};
+  return {sizeof(Figure), sizeof(Group), sizeof(Mark), sizeof(PathMark), sizeof(TextMark), sizeof(std::string)};
 }
 
 struct Entry {

@@ -3,7 +3,6 @@
 #include "core/modules/module_loader.hpp"
 #include "report/png_boundary.hpp"
 
-#include <mutex>
 #include <stdexcept>
 
 namespace heptaplan {
@@ -11,28 +10,17 @@ namespace {
 
 constexpr const char* kFile = HEPTAPLAN_PNG_FILE;  // heptaplan_png.so
 
-std::string mismatch(const void* found) {
-  const auto* entry = static_cast<const png_boundary::Entry*>(found);
-  return module_loader::other_build(entry->version, entry->build, entry->layout == png_boundary::layout(),
-                                    png_boundary::kVersion);
-}
-
 // The module's entry; throws, saying where it was looked for, when none loads. A failure is
 // not kept.
 const png_boundary::Entry& png_module() {
-  static std::mutex mutex;
-  static const png_boundary::Entry* loaded = nullptr;
-  const std::lock_guard lock(mutex);
-  if (loaded) return *loaded;
-  const module_loader::Loaded found =
-      module_loader::load({kFile, "HEPTAPLAN_PNG_MODULE", "heptaplan_png_entry", &mismatch});
-  loaded = static_cast<const png_boundary::Entry*>(found.entry);
-  if (!loaded)
-    throw std::runtime_error(std::string("PNG figures are drawn by heptaplan's PNG module, which could not be "
-                                         "loaded; looked for:") +
-                             found.report + "\nInstall " + kFile +
-                             " in one of these places or set HEPTAPLAN_PNG_MODULE to its path");
-  return *loaded;
+  std::string report;
+  if (const auto* entry = module_loader::load_entry<png_boundary::Entry>(
+          kFile, "HEPTAPLAN_PNG_MODULE", "heptaplan_png_entry", png_boundary::kVersion, png_boundary::layout(), report))
+    return *entry;
+  throw std::runtime_error(std::string("PNG figures are drawn by heptaplan's PNG module, which could not be loaded; "
+                                       "looked for:") +
+                           report + "\nInstall " + kFile +
+                           " in one of these places or set HEPTAPLAN_PNG_MODULE to its path");
 }
 
 }  // namespace

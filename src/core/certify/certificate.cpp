@@ -65,7 +65,9 @@ Certificate certify_path(const Robot& robot, const World& world, const JointPath
 Certificate certify_path(const Robot& robot, const WorldIndex& world, const JointPath& path,
                          const CertificateOptions& options) {
   Certificate cert;
-  cert.tolerance = options.tolerance;
+  // Verdict only: proven as soon as every leaf is positive, whatever the tolerance asked.
+  const double tolerance = options.verdict_only ? inf : options.tolerance;
+  cert.tolerance = tolerance;
   if (world.world().empty()) {
     cert.verdict = Verdict::proven;
     cert.clearance_lower = cert.clearance_upper = inf;
@@ -74,9 +76,8 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
   if (path.dof() != robot.dof()) throw std::invalid_argument("certify_path: the path and the robot differ in joints");
 
   Sweep sweep(robot, path);
-  std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof()), caps;
-  const bool capped = options.verdict_only && options.tolerance == inf;
-  if (capped) caps.resize(robot.dof());
+  std::vector<double> theta(robot.dof()), clearance(robot.dof()), moves(robot.dof()),
+      caps(options.verdict_only ? robot.dof() : 0);
   cert.clearance_upper = inf;
 
   // Measures the clearance at the midpoint and bounds it over [a, b] (the key); none on a collision.
@@ -108,8 +109,7 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
   // other leaf is at least as good.
   auto settle = [&](const BisectionLeaf& weakest) {
     cert.clearance_lower = weakest.key;
-    return weakest.key > 0 && weakest.key >= cert.clearance_upper - options.tolerance ? Verdict::proven
-                                                                                      : Verdict::undecided;
+    return weakest.key > 0 && weakest.key >= cert.clearance_upper - tolerance ? Verdict::proven : Verdict::undecided;
   };
   const BisectionLimits limits{options.max_intervals, options.min_width, options.deadline};
   const Bisection<BisectionLeaf> bisection =

@@ -16,9 +16,10 @@ struct CertificateOptions {
   double min_width = 1e-9;      // narrowest sub-interval before giving up (undecided)
   long max_intervals = 2'000'000;
   const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
-  // Only the verdict and `intervals` are wanted (with an infinite tolerance): a link's clearance
-  // is then measured only as far as its interval's bound, which decides the same leaves in the
-  // same order (certificate.cpp), and clearance_lower, clearance_upper and witness mean nothing.
+  // Only the verdict and `intervals` are wanted, as with an infinite tolerance (which it implies):
+  // a link's clearance is then measured only as far as its interval's bound, which decides the
+  // same leaves in the same order (certificate.cpp); clearance_lower, clearance_upper and witness
+  // mean nothing.
   bool verdict_only = false;
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <mutex>
 #include <string>
 
 namespace heptaplan::module_loader {
@@ -37,5 +38,26 @@ Loaded load(const Module& module);
 // For Module::mismatch: why an entry of interface `version` from build `build`, whose types have
 // the core's layout or not, is not this build's module of interface `expected` (empty when it is).
 std::string other_build(int version, const char* build, bool same_layout, int expected);
+
+// The entry of the module in `file`, exported as `symbol`, of interface `version` and `layout`
+// (its boundary header's Entry: version, build and layout first), looked for as load() does.
+// Once found it is kept for the process; a failure is not kept, the next call looks again.
+// Null when none loads, with the places looked in (Loaded::report) in `report`.
+template <class Entry>
+const Entry* load_entry(const char* file, const char* variable, const char* symbol, int version,
+                        const decltype(Entry::layout)& layout, std::string& report) {
+  static std::mutex mutex;
+  static const Entry* loaded = nullptr;
+  const std::lock_guard lock(mutex);
+  if (loaded) return loaded;
+  auto mismatch = [&](const void* found) {
+    const auto* entry = static_cast<const Entry*>(found);
+    return other_build(entry->version, entry->build, entry->layout == layout, version);
+  };
+  const Loaded found = load({file, variable, symbol, mismatch});
+  loaded = static_cast<const Entry*>(found.entry);
+  if (!loaded) report = found.report;
+  return loaded;
+}
 
 }  // namespace heptaplan::module_loader

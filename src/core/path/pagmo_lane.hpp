@@ -16,6 +16,7 @@
 #include "core/deadline.hpp"
 #include "heptaplan/options.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -87,12 +88,9 @@ using RunLane = LaneResult (*)(const LaneSpec&, LaneHost&);
 inline constexpr int kVersion = 2;
 
 // The layout both sides must agree on: the sizes of the types that cross.
-struct Layout {
-  std::size_t sizes[5];
-  bool operator==(const Layout&) const = default;
-};
+using Layout = std::array<std::size_t, 5>;
 inline constexpr Layout layout() {
-  return {{sizeof(LaneSpec), sizeof(LaneResult), sizeof(Incumbent), sizeof(Deadline), sizeof(Check)}};
+  return {sizeof(LaneSpec), sizeof(LaneResult), sizeof(Incumbent), sizeof(Deadline), sizeof(Check)};
 }
 
 struct Entry {

@@ -4,7 +4,6 @@
 
 #include "core/modules/module_loader.hpp"
 
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -12,13 +11,6 @@ namespace heptaplan {
 namespace {
 
 constexpr const char* kFile = HEPTAPLAN_PAGMO_FILE;  // heptaplan_pagmo.so
-
-// Why the module's entry is not of this build (empty when it is).
-std::string mismatch(const void* found) {
-  const auto* entry = static_cast<const pagmo_lane::Entry*>(found);
-  return module_loader::other_build(entry->version, entry->build, entry->layout == pagmo_lane::layout(),
-                                    pagmo_lane::kVersion);
-}
 
 }  // namespace
 
@@ -35,14 +27,10 @@ bool runs_in_pagmo_module(Optimizer optimizer) {
 }
 
 const pagmo_lane::Entry& pagmo_module(Optimizer optimizer) {
-  static std::mutex mutex;
-  static const pagmo_lane::Entry* loaded = nullptr;  // a failure is not kept: the next call looks again
-  const std::lock_guard lock(mutex);
-  if (loaded) return *loaded;
-  const module_loader::Loaded found =
-      module_loader::load({kFile, "HEPTAPLAN_PAGMO_MODULE", "heptaplan_pagmo_entry", &mismatch});
-  if ((loaded = static_cast<const pagmo_lane::Entry*>(found.entry))) return *loaded;
-  const std::string& report = found.report;
+  std::string report;
+  if (const auto* entry = module_loader::load_entry<pagmo_lane::Entry>(
+          kFile, "HEPTAPLAN_PAGMO_MODULE", "heptaplan_pagmo_entry", pagmo_lane::kVersion, pagmo_lane::layout(), report))
+    return *entry;
   throw std::runtime_error(std::string("planner.optimizer ") + to_string(optimizer) +
                            " runs in heptaplan's pagmo module, which could not be loaded; looked for:" + report +
                            "\nInstall " + kFile +

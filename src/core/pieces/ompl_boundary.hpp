@@ -10,6 +10,7 @@
 // has the core's build id, interface version and layout only.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -50,11 +51,8 @@ using Find = void (*)(const Query&, Answer&);
 inline constexpr int kVersion = 1;
 
 // The layout both sides must agree on: the sizes of the types that cross.
-struct Layout {
-  std::size_t sizes[2];
-  bool operator==(const Layout&) const = default;
-};
-inline constexpr Layout layout() { return {{sizeof(Query), sizeof(Answer)}}; }
+using Layout = std::array<std::size_t, 2>;
+inline constexpr Layout layout() { return {sizeof(Query), sizeof(Answer)}; }
 
 struct Entry {
   int version;        // kVersion

@@ -8,41 +8,28 @@
 #include "core/pieces/ompl_boundary.hpp"
 
 #include <chrono>
-#include <limits>
-#include <mutex>
 
 namespace heptaplan {
 namespace {
 
 constexpr const char* kFile = HEPTAPLAN_OMPL_FILE;  // heptaplan_ompl.so
 
-std::string mismatch(const void* found) {
-  const auto* entry = static_cast<const ompl_boundary::Entry*>(found);
-  return module_loader::other_build(entry->version, entry->build, entry->layout == ompl_boundary::layout(),
-                                    ompl_boundary::kVersion);
-}
-
 // The module's entry, or null with where it was looked for in `why`. A failure is not kept.
 const ompl_boundary::Entry* ompl_module(std::string& why) {
-  static std::mutex mutex;
-  static const ompl_boundary::Entry* loaded = nullptr;
-  const std::lock_guard lock(mutex);
-  if (loaded) return loaded;
-  const module_loader::Loaded found =
-      module_loader::load({kFile, "HEPTAPLAN_OMPL_MODULE", "heptaplan_ompl_entry", &mismatch});
-  loaded = static_cast<const ompl_boundary::Entry*>(found.entry);
-  if (!loaded)
+  std::string report;
+  const auto* entry = module_loader::load_entry<ompl_boundary::Entry>(
+      kFile, "HEPTAPLAN_OMPL_MODULE", "heptaplan_ompl_entry", ompl_boundary::kVersion, ompl_boundary::layout(), report);
+  if (!entry)
     why = std::string("the waypoint search runs in heptaplan's OMPL module, which could not be loaded; looked for:") +
-          found.report + "\nInstall " + kFile + " in one of these places or set HEPTAPLAN_OMPL_MODULE to its path";
-  return loaded;
+          report + "\nInstall " + kFile + " in one of these places or set HEPTAPLAN_OMPL_MODULE to its path";
+  return entry;
 }
 
 // Proof only: any positive clearance of the grown robot, undecided (so refused) at the deadline.
 // A motion check needs the verdict alone, so clearances are measured only as far as they decide it.
 CertificateOptions proof_only(const Deadline& deadline) {
   CertificateOptions o;
-  o.tolerance = std::numeric_limits<double>::infinity();
-  o.verdict_only = true;
+  o.verdict_only = true;  // and so an infinite tolerance
   o.deadline = &deadline;
   return o;
 }
