@@ -1,14 +1,18 @@
 // Every gradient the structured path search uses, against central finite differences at random
 // configurations: link clearances to discs, convex and non-convex polygons (apart, nearly
-// touching and overlapping), the arm's Jacobian, and Eq. 9's distance over the free coefficients.
+// touching and overlapping), the arm's Jacobian, and Eq. 9's distance over the free coefficients;
+// and the linear path families the searches read paths through (the chromosome's and a chain's).
 // A difference quotient straddling a kink of the function (where one-sided quotients disagree)
 // is not a test of the gradient; such draws are counted and must stay rare.
 #include "core/model/arm_jacobian.hpp"
 #include "core/model/clearance_gradient.hpp"
 #include "core/model/geometry_queries.hpp"
 #include "core/path/gene_model.hpp"
+#include "core/path/linear_family.hpp"
 #include "core/path/path_search.hpp"
 #include "core/path/travel_gradient.hpp"
+#include "core/pieces/chain_family.hpp"
+#include "core/pieces/hermite_path.hpp"
 #include "heptaplan/joint_path.hpp"
 
 #include <gtest/gtest.h>
@@ -307,10 +311,34 @@ Problem crowded_problem(int links) {
   return p;
 }
 
+struct ContactTally {
+  int total = 0, checked = 0, overlapping = 0;
+};
+
+// Every stride-th triple nearer than 0.2 at genes: its clearance as contacts() found it, and its
+// gradient against differences.
+void check_contacts(const GeneModel& model, const std::vector<double>& genes, std::size_t stride, ContactTally& tally) {
+  std::vector<GeneModel::Contact> near;
+  model.contacts(genes, 0.2, near);
+  for (std::size_t c = 0; c < near.size(); c += stride) {
+    const GeneModel::Triple t = near[c].triple;
+    std::vector<double> gradient(genes.size());
+    const double value = model.clearance(genes, t, gradient);
+    EXPECT_EQ(value, near[c].clearance);
+    const Function f = [&](const std::vector<double>& y) {
+      std::vector<double> unused(y.size());
+      return model.clearance(y, t, unused);
+    };
+    ++tally.total;
+    tally.overlapping += value < 0;
+    tally.checked += matches_differences(f, genes, gradient, "triple", value + 0.01);
+  }
+}
+
 TEST(GeneModel, ClearancesOverTheGenesMatchDifferences) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(-10.0, 10.0);
-  int checked = 0, overlapping = 0, total = 0;
+  ContactTally tally;
   for (int links : {1, 3, 6}) {
     const Problem problem = crowded_problem(links);
     Options options;
@@ -319,26 +347,12 @@ TEST(GeneModel, ClearancesOverTheGenesMatchDifferences) {
     for (int trial = 0; trial < 20; ++trial) {
       std::vector<double> genes(2 * problem.start.size());
       for (double& g : genes) g = u(rng);
-      std::vector<GeneModel::Contact> near;
-      model.contacts(genes, 0.2, near);
-      for (std::size_t c = 0; c < near.size(); c += 7) {
-        const GeneModel::Triple t = near[c].triple;
-        std::vector<double> gradient(genes.size());
-        const double value = model.clearance(genes, t, gradient);
-        EXPECT_EQ(value, near[c].clearance);
-        const Function f = [&](const std::vector<double>& y) {
-          std::vector<double> unused(y.size());
-          return model.clearance(y, t, unused);
-        };
-        ++total;
-        overlapping += value < 0;
-        checked += matches_differences(f, genes, gradient, "triple", value + 0.01);
-      }
+      check_contacts(model, genes, 7, tally);
     }
   }
-  EXPECT_GE(total, 100);
-  EXPECT_GE(overlapping, 10);
-  EXPECT_GE(checked, total - total / 50);
+  EXPECT_GE(tally.total, 100);
+  EXPECT_GE(tally.overlapping, 10);
+  EXPECT_GE(tally.checked, tally.total - tally.total / 50);
 }
 
 TEST(GeneModel, PenaltyAndDistanceOverTheGenesMatchDifferences) {
@@ -372,6 +386,168 @@ TEST(GeneModel, PenaltyAndDistanceOverTheGenesMatchDifferences) {
   }
   EXPECT_GE(positive, trials / 2);
   EXPECT_GE(checked, trials - trials / 10);
+}
+
+// A chain of pieces through random interior knots between problem's start and goal (at rest).
+std::vector<Knot> random_chain(const Problem& problem, std::mt19937_64& rng, int interior) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> r{0.0};
+  for (int i = 0; i < interior; ++i) r.push_back(r.back() + 0.3 + u(rng));
+  r.push_back(r.back() + 0.3 + u(rng));
+  for (double& x : r) x /= r.back();
+  r.back() = 1.0;
+  std::vector<Knot> knots;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    Knot knot{r[i], {}};
+    for (std::size_t k = 0; k < problem.start.size(); ++k) {
+      const bool end = i == 0 || i + 1 == r.size();
+      const double angle = i == 0 ? problem.start[k] : i + 1 == r.size() ? problem.goal[k] : -0.5 + 2.5 * u(rng);
+      knot.joints.push_back({angle, end ? 0.0 : 4 * u(rng) - 2, end ? 0.0 : 20 * u(rng) - 10, 100 * u(rng) - 50});
+    }
+    knots.push_back(std::move(knot));
+  }
+  return knots;
+}
+
+// base + sum of genes x shapes, the family's own reading of a path, against the path it decodes.
+void expect_rebuilds_decoded_path(const LinearFamily& family, const std::vector<double>& genes, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const JointPath path = family.decode(genes);
+  const std::size_t m = family.genes_per_joint();
+  for (int trial = 0; trial < 40; ++trial) {
+    const double r = trial == 0 ? 0.0 : trial == 1 ? 1.0 : u(rng);
+    for (int d = 0; d <= 3; ++d) {
+      const ShapeRow shapes = family.shapes(r, d);
+      ASSERT_LE(shapes.first + shapes.count, m);
+      for (std::size_t k = 0; k < family.dof(); ++k) {
+        double value = family.base(k, r, d);
+        for (std::size_t j = 0; j < shapes.count; ++j) value += genes[k * m + shapes.first + j] * shapes.value[j];
+        const double expected = path.value(static_cast<int>(k), r, d);
+        EXPECT_NEAR(value, expected, 1e-9 * std::max(1.0, std::abs(expected))) << "r " << r << " d " << d;
+      }
+    }
+  }
+}
+
+TEST(LinearFamily, ChromosomeRebuildsItsPathAndItsAnglesToTheBit) {
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> u(-50.0, 50.0);
+  const Problem problem = crowded_problem(4);
+  const Options options;
+  const auto family = chromosome_family(problem, options);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> genes(family->genes());
+    for (double& g : genes) g = u(rng);
+    expect_rebuilds_decoded_path(*family, genes, rng);
+    const GeneModel model(problem, options, 1.0);
+    for (std::size_t i = 0; i < model.samples(); i += 7)
+      for (std::size_t k = 0; k < 4; ++k) {
+        const double r = static_cast<double>(i) / (model.samples() - 1);
+        EXPECT_EQ(model.angle(genes, i, k), chromosome::angle(chromosome::basis_at(r), problem, genes, k));
+      }
+  }
+}
+
+TEST(LinearFamily, ChainRebuildsItsPathAndMovesItsKnotsByTheGenes) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t free = 1; free <= 4; ++free) {
+    const Problem problem = crowded_problem(static_cast<int>(free) + 1);
+    const std::vector<Knot> knots = random_chain(problem, rng, static_cast<int>(free));
+    const auto family = chain_family(knots, 101, free);
+    ASSERT_EQ(family->genes_per_joint(), free * (knots.size() - 2));
+    std::vector<double> genes(family->genes(), 0.0);
+    const JointPath chain = hermite_path(knots);
+    for (int k = 0; k < chain.dof(); ++k)
+      for (double r : {0.1, 0.5, 0.9}) EXPECT_EQ(family->decode(genes).value(k, r), chain.value(k, r));
+    for (double& g : genes) g = u(rng);
+    expect_rebuilds_decoded_path(*family, genes, rng);
+    // Gene (knot i, derivative d) moves that derivative at the knot by gene / unit^d, where
+    // unit is the mean length of the knot's pieces; the others stay.
+    const JointPath moved = family->decode(genes);
+    const std::size_t m = family->genes_per_joint();
+    for (std::size_t i = 1; i + 1 < knots.size(); ++i) {
+      const double unit = 0.5 * (knots[i + 1].r - knots[i - 1].r);
+      for (std::size_t k = 0; k < problem.start.size(); ++k)
+        for (std::size_t d = 0; d < 4; ++d) {
+          const double change =
+              d < free ? genes[k * m + free * (i - 1) + d] / std::pow(unit, static_cast<double>(d)) : 0.0;
+          const double expected = knots[i].joints[k][d] + change;
+          EXPECT_NEAR(moved.value(static_cast<int>(k), knots[i].r, static_cast<int>(d)), expected,
+                      1e-8 * std::max(1.0, std::abs(expected)));
+        }
+    }
+  }
+}
+
+TEST(LinearFamily, AChainsPinnedKnotsStayWhereTheyAre) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Problem problem = crowded_problem(3);
+  for (std::size_t free = 1; free <= 4; ++free) {
+    const std::vector<Knot> knots = random_chain(problem, rng, 3);
+    const auto family = chain_family(knots, 101, free, {false, false, true});
+    ASSERT_EQ(family->genes_per_joint(), 2 * free);
+    std::vector<double> genes(family->genes());
+    for (double& g : genes) g = u(rng);
+    expect_rebuilds_decoded_path(*family, genes, rng);
+    const JointPath moved = family->decode(genes);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(moved.value(k, knots[2].r), knots[2].joints[static_cast<std::size_t>(k)][0]);
+      EXPECT_NE(moved.value(k, knots[1].r), knots[1].joints[static_cast<std::size_t>(k)][0]);
+    }
+  }
+}
+
+TEST(LinearFamily, ChainDistanceIsEq9OfItsPathAndMatchesDifferences) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int trial = 0; trial < 12; ++trial) {
+    const Problem problem = crowded_problem(1 + trial % 4);
+    const int samples = 21 + 10 * (trial % 3);
+    const auto family = chain_family(random_chain(problem, rng, 1 + trial % 3), samples, 1 + trial % 4);
+    std::vector<double> genes(family->genes());
+    for (double& g : genes) g = u(rng);
+    std::vector<double> gradient(genes.size());
+    const double value = family->distance(genes, gradient);
+    const JointPath path = family->decode(genes);
+    double eq9 = 0.0;
+    for (int k = 0; k < path.dof(); ++k) eq9 += travel_distance(path, k, simpson_intervals(samples));
+    EXPECT_NEAR(value, eq9, 1e-12 * eq9);
+    const Function f = [&](const std::vector<double>& y) { return family->distance(y, {}); };
+    EXPECT_TRUE(matches_differences(f, genes, gradient, "chain Eq. 9"));
+  }
+}
+
+TEST(GeneModel, ChainClearancesAndPenaltyMatchDifferences) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  ContactTally tally;
+  int penalties = 0;
+  for (int links : {2, 3, 5}) {
+    const Problem problem = crowded_problem(links);
+    Options options;
+    options.samples = 21;
+    for (int trial = 0; trial < 6; ++trial) {
+      const GeneModel model(problem, options, 1.0, chain_family(random_chain(problem, rng, 2), 21, 1 + trial % 4));
+      std::vector<double> genes(model.genes());
+      for (double& g : genes) g = u(rng);
+      check_contacts(model, genes, 5, tally);
+      std::vector<double> gradient(genes.size());
+      double worst = 0.0;
+      if (model.penalty(genes, 0.05, 0.02, worst, gradient) > 0) {
+        const Function penalty = [&](const std::vector<double>& y) {
+          double unused = 0.0;
+          return model.penalty(y, 0.05, 0.02, unused, {});
+        };
+        penalties += matches_differences(penalty, genes, gradient, "chain penalty");
+      }
+    }
+  }
+  EXPECT_GE(tally.total, 50);
+  EXPECT_GE(tally.overlapping, 5);
+  EXPECT_GE(tally.checked, tally.total - tally.total / 20);
+  EXPECT_GE(penalties, 10);
 }
 
 }  // namespace

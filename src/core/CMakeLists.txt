@@ -15,6 +15,7 @@ heptaplan_component(core
     model/dynamics.cpp
     model/joint_path.cpp
     pieces/hermite_path.cpp
+    pieces/chain_family.cpp
     pieces/piecewise_search.cpp
     pieces/waypoint_search.cpp
     modules/module_loader.cpp
@@ -25,6 +26,7 @@ heptaplan_component(core
     path/path_search.cpp
     path/limit_constraints.cpp
     path/duration_polish.cpp
+    path/linear_family.cpp
     path/gene_model.cpp
     path/structured_search.cpp
     path/travel_gradient.cpp

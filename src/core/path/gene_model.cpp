@@ -4,7 +4,6 @@
 #include "core/model/geometry_queries.hpp"
 #include "core/model/world_queries.hpp"
 #include "core/path/path_search.hpp"
-#include "core/path/travel_gradient.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +12,14 @@
 namespace heptaplan {
 
 GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin)
-    : problem_(problem), pieces_(convex_pieces(problem.world)), intervals_(simpson_intervals(options.samples)) {
+    : GeneModel(problem, options, reach_margin, chromosome_family(problem, options)) {}
+
+GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin,
+                     std::shared_ptr<const LinearFamily> family)
+    : problem_(problem),
+      pieces_(convex_pieces(problem.world)),
+      family_(std::move(family)),
+      per_joint_(family_->genes_per_joint()) {
   const Robot& robot = problem.robot;
   double reach = 0.0, widest = 0.0;
   for (const Link& link : robot.links) reach += link.length, widest = std::max(widest, link.radius);
@@ -49,7 +55,9 @@ GeneModel::GeneModel(const Problem& problem, const Options& options, double reac
 bool GeneModel::add_sample(double r) {
   if (std::find(r_.begin(), r_.end(), r) != r_.end()) return false;
   r_.push_back(r);
-  basis_.push_back(chromosome::basis_at(r));
+  for (std::size_t k = 0; k < dof(); ++k)
+    for (int d = 0; d < 4; ++d) base_.push_back(family_->base(k, r, d));
+  shapes_.push_back({family_->shapes(r, 0), family_->shapes(r, 1), family_->shapes(r, 2), family_->shapes(r, 3)});
   return true;
 }
 
@@ -84,11 +92,10 @@ void GeneModel::add_gradient(std::size_t sample, std::span<const Vec2> points, s
   thread_local std::vector<double> by_angle;
   by_angle.resize(k);
   angle_gradient(points, k, da, db, by_angle);
-  const chromosome::Basis& b = basis_[sample];
-  for (std::size_t m = 0; m < k; ++m) {
-    gradient[2 * m] += weight * b.shape6 * by_angle[m];
-    gradient[2 * m + 1] += weight * b.shape7 * by_angle[m];
-  }
+  const ShapeRow& s = shapes_[sample][0];
+  for (std::size_t m = 0; m < k; ++m)
+    for (std::size_t j = 0; j < s.count; ++j)
+      gradient[m * per_joint_ + s.first + j] += weight * s.value[j] * by_angle[m];
 }
 
 void GeneModel::contacts(std::span<const double> genes, double cutoff, std::vector<Contact>& out) const {
@@ -122,7 +129,7 @@ void GeneModel::clearances(std::span<const double> genes, std::span<const Triple
   thread_local std::vector<double> theta;
   thread_local std::vector<Vec2> points;  // the poses of the checked points used, (dof + 1) each
   thread_local std::vector<char> posed;
-  const std::size_t n = 2 * dof(), stride = dof() + 1;
+  const std::size_t n = dof() * per_joint_, stride = dof() + 1;
   points.resize(samples() * stride);
   posed.assign(samples(), 0);
   for (std::size_t row = 0; row < triples.size(); ++row) {
@@ -158,8 +165,8 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
       total += excess * excess;
       worst = std::max(worst, std::abs(excess));
       if (with_gradient) {
-        gradient[2 * k] += 2 * excess * basis_[i].shape6;
-        gradient[2 * k + 1] += 2 * excess * basis_[i].shape7;
+        const ShapeRow& s = shapes_[i][0];
+        for (std::size_t j = 0; j < s.count; ++j) gradient[k * per_joint_ + s.first + j] += 2 * excess * s.value[j];
       }
     }
     if (obstacles_.empty()) continue;
@@ -177,16 +184,6 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
         if (with_gradient) add_gradient(i, points, k, v.da, v.db, -2 * deficit, gradient);
       }
     }
-  }
-  return total;
-}
-
-double GeneModel::distance(std::span<const double> genes, std::span<double> gradient) const {
-  double total = 0.0;
-  for (std::size_t k = 0; k < dof(); ++k) {
-    const TravelGradient g = travel_distance_gradient(chromosome::row(problem_, genes, k), intervals_);
-    total += g.distance;
-    if (!gradient.empty()) gradient[2 * k] = g.d_a6, gradient[2 * k + 1] = g.d_a7;
   }
   return total;
 }

@@ -1,8 +1,9 @@
-// The path search's constraints as smooth functions of the genes, with exact gradients: the
-// signed clearance of (sample, link, obstacle) triples (clearance_gradient.hpp through the arm's
-// Jacobian, arm_jacobian.hpp, and theta_k(r) = q_k(r) + s6(r) a6_k + s7(r) a7_k, chromosome.hpp),
+// The path search's constraints as smooth functions of the genes of a linear path family
+// (linear_family.hpp: the paper's chromosome unless another is given), with exact gradients:
+// the signed clearance of (sample, link, obstacle) triples (clearance_gradient.hpp through the
+// arm's Jacobian, arm_jacobian.hpp, and theta_k(r) = base_k(r) + sum_j genes_kj shape_j(r)),
 // the joint angles at the samples (linear in the genes), a smooth penalty of both, and Eq. 9's
-// total travelling distance (travel_gradient.hpp).
+// total travelling distance.
 //
 // A broad phase keeps it cheap: obstacles the arm cannot come within `reach_margin` of (from
 // its base, whatever the angles) are dropped once, and every query skips an obstacle whose
@@ -10,11 +11,13 @@
 #pragma once
 
 #include "core/model/clearance_gradient.hpp"
-#include "core/path/chromosome.hpp"
+#include "core/path/linear_family.hpp"
 #include "heptaplan/options.hpp"
 #include "heptaplan/problem.hpp"
 
+#include <array>
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -25,6 +28,9 @@ class GeneModel {
   // Checks options.samples evenly spaced points of r. Keeps a reference to problem.
   // Obstacles farther than reach_margin beyond the arm's reach are never looked at.
   GeneModel(const Problem& problem, const Options& options, double reach_margin);
+  // The same over another family of paths between problem's start and goal.
+  GeneModel(const Problem& problem, const Options& options, double reach_margin,
+            std::shared_ptr<const LinearFamily> family);
 
   // A link's clearance to one obstacle at one checked point. link is 1-based (p_{k-1} p_k);
   // obstacle indexes circles first, then polygons.
@@ -38,18 +44,29 @@ class GeneModel {
   };
   // Every triple whose clearance at genes is below cutoff, in (sample, link, obstacle) order.
   void contacts(std::span<const double> genes, double cutoff, std::vector<Contact>& out) const;
-  // One triple's clearance, and its gradient over the genes into gradient (2N, overwritten).
+  // One triple's clearance, and its gradient over the genes into gradient (genes(), overwritten).
   double clearance(std::span<const double> genes, const Triple& triple, std::span<double> gradient) const;
-  // Many triples' clearances into values, and their gradients as rows of gradients (2N each,
+  // Many triples' clearances into values, and their gradients as rows of gradients (genes() each,
   // overwritten) when not empty: the arm's pose at each checked point is computed once.
   void clearances(std::span<const double> genes, std::span<const Triple> triples, std::span<double> values,
                   std::span<double> gradients) const;
 
-  // A joint angle at a checked point; its gradient is shape6 at gene 2k and shape7 at 2k + 1.
+  // A joint angle at a checked point; its gradient is shapes(sample).value[j] at gene
+  // joint * genes_per_joint + shapes(sample).first + j, zero elsewhere.
   double angle(std::span<const double> genes, std::size_t sample, std::size_t joint) const {
-    return chromosome::angle(basis_[sample], problem_, genes, joint);
+    return derivative(genes, sample, joint, 0);
   }
-  const chromosome::Basis& basis(std::size_t sample) const { return basis_[sample]; }
+  // The d-th derivative in r (0 <= d <= 3) of a joint angle at a checked point; its gradient in
+  // the same way from shapes(sample, d).
+  double derivative(std::span<const double> genes, std::size_t sample, std::size_t joint, int d) const {
+    const auto at = static_cast<std::size_t>(d);
+    const ShapeRow& s = shapes_[sample][at];
+    const double* g = genes.data() + joint * per_joint_ + s.first;
+    double q = base_[(sample * dof() + joint) * 4 + at];
+    for (std::size_t j = 0; j < s.count; ++j) q += g[j] * s.value[j];
+    return q;
+  }
+  const ShapeRow& shapes(std::size_t sample, int d = 0) const { return shapes_[sample][static_cast<std::size_t>(d)]; }
 
   // sum over checked points, links and obstacles of max(0, target - clearance)^2, plus the
   // squared joint-range excess of every joint at every checked point; its gradient into
@@ -59,11 +76,16 @@ class GeneModel {
                  std::span<double> gradient) const;
 
   // Eq. 9's f_1 + ... + f_N, and its gradient into gradient (overwritten) when not empty.
-  double distance(std::span<const double> genes, std::span<double> gradient) const;
+  double distance(std::span<const double> genes, std::span<double> gradient) const {
+    return family_->distance(genes, gradient);
+  }
+  JointPath decode(std::span<const double> genes) const { return family_->decode(genes); }
+  const LinearFamily& family() const { return *family_; }
 
   bool add_sample(double r);  // false when r is checked already
   std::size_t samples() const { return r_.size(); }
   std::size_t dof() const { return problem_.start.size(); }
+  std::size_t genes() const { return dof() * per_joint_; }
   std::size_t obstacles() const { return obstacles_.size(); }
   const Problem& problem() const { return problem_; }
 
@@ -90,9 +112,12 @@ class GeneModel {
     double bound = 0.0;
   };
   std::vector<std::vector<Disc>> piece_discs_;  // a disc holding each piece
+  std::shared_ptr<const LinearFamily> family_;
+  std::size_t per_joint_;
   std::vector<double> r_;
-  std::vector<chromosome::Basis> basis_;
-  int intervals_;
+  // At each checked point, every joint's base angle and its first three derivatives, and the shapes'.
+  std::vector<double> base_;
+  std::vector<std::array<ShapeRow, 4>> shapes_;
 };
 
 }  // namespace heptaplan

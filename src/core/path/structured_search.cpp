@@ -1,8 +1,10 @@
 #include "core/path/structured_search.hpp"
 
+#include "core/math/polynomial.hpp"
 #include "core/model/arm_reach.hpp"
 #include "core/path/feasibility.hpp"
 #include "core/path/gene_model.hpp"
+#include "core/path/linear_family.hpp"
 
 #include <nlopt.h>
 
@@ -31,6 +33,15 @@ constexpr double kStallGain = 0.01;
 constexpr double kDelta = 1e-3;     // clearance kept above the margin at the samples, x the arm's reach
 constexpr double kBand = 0.05;      // working-set band above the target, x the arm's reach
 constexpr double kJointBand = 0.2;  // rad: joint bounds within this are in the working set
+constexpr double kCapBand = 0.1;    // derivative caps within this share of them, likewise
+// The share of a cap kept at the samples: a degree-7 piece's jerk peaks between them, near its
+// ends by up to ~1% more (measured on random scenes' chains).
+constexpr double kCapShare = 0.97;
+// A polish (structured_polish) keeps this many times delta at the samples, and solves to a looser
+// tolerance: a chain's pieces bend more between samples than one polynomial does, and with delta
+// alone the certificate found contact between them after every solve (docs/method.md).
+constexpr double kPolishDelta = 8.0;
+constexpr double kPolishTolerance = 1e-6;
 // Random starts draw genes from the coefficient range shrunk by these factors, in turn: most
 // full-range genes leave the joint ranges (docs/method.md).
 constexpr double kScales[] = {0.05, 0.1, 0.2, 0.4, 1.0};
@@ -41,6 +52,30 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
+}
+
+// Where a derivative of `path` exceeds its cap the most (beyond a relative 1e-9), by its exact
+// extrema on every piece; none when every cap holds for all r.
+std::optional<double> cap_witness(const JointPath& path, const DerivativeCaps& caps) {
+  std::optional<double> witness;
+  double worst = 1e-9;
+  for (const PathPiece& piece : path.pieces) {
+    const double length = piece.end - piece.begin;
+    for (std::size_t k = 0; k < caps.size(); ++k) {
+      std::vector<double> row(piece.joints[k].begin(), piece.joints[k].end());
+      for (int d = 1; d <= 3; ++d) {
+        row = polynomial::derivative(row);
+        const double scale = std::pow(length, -d), cap = caps[k][static_cast<std::size_t>(d - 1)];
+        std::vector<double> at = polynomial::real_roots(polynomial::derivative(row), 0.0, 1.0);
+        at.push_back(0.0), at.push_back(1.0);
+        for (double u : at) {
+          const double excess = std::abs(polynomial::evaluate(row, u)) * scale / cap - 1.0;
+          if (excess > worst) worst = excess, witness = piece.begin + u * length;
+        }
+      }
+    }
+  }
+  return witness;
 }
 
 // An NLopt problem, destroyed with its scope.
@@ -64,14 +99,19 @@ struct Candidate {
 
 class Search {
  public:
-  Search(const Problem& problem, const WorldIndex& world, const Options& options, const Deadline& deadline)
-      : problem_(problem),
+  // Over the paper's chromosome from every start, or over `family` from its genes zero only.
+  Search(const Problem& problem, const WorldIndex& world, const Options& options, const Deadline& deadline,
+         std::shared_ptr<const LinearFamily> family = nullptr, DerivativeCaps caps = {})
+      : caps_(std::move(caps)),
+        problem_(problem),
         options_(options),
         deadline_(deadline),
         reach_(arm_reach(problem.robot)),
-        model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_),
+        polish_(family != nullptr),
+        model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_,
+               polish_ ? std::move(family) : chromosome_family(problem, options)),
         index_(world),
-        n_(2 * problem.start.size()),
+        n_(model_.genes()),
         budget_(options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations),
         margin_(options.path.min_clearance) {}
 
@@ -79,7 +119,8 @@ class Search {
     PathSearchResult out;
     out.optimizer = Optimizer::structured;
     int fruitless = 0;
-    for (int start = 1; !deadline_.expired() && !settled() && evaluations_ < limit() && fruitless < kPatience;
+    for (int start = 1; !deadline_.expired() && !settled() && evaluations_ < limit() && fruitless < kPatience &&
+                        (!polish_ || start == 1);
          ++start) {
       std::vector<double> x = start_genes(start);
       const std::optional<Candidate> found = descend(x, start);
@@ -106,13 +147,13 @@ class Search {
     }
     out.found = true;
     out.ga.best = Individual{best_->genes, 1.0 / best_->distance, best_->start};
-    out.path = chromosome::decode(problem_, best_->genes);
+    out.path = model_.decode(best_->genes);
     out.fitness = out.ga.best.fitness;
     return out;
   }
 
  private:
-  long limit() const { return best_ ? budget_ : kNoPathExtension * budget_; }
+  long limit() const { return best_ || polish_ ? budget_ : kNoPathExtension * budget_; }
   // With the default budget the first certified path ends the search: phase 2 has taken it to
   // a local optimum already, and on 300 (scene, seed) pairs the further starts shortened Eq. 9
   // by 0.007% on average (0.14% at most) for 3.5x the evaluations (docs/method.md). An explicit
@@ -149,16 +190,20 @@ class Search {
 
   // Phases 1 and 2 and certification from x, refined where the certificate finds contact.
   std::optional<Candidate> descend(std::vector<double>& x, int start) {
-    delta_scale_ = 1.0;
+    delta_scale_ = polish_ ? kPolishDelta : 1.0;
     for (int refinement = 0; refinement < kRefinements && !out_of_time(); ++refinement) {
       if (!reach_feasibility(x)) return std::nullopt;
       optimise(x);
-      const CandidateCheck check =
-          certify_candidate(problem_, index_, options_, chromosome::decode(problem_, x), deadline_);
-      if (check.certified) return Candidate{x, model_.distance(x, {}), start};
+      const JointPath path = model_.decode(x);
+      const CandidateCheck check = certify_candidate(problem_, index_, options_, path, deadline_);
+      // The caps hold at the samples; where one does not between them, that r is checked too.
+      const std::optional<double> over = check.certified && !caps_.empty() ? cap_witness(path, caps_) : std::nullopt;
+      if (check.certified && !over) return Candidate{x, model_.distance(x, {}), start};
       ++rejected_;
-      if (model_.add_sample(check.witness))
+      if (model_.add_sample(over ? *over : check.witness))
         ++samples_added_;
+      else if (over)
+        return std::nullopt;  // a sample keeps kCapShare of its cap: only rounding exceeds it there
       else
         delta_scale_ *= 2;
     }
@@ -208,19 +253,27 @@ class Search {
   }
 
   void configure(nlopt_opt opt) const {
-    nlopt_set_lower_bounds1(opt, options_.path.coefficients.min);
-    nlopt_set_upper_bounds1(opt, options_.path.coefficients.max);
+    nlopt_set_lower_bounds1(opt, model_.family().gene_min());
+    nlopt_set_upper_bounds1(opt, model_.family().gene_max());
     nlopt_set_maxeval(opt, kSolveEvaluations);
-    nlopt_set_xtol_rel(opt, 1e-10);
-    nlopt_set_ftol_rel(opt, 1e-12);
+    nlopt_set_xtol_rel(opt, polish_ ? kPolishTolerance : 1e-10);
+    nlopt_set_ftol_rel(opt, polish_ ? kPolishTolerance : 1e-12);
   }
 
-  // A joint bound in the working set: theta_k(r_i) <= max (upper) or >= min.
+  // A joint bound in the working set: theta_k(r_i) <= max (upper) or >= min; or with d > 0 the
+  // cap on |d-th derivative| there.
   struct JointBound {
     std::size_t sample = 0, joint = 0;
     bool upper = true;
+    int derivative = 0;
     bool operator==(const JointBound&) const = default;
   };
+  double limit(const JointBound& b) const {
+    if (b.derivative == 0)
+      return b.upper ? problem_.robot.links[b.joint].joint_max : problem_.robot.links[b.joint].joint_min;
+    const double cap = kCapShare * caps_[b.joint][static_cast<std::size_t>(b.derivative - 1)];
+    return b.upper ? cap : -cap;
+  }
 
   // Phase 2 from a point x that keeps the target at every sample: the shortest path that does,
   // as far as SLSQP gets; x is left unchanged when the solve ends anywhere else.
@@ -249,16 +302,19 @@ class Search {
     model_.contacts(y, cutoff, near);
     for (const auto& c : near)
       if (std::find(triples.begin(), triples.end(), c.triple) == triples.end()) triples.push_back(c.triple);
+    const int derivatives = caps_.empty() ? 1 : 4;
     for (std::size_t i = 0; i < model_.samples(); ++i)
-      for (std::size_t k = 0; k < model_.dof(); ++k) {
-        const Link& link = problem_.robot.links[k];
-        const double q = model_.angle(y, i, k);
-        for (const bool upper : {false, true}) {
-          const double gap = upper ? link.joint_max - q : q - link.joint_min;
-          const JointBound b{i, k, upper};
-          if (gap < band && std::find(bounds.begin(), bounds.end(), b) == bounds.end()) bounds.push_back(b);
+      for (std::size_t k = 0; k < model_.dof(); ++k)
+        for (int d = 0; d < derivatives; ++d) {
+          const double q = model_.derivative(y, i, k, d);
+          // A cap's band in proportion to it.
+          const double within = d == 0 ? band : band > 0 ? kCapBand * limit({i, k, true, d}) : 0.0;
+          for (const bool upper : {false, true}) {
+            const JointBound b{i, k, upper, d};
+            const double gap = upper ? limit(b) - q : q - limit(b);
+            if (gap < within && std::find(bounds.begin(), bounds.end(), b) == bounds.end()) bounds.push_back(b);
+          }
         }
-      }
   }
 
   // One solve of phase 2 over the working set; empty when it ends in error.
@@ -295,15 +351,14 @@ class Search {
       }
       std::size_t row = count;
       for (const JointBound& b : *d.bounds) {
-        const Link& link = s.problem_.robot.links[b.joint];
-        const double q = s.model_.angle(genes, b.sample, b.joint);
-        result[row] = b.upper ? q - link.joint_max : link.joint_min - q;
+        const double q = s.model_.derivative(genes, b.sample, b.joint, b.derivative);
+        result[row] = b.upper ? q - s.limit(b) : s.limit(b) - q;
         if (grad) {
           std::fill(grad + row * n, grad + (row + 1) * n, 0.0);
-          const chromosome::Basis& basis = s.model_.basis(b.sample);
+          const ShapeRow& shapes = s.model_.shapes(b.sample, b.derivative);
           const double sign = b.upper ? 1.0 : -1.0;
-          grad[row * n + 2 * b.joint] = sign * basis.shape6;
-          grad[row * n + 2 * b.joint + 1] = sign * basis.shape7;
+          double* g = grad + row * n + b.joint * s.model_.family().genes_per_joint() + shapes.first;
+          for (std::size_t j = 0; j < shapes.count; ++j) g[j] = sign * shapes.value[j];
         }
         ++row;
       }
@@ -325,14 +380,16 @@ class Search {
   // feasibility.hpp's measure of the candidate with the least deficit seen, for a search
   // without a path.
   double least_violation() const {
-    if (least_genes_.empty()) return 0.0;
+    if (least_genes_.empty() || polish_) return 0.0;
     return PathEvaluator(problem_, options_)(least_genes_).violation;
   }
 
+  DerivativeCaps caps_;  // empty: none
   const Problem& problem_;
   const Options& options_;
   const Deadline& deadline_;
   double reach_;
+  bool polish_;
   GeneModel model_;
   WorldIndex index_;
   std::size_t n_;
@@ -357,6 +414,12 @@ PathSearchResult structured_search(const Problem& problem, const Options& option
 PathSearchResult structured_search(const Problem& problem, const WorldIndex& world, const Options& options,
                                    const Deadline& deadline) {
   return Search(problem, world, options, deadline).run();
+}
+
+PathSearchResult structured_polish(const Problem& problem, const WorldIndex& world, const Options& options,
+                                   std::shared_ptr<const LinearFamily> family, DerivativeCaps caps,
+                                   const Deadline& deadline) {
+  return Search(problem, world, options, deadline, std::move(family), std::move(caps)).run();
 }
 
 }  // namespace heptaplan

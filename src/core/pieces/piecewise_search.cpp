@@ -2,6 +2,8 @@
 
 #include "core/model/arm_reach.hpp"
 #include "core/model/world_index.hpp"
+#include "core/path/structured_search.hpp"
+#include "core/pieces/chain_family.hpp"
 #include "core/pieces/hermite_path.hpp"
 #include "core/pieces/waypoint_search.hpp"
 #include "core/timing/time_scaling.hpp"
@@ -42,6 +44,11 @@ constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // formats.md's continuity tolerance once written (path_defect).
 constexpr double kEvenMixes[] = {0.0, 0.25, 0.5, 1.0};
 constexpr int kRespacings = 3;  // rounds of knot respacing by each piece's own least duration
+// The polish moves the interior waypoints' angles only: on 15 (scene, seed) pairs of random
+// scenes that need pieces it raised the fitness 1 / Eq. 9 by 15.9% on average for ~5% more
+// path-search time; their velocities, accelerations and jerks free as well gave 17.5% for
+// 1.5-1.9x (docs/method.md, "The polish of a chain").
+constexpr std::size_t kFreeDerivatives = 1;
 
 // The least time of the move from a to b at rest at both ends along the straight segment, by
 // the kinematic limits: the 7th-degree smoothstep's peak slope, acceleration and jerk are
@@ -65,6 +72,7 @@ double rest_to_rest(const Robot& robot, const std::vector<Configuration>& points
 
 struct Waypoints {
   std::vector<Configuration> points;
+  std::vector<bool> via;  // per point: one of the problem's via points, which the path must pass
   std::string failure;
 };
 
@@ -77,12 +85,13 @@ Waypoints waypoints(const Problem& problem, const WorldIndex& index, const Optio
   const double room = options.path.min_clearance + kRoom * arm_reach(problem.robot);
   Options roomy = options;
   roomy.path.min_clearance = room;
-  Waypoints out{{problem.start}, {}};
+  Waypoints out{{problem.start}, {false}, {}};
   for (std::size_t leg = 1; leg < stops.size(); ++leg) {
     const Configuration &a = stops[leg - 1], &b = stops[leg];
     if (a == b) continue;
     if (certify_candidate(problem, index, roomy, segment_path(a, b), deadline).certified) {
       out.points.push_back(b);
+      out.via.push_back(leg + 1 < stops.size());
       continue;
     }
     // With room to spare first, briefly: a way that exists is found in milliseconds
@@ -106,6 +115,8 @@ Waypoints waypoints(const Problem& problem, const WorldIndex& index, const Optio
       return out;
     }
     out.points.insert(out.points.end(), found.waypoints.begin() + 1, found.waypoints.end());
+    out.via.resize(out.points.size(), false);
+    out.via.back() = leg + 1 < stops.size();
   }
   return out;
 }
@@ -132,7 +143,7 @@ std::vector<double> knot_positions(const Robot& robot, const std::vector<Configu
 // `blend` times their second divided difference as acceleration (the bend the points ask for;
 // docs/benchmarks-ompl.md measures T before and after), with zero jerk; at rest at both ends.
 // Blend 0 is the straight segments, at rest at every point.
-JointPath chain(const std::vector<Configuration>& points, const std::vector<double>& r, double blend) {
+std::vector<Knot> chain_knots(const std::vector<Configuration>& points, const std::vector<double>& r, double blend) {
   std::vector<Knot> knots;
   for (std::size_t i = 0; i < points.size(); ++i) {
     Knot knot{r[i], {}};
@@ -148,7 +159,11 @@ JointPath chain(const std::vector<Configuration>& points, const std::vector<doub
     }
     knots.push_back(std::move(knot));
   }
-  return hermite_path(knots);
+  return knots;
+}
+
+JointPath chain(const std::vector<Configuration>& points, const std::vector<double>& r, double blend) {
+  return hermite_path(chain_knots(points, r, blend));
 }
 
 double eq9(const JointPath& path, int samples) {
@@ -188,6 +203,38 @@ std::vector<double> respaced(const Robot& robot, const std::vector<Configuration
   return r;
 }
 
+double score(const Problem& problem, const JointPath& path, const Options& options, const Deadline& deadline) {
+  return options.objective == Objective::time ? least_duration(problem.robot, path, options, deadline)
+                                              : eq9(path, options.samples);
+}
+
+// The best chain's interior knots moved by the structured search's local solves, on its
+// gradients, for Eq. 9 under the clearance and the joint ranges at the samples
+// (structured_polish; chain_family.hpp): kept when certified and better for the objective.
+void polish(const Problem& problem, const WorldIndex& index, const Options& options, const std::vector<Knot>& knots,
+            const std::vector<bool>& via, double best, PathSearchResult& out, const Deadline& deadline) {
+  auto family = chain_family(knots, options.samples, kFreeDerivatives, via);
+  if (family->genes() == 0 || deadline.expired()) return;
+  // No slower than the chain by the kinematic limits: at its least duration T0 joint k's
+  // d-th derivative in r may reach T0^d times its limit.
+  const double t0 = least_duration(problem.robot, hermite_path(knots), options, deadline);
+  if (!std::isfinite(t0)) return;
+  DerivativeCaps caps;
+  for (const Link& link : problem.robot.links)
+    caps.push_back({t0 * link.max_velocity, t0 * t0 * link.max_acceleration, t0 * t0 * t0 * link.max_jerk});
+  const PathSearchResult polished =
+      structured_polish(problem, index, options, std::move(family), std::move(caps), deadline);
+  out.ga.evaluations += polished.ga.evaluations;
+  out.ga.rejected += polished.ga.rejected;
+  out.samples_added += polished.samples_added;
+  if (!polished.found || !path_defect(polished.path, problem.robot.dof()).empty()) return;
+  if (!(score(problem, polished.path, options, deadline) < best)) return;
+  if (!(least_duration(problem.robot, polished.path, options, deadline) <= t0)) return;
+  out.path = polished.path;
+  out.fitness = 1.0 / eq9(out.path, options.samples);
+  out.ga.history.push_back(out.fitness);
+}
+
 }  // namespace
 
 PathFamily first_family(const Problem& problem, const Options& options) {
@@ -222,9 +269,12 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     return out;
   }
   double best = std::numeric_limits<double>::infinity();
+  std::vector<Knot> best_knots;
   for (double blend : kBlends) {
     if (deadline.expired()) break;
-    JointPath path = chain(way.points, respaced(problem.robot, way.points, r, blend, options, deadline), blend);
+    std::vector<Knot> knots =
+        chain_knots(way.points, respaced(problem.robot, way.points, r, blend, options, deadline), blend);
+    JointPath path = hermite_path(knots);
     ++out.ga.evaluations;
     if (!path_defect(path, problem.robot.dof()).empty() ||
         !certify_candidate(problem, index, options, path, deadline).certified) {
@@ -233,18 +283,19 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
       continue;
     }
     const double distance = eq9(path, options.samples);
-    const double score =
-        options.objective == Objective::time ? least_duration(problem.robot, path, options, deadline) : distance;
-    if (!out.found || score < best) {
-      best = score;
+    const double value = score(problem, path, options, deadline);
+    if (!out.found || value < best) {
+      best = value;
       out.found = true;
       out.path = std::move(path);
+      best_knots = std::move(knots);
       out.fitness = 1.0 / distance;
       out.ga.best = Individual{{blend}, out.fitness, static_cast<int>(out.ga.evaluations)};
       if (!out.ga.escape) out.ga.escape = out.ga.best;
     }
     out.ga.history.push_back(out.fitness);
   }
+  if (out.found) polish(problem, index, options, best_knots, way.via, best, out, deadline);
   if (out.found) finish_path(problem, index, options, out, deadline);
   if (!out.found)
     out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";

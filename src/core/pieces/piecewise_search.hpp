@@ -14,8 +14,9 @@ namespace heptaplan {
 // exactly, so it is as collision-free as the segments OMPL's certified motion checks passed;
 // the chains that keep moving through them (velocity at each waypoint from its neighbours,
 // scaled by a blend from 1 down to 0) are certified in turn, and the best for options.objective
-// (Eq. 9, or the least feasible T) is kept. Where no waypoint path is found, `found` is false
-// and PathSearchResult::waypoint_failure says why.
+// (Eq. 9, or the least feasible T) is kept. Its waypoints' angles are then polished by the
+// structured search's gradient solves, no slower and certified (structured_polish). Where no
+// waypoint path is found, `found` is false and PathSearchResult::waypoint_failure says why.
 PathSearchResult piecewise_search(const Problem& problem, const Options& options, const Deadline& deadline);
 
 // The path family a plan uses first: planner.path when it names one; under auto, one polynomial,
