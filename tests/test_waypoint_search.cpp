@@ -138,8 +138,19 @@ TEST(WaypointSearch, AnEnclosedGoalIsNotFoundWithinTheTimeLimit) {
   const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 1, 0.3, Deadline());
   EXPECT_FALSE(s.found);
   EXPECT_TRUE(s.waypoints.empty());
-  EXPECT_NE(s.why.find("no path found in the time given it"), std::string::npos) << s.why;
+  EXPECT_NE(s.why.find("no path found in the time or motion checks given it"), std::string::npos) << s.why;
   EXPECT_LT(s.seconds, 30.0) << "the time limit (0.3 s) is kept, give or take one certificate";
+}
+
+TEST(WaypointSearch, ABoundOnMotionChecksStopsTheSearchAlikeOnEveryRun) {
+  const Problem p = goal_enclosed();
+  const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 1, 1e6, Deadline(), 300);
+  EXPECT_FALSE(s.found);
+  EXPECT_NE(s.why.find("no path found in the time or motion checks given it"), std::string::npos) << s.why;
+  // RRTConnect looks at its bound once per iteration; an iteration makes a few checks.
+  EXPECT_GE(s.motion_checks, 300);
+  EXPECT_LT(s.motion_checks, 400);
+  EXPECT_EQ(find_waypoints(p, p.start, p.goal, 0.0, 1, 1e6, Deadline(), 300).motion_checks, s.motion_checks);
 }
 
 TEST(WaypointSearch, AnExpiredDeadlineStopsTheSearch) {
@@ -150,12 +161,17 @@ TEST(WaypointSearch, AnExpiredDeadlineStopsTheSearch) {
   EXPECT_NE(s.why.find("deadline"), std::string::npos) << s.why;
 }
 
-TEST(WaypointSearch, AnInvalidStartIsReported) {
-  Problem p = blocked_straight();
-  p.start = {pi / 2, 0.0};  // the arm in the disc
-  const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 1, 5.0, Deadline());
-  EXPECT_FALSE(s.found);
-  EXPECT_NE(s.why.find("start is not valid"), std::string::npos) << s.why;
+TEST(WaypointSearch, AnInvalidStartOrGoalIsReportedAtOnce) {
+  for (const bool start : {true, false}) {
+    Problem p = blocked_straight();
+    (start ? p.start : p.goal) = {pi / 2, 0.0};  // the arm in the disc
+    // OMPL would wait out its whole time for a valid goal state.
+    const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 1, 30.0, Deadline());
+    EXPECT_FALSE(s.found);
+    EXPECT_NE(s.why.find(start ? "start is not valid" : "goal is not valid"), std::string::npos) << s.why;
+    EXPECT_EQ(s.motion_checks, 0);
+    EXPECT_LT(s.seconds, 10.0);
+  }
 }
 
 TEST(WaypointSearch, AMarginThatTheStartCannotKeepMakesItInvalid) {

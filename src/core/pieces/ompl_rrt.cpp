@@ -113,8 +113,10 @@ void find(const Query& query, Answer& answer) {
   setup.setup();
 
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(query.max_seconds);
-  const ob::PlannerTerminationCondition ptc(
-      [&] { return std::chrono::steady_clock::now() >= end || query.stop(query.context) != 0; });
+  const ob::PlannerTerminationCondition ptc([&] {
+    return std::chrono::steady_clock::now() >= end || query.stop(query.context) != 0 ||
+           (query.max_checks > 0 && answer.motion_checks >= query.max_checks);
+  });
   const ob::PlannerStatus status = setup.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     // RRTConnect's approximate solution is what it has when the time runs out.

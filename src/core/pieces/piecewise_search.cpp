@@ -33,10 +33,13 @@ constexpr double kRoom = 0.02;
 // The waypoint search's share of what is left of the plan's time limit, and its cap.
 constexpr double kWaypointShare = 0.5;
 constexpr double kWaypointSeconds = 5.0;
-// Of which the search with room to spare may take (up to half). Where such a way exists it is
-// found in 10-20 ms (but up to 0.5 s on OMPL's constricted-10); where none does, the whole cap
-// is spent before the search at the bare margin (docs/benchmarks-ompl.md).
-constexpr double kRoomySeconds = 0.1;
+// Of which the search with room to spare may take (up to half), and the motion checks it may
+// make. Where such a way exists it was found within 550-800 checks (10-20 ms); where none does,
+// the whole bound is spent before the search at the bare margin, 2000 checks taking 30-45 ms
+// where 0.1 s took 5,000-8,000 (docs/benchmarks-ompl.md). The checks decide, the same on every
+// machine; the seconds only guard against a machine many times slower.
+constexpr double kRoomySeconds = 0.5;
+constexpr long kRoomyChecks = 2000;
 constexpr int kWaysPerLeg = 4;  // RRTConnect runs (seeds) per leg, the fastest way kept
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
@@ -99,11 +102,12 @@ Waypoints waypoints(const Problem& problem, const WorldIndex& index, const Optio
     const double seconds = std::min(kWaypointSeconds, kWaypointShare * deadline.remaining());
     const double roomy_seconds = std::min(kRoomySeconds, 0.5 * seconds);
     const auto seed = options.seed + 0x9E3779B97F4A7C15ull * leg;
-    WaypointSearch found = find_waypoints(problem, index, a, b, room, seed, roomy_seconds, deadline);
+    WaypointSearch found = find_waypoints(problem, index, a, b, room, seed, roomy_seconds, deadline, kRoomyChecks);
     const double spent = found.seconds;  // the roomy search's, when it found nothing
     // RRTConnect's ways differ from seed to seed: of a few, the fastest to follow at rest.
     for (int draw = 1; found.found && draw < kWaysPerLeg && !deadline.expired(); ++draw) {
-      WaypointSearch other = find_waypoints(problem, index, a, b, room, mix(seed, draw), roomy_seconds, deadline);
+      WaypointSearch other =
+          find_waypoints(problem, index, a, b, room, mix(seed, draw), roomy_seconds, deadline, kRoomyChecks);
       if (other.found && rest_to_rest(problem.robot, other.waypoints) < rest_to_rest(problem.robot, found.waypoints))
         found = std::move(other);
     }

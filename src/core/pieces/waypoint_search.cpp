@@ -67,8 +67,9 @@ std::string status_text(const ompl_boundary::Answer& answer, const Deadline& dea
     case ompl_boundary::invalid_start: return "the start is not valid: the grown robot touches an obstacle there";
     case ompl_boundary::invalid_goal: return "the goal is not valid: the grown robot touches an obstacle there";
     case ompl_boundary::timed_out:  // no seconds here: result.json's text must not depend on the machine
-      return deadline.reached() ? "the deadline passed before a path was found"
-                                : "no path found in the time given it (a larger planner.time_limit gives more)";
+      return deadline.reached()
+                 ? "the deadline passed before a path was found"
+                 : "no path found in the time or motion checks given it (a larger planner.time_limit gives more)";
     default: return answer.message;
   }
 }
@@ -99,13 +100,14 @@ JointPath segment_path(std::span<const double> a, std::span<const double> b) {
 }
 
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
-                              double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline) {
-  return find_waypoints(problem, WorldIndex(problem.world), from, to, margin, seed, max_seconds, deadline);
+                              double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline,
+                              long max_checks) {
+  return find_waypoints(problem, WorldIndex(problem.world), from, to, margin, seed, max_seconds, deadline, max_checks);
 }
 
 WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, std::span<const double> from,
                               std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
-                              const Deadline& deadline) {
+                              const Deadline& deadline, long max_checks) {
   const auto begin = std::chrono::steady_clock::now();
   WaypointSearch out;
   const auto finish = [&] {
@@ -129,6 +131,14 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
     low.push_back(link.joint_min);
     high.push_back(link.joint_max);
   }
+  // OMPL reports an invalid start at once, but spends its whole time waiting for a valid goal.
+  const bool start_valid = state_valid(from.data(), &checks) != 0;
+  if (!start_valid || !state_valid(to.data(), &checks)) {
+    ompl_boundary::Answer invalid;
+    invalid.status = start_valid ? ompl_boundary::invalid_goal : ompl_boundary::invalid_start;
+    out.why = status_text(invalid, deadline);
+    return finish();
+  }
   ompl_boundary::Query query;
   query.dof = dof;
   query.low = low.data();
@@ -137,6 +147,7 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
   query.to = to.data();
   query.seed = seed;
   query.max_seconds = max_seconds;
+  query.max_checks = max_checks;
   query.context = &checks;
   query.state_valid = &state_valid;
   query.motion_valid = &motion_valid;
@@ -144,6 +155,7 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
   query.waypoint = &waypoint;
   ompl_boundary::Answer answer;
   module->find(query, answer);
+  out.motion_checks = answer.motion_checks;
   if (answer.status != ompl_boundary::found) {
     out.why = status_text(answer, deadline);
     return finish();

@@ -20,6 +20,7 @@ struct WaypointSearch {
   bool found = false;
   std::vector<std::vector<double>> waypoints;  // start first, goal last (joint angles), simplified
   double seconds = 0.0;                        // wall time spent
+  long motion_checks = 0;                      // segments certified for RRTConnect and the simplifier
   std::string why;  // when not found: what happened (time out, invalid start, module missing...)
 };
 
@@ -29,13 +30,17 @@ struct WaypointSearch {
 // grown robot, so no segment cuts an obstacle between checks. The path is then simplified with
 // the same checks, and every returned segment is certified again. The same inputs give the same
 // waypoints (OMPL seeded from `seed`) unless the time runs out. Stops after `max_seconds` of
-// search or at the deadline. Never throws for a missing module: `why` names where it looked.
+// search, after `max_checks` motion checks when it is positive (a bound that, unlike the time,
+// gives the same result on every machine), or at the deadline. Start and goal are checked first:
+// an end the grown robot collides at is reported at once. Never throws for a missing module:
+// `why` names where it looked.
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
-                              double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline);
+                              double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline,
+                              long max_checks = 0);
 // The same with the problem's world indexed once by the caller.
 WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, std::span<const double> from,
                               std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
-                              const Deadline& deadline);
+                              const Deadline& deadline, long max_checks = 0);
 
 // The straight segment from a to b as a one-piece path (theta(r) = a + (b - a) r), as certified.
 JointPath segment_path(std::span<const double> a, std::span<const double> b);
