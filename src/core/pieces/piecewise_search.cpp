@@ -239,6 +239,33 @@ void polish(const Problem& problem, const WorldIndex& index, const Options& opti
   out.ga.history.push_back(out.fitness);
 }
 
+// The chain through the polished angles again, with the winning blend and its knots respaced
+// for those angles (respaced): the polish moves the waypoints but not the knots, and a piece it
+// lengthened needs more of T. Kept when certified, better for the objective and no slower; on 18
+// (scene, seed) pairs T fell 2.2% on average (up to 16.9%), at no measurable cost
+// (docs/method.md).
+void respace(const Problem& problem, const WorldIndex& index, const Options& options, double blend,
+             PathSearchResult& out, const Deadline& deadline) {
+  std::vector<Configuration> points;
+  for (const Knot& knot : knots_of(out.path)) {
+    points.emplace_back();
+    for (const KnotValue& v : knot.joints) points.back().push_back(v[0]);
+  }
+  std::vector<double> r{0.0};
+  for (double knot : out.path.knots()) r.push_back(knot);
+  r.push_back(1.0);
+  JointPath path = chain(points, respaced(problem.robot, points, r, blend, options, deadline), blend);
+  if (deadline.expired() || !path_defect(path, problem.robot.dof()).empty() ||
+      !(score(problem, path, options, deadline) < score(problem, out.path, options, deadline)) ||
+      !(least_duration(problem.robot, path, options, deadline) <=
+        least_duration(problem.robot, out.path, options, deadline)) ||
+      !certify_candidate(problem, index, options, path, deadline).certified)
+    return;
+  out.path = std::move(path);
+  out.fitness = 1.0 / eq9(out.path, options.samples);
+  out.ga.history.push_back(out.fitness);
+}
+
 }  // namespace
 
 PathFamily first_family(const Problem& problem, const Options& options) {
@@ -300,6 +327,7 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     out.ga.history.push_back(out.fitness);
   }
   if (out.found) polish(problem, index, options, best_knots, way.via, best, out, deadline);
+  if (out.found) respace(problem, index, options, out.ga.best.genes.front(), out, deadline);
   if (out.found) finish_path(problem, index, options, out, deadline);
   if (!out.found)
     out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";
