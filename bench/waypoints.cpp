@@ -1,5 +1,6 @@
-// find_waypoints (src/core/pieces/waypoint_search.hpp) on bundled scenes: median wall time over
-// seeds, waypoints kept, how many seeds found a way. Usage: heptaplan_waypoints [seeds] [scene.yaml...]
+// find_waypoints (src/core/pieces/waypoint_search.hpp) on bundled scenes: median wall time and
+// motion checks over seeds, waypoints kept, how many seeds found a way.
+// Usage: heptaplan_waypoints [seeds] [scene.yaml...]
 #include "core/pieces/waypoint_search.hpp"
 #include "heptaplan/io/scene.hpp"
 
@@ -23,12 +24,13 @@ void measure(const std::string& file, int seeds) {
   const heptaplan::Problem& p = scene.problem;
   const double margin = scene.options.path.min_clearance;
   heptaplan::find_waypoints(p, p.start, p.goal, margin, 1, 10.0, heptaplan::Deadline());  // loads the module
-  std::vector<double> seconds, counts;
+  std::vector<double> seconds, counts, checks;
   int found = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     const auto s = heptaplan::find_waypoints(p, p.start, p.goal, margin, static_cast<std::uint64_t>(seed), 10.0,
                                              heptaplan::Deadline());
     seconds.push_back(s.seconds);
+    checks.push_back(static_cast<double>(s.motion_checks));
     if (s.found) {
       ++found;
       counts.push_back(static_cast<double>(s.waypoints.size()));
@@ -36,8 +38,9 @@ void measure(const std::string& file, int seeds) {
       std::printf("  seed %d: %s\n", seed, s.why.c_str());
     }
   }
-  std::printf("%-28s found %3d/%-3d median %8.2f ms  max %8.2f ms  median waypoints %.1f\n", p.name.c_str(), found,
-              seeds, 1e3 * median(seconds), 1e3 * *std::max_element(seconds.begin(), seconds.end()), median(counts));
+  std::printf("%-28s found %3d/%-3d median %8.2f ms  max %8.2f ms  median checks %7.0f  median waypoints %.1f\n",
+              p.name.c_str(), found, seeds, 1e3 * median(seconds),
+              1e3 * *std::max_element(seconds.begin(), seconds.end()), median(checks), median(counts));
 }
 
 }  // namespace
