@@ -28,6 +28,13 @@ endif()
 
 # Warnings for every target here and below: libraries, CLI, tests, bench, examples, fuzzers.
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The libraries are position-independent when the Python module links them, and GCC then
+# assumes any exported function may be interposed at load time, so it stops inlining one into
+# another (JointPath::value into JointPath::evaluate, ...). Nothing here is meant to be
+# interposed. Clang assumes as much already.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -15,11 +15,12 @@ GeneModel::GeneModel(const Problem& problem, const Options& options, double reac
     : GeneModel(problem, options, reach_margin, chromosome_family(problem, options)) {}
 
 GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin,
-                     std::shared_ptr<const LinearFamily> family)
+                     std::shared_ptr<const LinearFamily> family, int derivatives)
     : problem_(problem),
       pieces_(convex_pieces(problem.world)),
       family_(std::move(family)),
-      per_joint_(family_->genes_per_joint()) {
+      per_joint_(family_->genes_per_joint()),
+      orders_(static_cast<std::size_t>(std::clamp(derivatives, 0, 3)) + 1) {
   const Robot& robot = problem.robot;
   double reach = 0.0, widest = 0.0;
   for (const Link& link : robot.links) reach += link.length, widest = std::max(widest, link.radius);
@@ -55,9 +56,10 @@ GeneModel::GeneModel(const Problem& problem, const Options& options, double reac
 bool GeneModel::add_sample(double r) {
   if (std::find(r_.begin(), r_.end(), r) != r_.end()) return false;
   r_.push_back(r);
+  const int orders = static_cast<int>(orders_);
   for (std::size_t k = 0; k < dof(); ++k)
-    for (int d = 0; d < 4; ++d) base_.push_back(family_->base(k, r, d));
-  shapes_.push_back({family_->shapes(r, 0), family_->shapes(r, 1), family_->shapes(r, 2), family_->shapes(r, 3)});
+    for (int d = 0; d < orders; ++d) base_.push_back(family_->base(k, r, d));
+  for (int d = 0; d < orders; ++d) shapes_.push_back(family_->shapes(r, d));
   return true;
 }
 
@@ -92,7 +94,7 @@ void GeneModel::add_gradient(std::size_t sample, std::span<const Vec2> points, s
   thread_local std::vector<double> by_angle;
   by_angle.resize(k);
   angle_gradient(points, k, da, db, by_angle);
-  const ShapeRow& s = shapes_[sample][0];
+  const ShapeRow& s = shapes(sample);
   for (std::size_t m = 0; m < k; ++m)
     for (std::size_t j = 0; j < s.count; ++j)
       gradient[m * per_joint_ + s.first + j] += weight * s.value[j] * by_angle[m];
@@ -165,7 +167,7 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
       total += excess * excess;
       worst = std::max(worst, std::abs(excess));
       if (with_gradient) {
-        const ShapeRow& s = shapes_[i][0];
+        const ShapeRow& s = shapes(i);
         for (std::size_t j = 0; j < s.count; ++j) gradient[k * per_joint_ + s.first + j] += 2 * excess * s.value[j];
       }
     }

@@ -15,7 +15,6 @@
 #include "heptaplan/options.hpp"
 #include "heptaplan/problem.hpp"
 
-#include <array>
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -28,9 +27,10 @@ class GeneModel {
   // Checks options.samples evenly spaced points of r. Keeps a reference to problem.
   // Obstacles farther than reach_margin beyond the arm's reach are never looked at.
   GeneModel(const Problem& problem, const Options& options, double reach_margin);
-  // The same over another family of paths between problem's start and goal.
+  // The same over another family of paths between problem's start and goal, keeping the angles'
+  // derivatives in r up to the `derivatives`-th (at most 3) at every checked point as well.
   GeneModel(const Problem& problem, const Options& options, double reach_margin,
-            std::shared_ptr<const LinearFamily> family);
+            std::shared_ptr<const LinearFamily> family, int derivatives = 0);
 
   // A link's clearance to one obstacle at one checked point. link is 1-based (p_{k-1} p_k);
   // obstacle indexes circles first, then polygons.
@@ -56,17 +56,18 @@ class GeneModel {
   double angle(std::span<const double> genes, std::size_t sample, std::size_t joint) const {
     return derivative(genes, sample, joint, 0);
   }
-  // The d-th derivative in r (0 <= d <= 3) of a joint angle at a checked point; its gradient in
-  // the same way from shapes(sample, d).
+  // The d-th derivative in r (d up to the constructor's `derivatives`) of a joint angle at a
+  // checked point; its gradient in the same way from shapes(sample, d).
   double derivative(std::span<const double> genes, std::size_t sample, std::size_t joint, int d) const {
-    const auto at = static_cast<std::size_t>(d);
-    const ShapeRow& s = shapes_[sample][at];
+    const ShapeRow& s = shapes(sample, d);
     const double* g = genes.data() + joint * per_joint_ + s.first;
-    double q = base_[(sample * dof() + joint) * 4 + at];
+    double q = base_[(sample * dof() + joint) * orders_ + static_cast<std::size_t>(d)];
     for (std::size_t j = 0; j < s.count; ++j) q += g[j] * s.value[j];
     return q;
   }
-  const ShapeRow& shapes(std::size_t sample, int d = 0) const { return shapes_[sample][static_cast<std::size_t>(d)]; }
+  const ShapeRow& shapes(std::size_t sample, int d = 0) const {
+    return shapes_[sample * orders_ + static_cast<std::size_t>(d)];
+  }
 
   // sum over checked points, links and obstacles of max(0, target - clearance)^2, plus the
   // squared joint-range excess of every joint at every checked point; its gradient into
@@ -115,9 +116,10 @@ class GeneModel {
   std::shared_ptr<const LinearFamily> family_;
   std::size_t per_joint_;
   std::vector<double> r_;
-  // At each checked point, every joint's base angle and its first three derivatives, and the shapes'.
+  std::size_t orders_;  // derivatives kept, the angle's included
+  // At each checked point, every joint's base angle and its derivatives, and the shapes'.
   std::vector<double> base_;
-  std::vector<std::array<ShapeRow, 4>> shapes_;
+  std::vector<ShapeRow> shapes_;
 };
 
 }  // namespace heptaplan

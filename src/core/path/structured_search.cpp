@@ -109,7 +109,7 @@ class Search {
         reach_(arm_reach(problem.robot)),
         polish_(family != nullptr),
         model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_,
-               polish_ ? std::move(family) : chromosome_family(problem, options)),
+               polish_ ? std::move(family) : chromosome_family(problem, options), caps_.empty() ? 0 : 3),
         index_(world),
         n_(model_.genes()),
         budget_(options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations),
