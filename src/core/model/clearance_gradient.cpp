@@ -117,19 +117,24 @@ ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, 
   std::vector<Line> large(v.size() > kStack ? v.size() : 0);
   Line* lines = v.size() > kStack ? large.data() : small.data();
   std::size_t count = 0;
+  bool apart = false;  // both ends beyond one edge's line: then the link is outside the piece
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     const Vec2 e = v[(i + 1) % n] - v[i];
     const double length = e.norm();
     if (length == 0) continue;
     const Vec2 outward = turn * Vec2(e.y(), -e.x()) / length;
-    lines[count++] = {outward.dot(link.a - v[i]), outward.dot(link.b - link.a), outward};
+    const Line& line = lines[count++] = {outward.dot(link.a - v[i]), outward.dot(link.b - link.a), outward};
+    apart = apart || (line.at(0.0) > 0 && line.at(1.0) > 0);
   }
   if (count == 0) return {kInf, Vec2::Zero(), Vec2::Zero()};
-  // Some point of the link lies in the piece iff min over t of max_e line_e(t) <= 0.
-  ClearanceGradient in = inside(std::span<const Line>(lines, count));
-  if (in.clearance <= 0) {
-    in.clearance -= radius;
-    return in;
+  // Some point of the link lies in the piece iff min over t of max_e line_e(t) <= 0, which that
+  // one line keeps above zero: the O(n^3) search for the minimum is needed only without one.
+  if (!apart) {
+    ClearanceGradient in = inside(std::span<const Line>(lines, count));
+    if (in.clearance <= 0) {
+      in.clearance -= radius;
+      return in;
+    }
   }
   // Apart: the closest pair has a vertex of the piece or an end of the link.
   Contact best;
