@@ -9,6 +9,7 @@
 #include "test_texts.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -108,6 +109,26 @@ TEST(PathFamily, PiecesWhereOnePolynomialFailsCertifiedVerifiedAndReproducible) 
   // Read back from result.json, it verifies the same.
   const Result back = from_json(to_json(r), s.problem);
   EXPECT_TRUE(verify(s.problem, back).passed());
+}
+
+// With a second thread auto searches for pieces beside the single polynomial (plan.cpp,
+// PiecesBeside): taken where one polynomial fails, cancelled where it succeeds, the same bits
+// either way as on one thread.
+TEST(PathFamily, TheSameResultWithAndWithoutASecondThread) {
+  for (const char* name : {"tests/scenes/winding.yaml", "examples/paper_case_1.yaml"}) {
+    Scene s = bundled(name);
+    s.options.path.family = PathFamily::automatic;
+    std::string first;
+    for (std::size_t threads : {1u, 2u, 1u, 2u}) {
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      const Result r = plan(s.problem, s.options);
+      ASSERT_TRUE(r.success()) << name;
+      EXPECT_EQ(r.path.family,
+                std::string(name).find("winding") != std::string::npos ? PathFamily::pieces : PathFamily::single);
+      if (first.empty()) first = canonical(r);
+      EXPECT_EQ(canonical(r), first) << name << ", " << threads << " threads";
+    }
+  }
 }
 
 TEST(PathFamily, AutoGivesOnePolynomialHalfTheTimeLimitThenPieces) {

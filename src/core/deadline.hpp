@@ -36,6 +36,8 @@ class Deadline {
   }
   // Whether some check found the time up (the plan was cut short).
   bool reached() const { return reached_.load(std::memory_order_relaxed); }
+  // Ends it now, from any thread: the search it bounds stops at its next check.
+  void cancel() { reached_.store(true, std::memory_order_relaxed); }
 
  private:
   std::optional<Clock::time_point> end_;

@@ -10,7 +10,15 @@
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -101,20 +109,102 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
   return out;
 }
 
+// The search for a path of pieces on a second thread, started beside the single polynomial's
+// search instead of after it. It is the search it would be after it (the same problem, seed and
+// deadline; the single search shares nothing with it), so the result does not depend on the
+// threads; the plan takes about the longer of the two searches instead of their sum. The task
+// waits kHeadStart first, and most single searches end sooner: dropped before it began, it exits
+// by itself without being waited for (begun at once, it cost free space 0.26 -> 0.38 ms). Taken
+// before it began, the search runs on the taking thread. A begun search is cancelled when
+// dropped, and waited for: it reads the caller's problem and options.
+class PiecesBeside {
+ public:
+  static constexpr std::chrono::milliseconds kHeadStart{5};
+
+  PiecesBeside(const Problem& problem, const Options& options, const Deadline& deadline)
+      : problem_(problem), options_(options), state_(std::make_shared<State>(deadline.remaining())) {
+    // The task holds the state; it reads problem and options only once it has begun, and a
+    // begun search is always waited for.
+    tbb::this_task_arena::enqueue([state = state_, &problem, &options] {
+      std::unique_lock lock(state->mutex);
+      if (state->woken.wait_for(lock, kHeadStart, [&] { return state->claimed; })) return;
+      state->claimed = true;
+      lock.unlock();
+      PathSearchResult result;
+      std::exception_ptr error;
+      try {
+        result = piecewise_search(problem, options, state->deadline);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      state->result = std::move(result);
+      state->error = error;
+      state->done = true;
+      state->woken.notify_all();
+    });
+  }
+  ~PiecesBeside() {
+    std::unique_lock lock(state_->mutex);
+    if (!state_->claimed) {
+      state_->claimed = true;
+      state_->woken.notify_all();
+      return;
+    }
+    state_->deadline.cancel();
+    state_->woken.wait(lock, [this] { return state_->done; });
+  }
+  PiecesBeside(const PiecesBeside&) = delete;
+  PiecesBeside& operator=(const PiecesBeside&) = delete;
+
+  PathSearchResult take() {
+    std::unique_lock lock(state_->mutex);
+    if (!state_->claimed) {  // not begun: here, at once
+      state_->claimed = state_->done = true;
+      state_->woken.notify_all();
+      lock.unlock();
+      return piecewise_search(problem_, options_, state_->deadline);
+    }
+    state_->woken.wait(lock, [this] { return state_->done; });
+    if (state_->error) std::rethrow_exception(state_->error);
+    return std::move(state_->result);
+  }
+
+ private:
+  struct State {
+    explicit State(double seconds) : deadline(seconds) {}
+    Deadline deadline;
+    std::mutex mutex;
+    std::condition_variable woken;
+    bool claimed = false, done = false;  // under mutex: begun (or given up), and ended
+    PathSearchResult result;
+    std::exception_ptr error;
+  };
+  const Problem& problem_;
+  const Options& options_;
+  std::shared_ptr<State> state_;
+};
+
+bool a_second_thread() { return tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1; }
+
 // Step 1 in the family planner.path asks for: auto tries one polynomial first and turns to
 // pieces only where that finds no path, so a scene one polynomial solves plans as with single.
 // The first try may spend half of what is left of planner.time_limit: where it is that slow
-// (ten links, a constricted scene), pieces still get their turn.
+// (ten links, a constricted scene), pieces still get their turn. With a second thread the
+// pieces' search runs beside the first try (PiecesBeside), with the same result.
 PathSearchResult search_path_of_family(const Problem& problem, const Options& options, const Deadline& deadline) {
   const PathFamily first = first_family(problem, options);
   if (first == PathFamily::pieces) return piecewise_search(problem, options, deadline);
   const bool pieces_may_follow =
       options.path.family == PathFamily::automatic && options.path.optimizer != Optimizer::paper_ga;
+  std::optional<PiecesBeside> beside;
+  if (pieces_may_follow && a_second_thread()) beside.emplace(problem, options, deadline);
   const Deadline first_try = pieces_may_follow ? Deadline(deadline.remaining() / 2) : Deadline();
   PathSearchResult single = search_path(problem, options, pieces_may_follow ? first_try : deadline);
   single.single_cut_short = first_try.reached();  // also when it found a path: one it could not improve
   if (single.found || !pieces_may_follow || deadline.expired()) return single;
-  PathSearchResult pieces = piecewise_search(problem, options, deadline);
+  PathSearchResult pieces = beside ? beside->take() : piecewise_search(problem, options, deadline);
+  deadline.expired();   // a deadline the search beside ran into is this one's too
   if (!pieces.found) {  // the single search's record, and why pieces did not help
     single.waypoint_failure = "pieces: " + pieces.waypoint_failure;
     single.waypoint_seconds = pieces.waypoint_seconds;
