@@ -55,5 +55,26 @@ TEST(Deadline, PlanThatEndsInTimeIsTheSameWhateverTheLimit) {
   EXPECT_EQ(plain(plan(s.problem, s.options)), usual);
 }
 
+// The alarm that begins the search for pieces beside the first try (plan.cpp): once, at the
+// first check from its time on, on any deadline; cancel() and a later end do not ring it.
+TEST(Deadline, AnAlarmRingsOnceAtTheFirstCheckFromItsTime) {
+  int rung = 0;
+  Deadline later(60.0);
+  later.set_alarm(30.0, [&] { ++rung; });
+  EXPECT_FALSE(later.expired());
+  EXPECT_EQ(rung, 0);  // not before its time
+  Deadline never;
+  never.set_alarm(0.0, [&] { ++rung; });
+  EXPECT_EQ(rung, 0);  // not without a check
+  EXPECT_FALSE(never.expired());
+  EXPECT_FALSE(never.expired());
+  EXPECT_EQ(rung, 1);  // once
+  Deadline cancelled(60.0);
+  cancelled.set_alarm(0.0, [&] { ++rung; });
+  cancelled.cancel();
+  EXPECT_TRUE(cancelled.expired());
+  EXPECT_EQ(rung, 1);
+}
+
 }  // namespace
 }  // namespace heptaplan

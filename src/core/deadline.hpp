@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -25,8 +26,11 @@ class Deadline {
   // True once the time is up; from then on reached() is true as well.
   // Safe to call from the parallel lanes of one search.
   bool expired() const {
-    if (!reached_.load(std::memory_order_relaxed) && end_ && Clock::now() >= *end_)
-      reached_.store(true, std::memory_order_relaxed);
+    if (reached_.load(std::memory_order_relaxed)) return true;
+    if (!end_ && !alarm_) return false;
+    const Clock::time_point now = Clock::now();
+    if (alarm_ && now >= alarm_at_ && !alarm_rung_.exchange(true)) alarm_();
+    if (end_ && now >= *end_) reached_.store(true, std::memory_order_relaxed);
     return reached_.load(std::memory_order_relaxed);
   }
   // Seconds left (never below 0); infinite for a deadline that never expires.
@@ -38,10 +42,19 @@ class Deadline {
   bool reached() const { return reached_.load(std::memory_order_relaxed); }
   // Ends it now, from any thread: the search it bounds stops at its next check.
   void cancel() { reached_.store(true, std::memory_order_relaxed); }
+  // Runs `alarm` once, in the first check of expired() from `seconds` from now on (on the
+  // checking thread; never if none comes). Set it before the deadline is shared.
+  void set_alarm(double seconds, std::function<void()> alarm) {
+    alarm_at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    alarm_ = std::move(alarm);
+  }
 
  private:
   std::optional<Clock::time_point> end_;
   mutable std::atomic<bool> reached_{false};
+  Clock::time_point alarm_at_;
+  std::function<void()> alarm_;
+  mutable std::atomic<bool> alarm_rung_{false};
 };
 
 }  // namespace heptaplan

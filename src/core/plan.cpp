@@ -11,13 +11,10 @@
 #include "core/timing/time_scaling.hpp"
 
 #include <tbb/global_control.h>
-#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
+#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <memory>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -112,77 +109,47 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
 // The search for a path of pieces on a second thread, started beside the single polynomial's
 // search instead of after it. It is the search it would be after it (the same problem, seed and
 // deadline; the single search shares nothing with it), so the result does not depend on the
-// threads; the plan takes about the longer of the two searches instead of their sum. The task
-// waits kHeadStart first, and most single searches end sooner: dropped before it began, it exits
-// by itself without being waited for (begun at once, it cost free space 0.26 -> 0.38 ms). Taken
-// before it began, the search runs on the taking thread. A begun search is cancelled when
-// dropped, and waited for: it reads the caller's problem and options.
+// threads; the plan takes about the longer of the two searches instead of their sum. It begins
+// only once the first try has run kHeadStart, from that search's own deadline checks (an alarm):
+// most first tries that succeed end sooner and cost nothing (begun at once, it cost free space
+// 0.26 -> 0.38 ms). A begun search is cancelled where it is not needed, and always waited for:
+// a plan leaves nothing running when it returns. Taken before it began, it runs on the taker.
 class PiecesBeside {
  public:
-  static constexpr std::chrono::milliseconds kHeadStart{5};
+  static constexpr double kHeadStart = 0.005;  // s
 
   PiecesBeside(const Problem& problem, const Options& options, const Deadline& deadline)
-      : problem_(problem), options_(options), state_(std::make_shared<State>(deadline.remaining())) {
-    // The task holds the state; it reads problem and options only once it has begun, and a
-    // begun search is always waited for.
-    tbb::this_task_arena::enqueue([state = state_, &problem, &options] {
-      std::unique_lock lock(state->mutex);
-      if (state->woken.wait_for(lock, kHeadStart, [&] { return state->claimed; })) return;
-      state->claimed = true;
-      lock.unlock();
-      PathSearchResult result;
-      std::exception_ptr error;
-      try {
-        result = piecewise_search(problem, options, state->deadline);
-      } catch (...) {
-        error = std::current_exception();
-      }
-      lock.lock();
-      state->result = std::move(result);
-      state->error = error;
-      state->done = true;
-      state->woken.notify_all();
-    });
-  }
+      : problem_(problem), options_(options), deadline_(deadline.remaining()) {}
   ~PiecesBeside() {
-    std::unique_lock lock(state_->mutex);
-    if (!state_->claimed) {
-      state_->claimed = true;
-      state_->woken.notify_all();
-      return;
+    if (!begun_.load()) return;
+    deadline_.cancel();
+    try {
+      group_.wait();
+    } catch (...) {  // what it threw matters only to a taker
     }
-    state_->deadline.cancel();
-    state_->woken.wait(lock, [this] { return state_->done; });
   }
   PiecesBeside(const PiecesBeside&) = delete;
   PiecesBeside& operator=(const PiecesBeside&) = delete;
 
+  // Once, from any thread of the first try.
+  void begin() {
+    begun_.store(true);
+    group_.run([this] { result_ = piecewise_search(problem_, options_, deadline_); });
+  }
+  // From the thread that made it, once the first try has ended.
   PathSearchResult take() {
-    std::unique_lock lock(state_->mutex);
-    if (!state_->claimed) {  // not begun: here, at once
-      state_->claimed = state_->done = true;
-      state_->woken.notify_all();
-      lock.unlock();
-      return piecewise_search(problem_, options_, state_->deadline);
-    }
-    state_->woken.wait(lock, [this] { return state_->done; });
-    if (state_->error) std::rethrow_exception(state_->error);
-    return std::move(state_->result);
+    if (!begun_.load()) return piecewise_search(problem_, options_, deadline_);
+    group_.wait();
+    return std::move(result_);
   }
 
  private:
-  struct State {
-    explicit State(double seconds) : deadline(seconds) {}
-    Deadline deadline;
-    std::mutex mutex;
-    std::condition_variable woken;
-    bool claimed = false, done = false;  // under mutex: begun (or given up), and ended
-    PathSearchResult result;
-    std::exception_ptr error;
-  };
   const Problem& problem_;
   const Options& options_;
-  std::shared_ptr<State> state_;
+  Deadline deadline_;
+  PathSearchResult result_;
+  std::atomic<bool> begun_{false};
+  tbb::task_group group_;
 };
 
 bool a_second_thread() { return tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1; }
@@ -199,7 +166,8 @@ PathSearchResult search_path_of_family(const Problem& problem, const Options& op
       options.path.family == PathFamily::automatic && options.path.optimizer != Optimizer::paper_ga;
   std::optional<PiecesBeside> beside;
   if (pieces_may_follow && a_second_thread()) beside.emplace(problem, options, deadline);
-  const Deadline first_try = pieces_may_follow ? Deadline(deadline.remaining() / 2) : Deadline();
+  Deadline first_try = pieces_may_follow ? Deadline(deadline.remaining() / 2) : Deadline();
+  if (beside) first_try.set_alarm(PiecesBeside::kHeadStart, [&beside] { beside->begin(); });
   PathSearchResult single = search_path(problem, options, pieces_may_follow ? first_try : deadline);
   single.single_cut_short = first_try.reached();  // also when it found a path: one it could not improve
   if (single.found || !pieces_may_follow || deadline.expired()) return single;
