@@ -122,7 +122,8 @@ class PiecesBeside {
       : problem_(problem), options_(options), deadline_(deadline.remaining()) {}
   ~PiecesBeside() {
     if (!begun_.load()) return;
-    deadline_.cancel();
+    deadline_.cancel();  // a running search stops at its next check
+    group_.cancel();     // one no worker has picked up yet does not start
     try {
       group_.wait();
     } catch (...) {  // what it threw matters only to a taker
