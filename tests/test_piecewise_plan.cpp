@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 using namespace heptaplan;
 
@@ -112,10 +113,13 @@ TEST(PathFamily, PiecesWhereOnePolynomialFailsCertifiedVerifiedAndReproducible) 
 }
 
 // With a second thread auto searches for pieces beside the single polynomial (plan.cpp,
-// PiecesBeside): taken where one polynomial fails, cancelled where it succeeds, the same bits
-// either way as on one thread.
+// PiecesBeside), from 5 ms into the first try: taken on winding, where one polynomial fails;
+// begun and then cancelled on paper case 2, where it succeeds after ~10 ms. The same bits either
+// way as on one thread.
 TEST(PathFamily, TheSameResultWithAndWithoutASecondThread) {
-  for (const char* name : {"tests/scenes/winding.yaml", "examples/paper_case_1.yaml"}) {
+  const std::pair<const char*, PathFamily> cases[] = {{"tests/scenes/winding.yaml", PathFamily::pieces},
+                                                      {"examples/paper_case_2.yaml", PathFamily::single}};
+  for (const auto& [name, family] : cases) {
     Scene s = bundled(name);
     s.options.path.family = PathFamily::automatic;
     std::string first;
@@ -123,8 +127,7 @@ TEST(PathFamily, TheSameResultWithAndWithoutASecondThread) {
       const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
       const Result r = plan(s.problem, s.options);
       ASSERT_TRUE(r.success()) << name;
-      EXPECT_EQ(r.path.family,
-                std::string(name).find("winding") != std::string::npos ? PathFamily::pieces : PathFamily::single);
+      EXPECT_EQ(r.path.family, family) << name;
       if (first.empty()) first = canonical(r);
       EXPECT_EQ(canonical(r), first) << name << ", " << threads << " threads";
     }

@@ -19,8 +19,7 @@ class Deadline {
   Deadline() = default;  // never expires
   // Expires `seconds` from now; beyond ~30 years (which would overflow the clock) never.
   explicit Deadline(double seconds) {
-    if (seconds < 1e9)
-      end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    if (seconds < 1e9) end_ = from_now(seconds);
   }
 
   // True once the time is up; from then on reached() is true as well.
@@ -45,11 +44,15 @@ class Deadline {
   // Runs `alarm` once, in the first check of expired() from `seconds` from now on (on the
   // checking thread; never if none comes). Set it before the deadline is shared.
   void set_alarm(double seconds, std::function<void()> alarm) {
-    alarm_at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    alarm_at_ = from_now(seconds);
     alarm_ = std::move(alarm);
   }
 
  private:
+  static Clock::time_point from_now(double seconds) {
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  }
+
   std::optional<Clock::time_point> end_;
   mutable std::atomic<bool> reached_{false};
   Clock::time_point alarm_at_;
