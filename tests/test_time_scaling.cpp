@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace heptaplan;
@@ -308,6 +309,37 @@ TEST(TimeScalingWithoutGrid, ShortestTIsTheBruteForceOptimumOnA100001PointGrid) 
     EXPECT_EQ(certify_torque(robot, p, d.duration, 0.0).verdict, Verdict::proven) << trial;
   }
   EXPECT_GE(torque_bound, kSanitized ? 1 : 4) << "torque should bind in half the trials";
+}
+
+TEST(TimeScalingWithoutGrid, TheLeastTAtThePointsIsTheCertifiedOneBeforeItsCuts) {
+  // Equal to feasible_durations' least T where the certificate added no torque point, a lower
+  // bound where it did (torque peaking between the samples), infinite where none is feasible.
+  std::mt19937_64 rng(23);
+  int equal = 0, below = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    Robot robot = random_robot(rng, trial % 2 == 1);
+    if (trial % 4 >= 2)  // torque binds
+      for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;
+    const JointPath p = random_path(rng);
+    const DurationProfile prof = sparse_profile(robot, p);
+    const Options o;
+    const DurationResult d = feasible_durations(robot, prof, o);
+    const double estimate = least_duration_at_points(robot, prof, o);
+    if (!d.found) continue;
+    if (d.torque_points_added == 0) {
+      EXPECT_EQ(estimate, d.feasible_min) << trial;
+      ++equal;
+    } else {
+      EXPECT_LE(estimate, d.feasible_min) << trial;
+      below += estimate < d.feasible_min;
+    }
+  }
+  EXPECT_GE(equal, 8);
+  EXPECT_GE(below, 1) << "no trial had torque peak between the samples: the bound went untested";
+  Robot weak = random_robot(rng, true);
+  weak.links[0].max_torque = 1e-3;  // gravity alone exceeds it
+  EXPECT_EQ(least_duration_at_points(weak, sparse_profile(weak, random_path(rng)), Options{}),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(TimeScalingWithoutGrid, AgreesWithTheDenseGridSolver) {

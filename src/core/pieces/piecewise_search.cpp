@@ -195,7 +195,10 @@ std::vector<double> respaced(const Robot& robot, const std::vector<Configuration
     const JointPath path = chain(points, r, blend);
     std::vector<double> next{0.0};
     for (const PathPiece& piece : path.pieces) {
-      const double d = least_duration(robot, JointPath::single(piece.joints), options, deadline);
+      // At the samples only: an estimate for the spacing, which the chain's own T then settles.
+      const JointPath alone = JointPath::single(piece.joints);
+      const double d = least_duration_at_points(
+          robot, duration_profile(robot, alone, options.samples, TorqueChecks::samples_only), options);
       if (!std::isfinite(d)) return r;
       next.push_back(next.back() + d);
     }

@@ -263,6 +263,13 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   return uncertified();
 }
 
+double least_duration_at_points(const Robot& robot, const DurationProfile& p, const Options& o) {
+  const TorquePoints points = torque_points(p);
+  const DurationResult out = duration_interval(kinematic_bound(robot, p),
+                                               torque_feasible_u(robot, points.inertial, points.gravity, points.r), o);
+  return out.found ? out.feasible_min : std::numeric_limits<double>::infinity();
+}
+
 DurationResult exact_duration(const Robot& robot, const DurationProfile& p, const Options& o,
                               const Deadline& deadline) {
   DurationResult out = feasible_durations(robot, p, o, deadline);

@@ -66,6 +66,12 @@ struct DurationResult {
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile, const Options& options,
                                   const Deadline& deadline = {});
 
+// feasible_durations' least T before the torque certificate's cuts: every kinematic limit
+// exactly, torque at the profile's points only. A lower bound on the certified least T, equal to
+// it wherever torque does not peak between the points; infinite when no T in duration_range is
+// feasible. For estimates (a chain's knot spacing), never for a result.
+double least_duration_at_points(const Robot& robot, const DurationProfile& profile, const Options& options);
+
 // Global optimum of Eq. 11 over the exactly computed feasible interval of T: the cost is convex
 // in u = 1/T^2, so the optimum is an end of the interval or the root of its slope (bisection).
 DurationResult exact_duration(const Robot& robot, const DurationProfile& profile, const Options& options,
