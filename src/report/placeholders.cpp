@@ -12,6 +12,9 @@ std::logic_error template_error(const std::string& what) { return std::logic_err
 
 std::string fill_placeholders(std::string_view page, const Placeholders& texts) {
   std::string out;
+  std::size_t size = page.size();  // when each appears once: the page is ~130 kB, fresh memory costs page faults
+  for (const auto& [name, text] : texts) size += text.size();
+  out.reserve(size);
   std::set<std::string_view> filled;
   std::size_t from = 0;
   for (std::size_t open; (open = page.find("{{", from)) != std::string_view::npos;) {
