@@ -179,6 +179,31 @@ TEST(ClearanceGradient, ConvexPolygonMatchesSignedDistanceAndDifferences) {
   tally.expect_coverage(trials);
 }
 
+TEST(ClearanceGradient, ACutoffHidesOnlyPiecesAtLeastThatClear) {
+  // With a cutoff the result is the same bits, or +infinity where the clearance is >= cutoff;
+  // cutoffs below zero too (the least over pieces, once one of them is entered).
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int hidden = 0, inside_kept = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Polygon p = random_convex(rng);
+    const double radius = trial % 2 ? 0.0 : 0.02 * u(rng), cutoff = 0.15 * u(rng) - 0.05;
+    const Segment link = segment_of(random_link(rng, trial % 3 == 0 ? 0.3 : 0.9));
+    const ClearanceGradient full = clearance_gradient_convex(link, radius, p);
+    const ClearanceGradient cut = clearance_gradient_convex(link, radius, p, cutoff);
+    if (std::isinf(cut.clearance)) {
+      EXPECT_GE(full.clearance, cutoff) << trial;
+      ++hidden;
+    } else {
+      EXPECT_EQ(cut.clearance, full.clearance) << trial;
+      EXPECT_EQ(flat(cut), flat(full)) << trial;
+      inside_kept += full.clearance < std::min(cutoff, 0.0);
+    }
+  }
+  EXPECT_GT(hidden, 2000);
+  EXPECT_GT(inside_kept, 500) << "links inside the piece with a cutoff below zero went untested";
+}
+
 TEST(ClearanceGradient, NonConvexPolygonIsTheLeastOverItsPieces) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);

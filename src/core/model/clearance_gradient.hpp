@@ -13,6 +13,7 @@
 
 #include "heptaplan/geometry.hpp"
 
+#include <limits>
 #include <span>
 
 namespace heptaplan {
@@ -25,8 +26,11 @@ struct ClearanceGradient {
 
 // A disc.
 ClearanceGradient clearance_gradient(const Segment& link, double radius, const Circle& circle);
-// A convex polygon (either winding; repeated or collinear vertices allowed).
-ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, const Polygon& convex);
+// A convex polygon (either winding; repeated or collinear vertices allowed). +infinity, without
+// gradient, when the link is seen (from both its ends beyond one edge's line) to be at least
+// `cutoff` clear of it.
+ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, const Polygon& convex,
+                                            double cutoff = std::numeric_limits<double>::infinity());
 // A simple polygon as convex pieces that tile it: the piece of least clearance (as
 // signed_distance(segment, pieces)); empty pieces give +infinity.
 ClearanceGradient clearance_gradient(const Segment& link, double radius, std::span<const Polygon> pieces);

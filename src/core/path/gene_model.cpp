@@ -83,7 +83,7 @@ ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, co
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     if (heptaplan::distance(discs[i].centre, link) - discs[i].bound - radius >= std::min(cutoff, best.clearance))
       continue;
-    const ClearanceGradient g = clearance_gradient_convex(link, radius, pieces[i]);
+    const ClearanceGradient g = clearance_gradient_convex(link, radius, pieces[i], std::min(cutoff, best.clearance));
     if (g.clearance < best.clearance) best = g;
   }
   return best;
