@@ -70,9 +70,27 @@ std::span<const double> GeneModel::theta_at(std::span<const double> genes, std::
   return theta;
 }
 
-double GeneModel::lower_bound(const Segment& link, const Obstacle& o) const {
-  return heptaplan::distance(o.centre, link) - o.bound;
+namespace {
+
+// distance(p, link) - bound - radius >= floor, decided as those operations round it: by squares,
+// without a call or a square root, where the two sides differ by more than a relative 1e-9, and
+// by the operations themselves where they do not (so the decisions, and every result, are the
+// same bits). The broad phase asks this of every link, obstacle and sample.
+bool clear_by(const Vec2& p, const Segment& link, double bound, double radius, double floor) {
+  const double reach = bound + radius + floor;
+  if (reach > 0 && reach < std::numeric_limits<double>::infinity()) {
+    const Vec2 d = link.b - link.a, w = p - link.a;
+    const double t = w.dot(d), length2 = d.squaredNorm();
+    const double c = cross(d, w);
+    const double d2 = t <= 0 ? w.squaredNorm() : t >= length2 ? (p - link.b).squaredNorm() : c * c / length2;
+    const double r2 = reach * reach;
+    if (d2 > r2 * (1 + 1e-9)) return true;
+    if (d2 < r2 * (1 - 1e-9)) return false;
+  }
+  return heptaplan::distance(p, link) - bound - radius >= floor;
 }
+
+}  // namespace
 
 ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, const Obstacle& o, double cutoff) const {
   if (o.is_circle) return clearance_gradient(link, radius, problem_.world.circles[o.circle]);
@@ -81,8 +99,7 @@ ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, co
   const auto& pieces = pieces_[o.polygon];
   const auto& discs = piece_discs_[o.polygon];
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    if (heptaplan::distance(discs[i].centre, link) - discs[i].bound - radius >= std::min(cutoff, best.clearance))
-      continue;
+    if (clear_by(discs[i].centre, link, discs[i].bound, radius, std::min(cutoff, best.clearance))) continue;
     const ClearanceGradient g = clearance_gradient_convex(link, radius, pieces[i], std::min(cutoff, best.clearance));
     if (g.clearance < best.clearance) best = g;
   }
@@ -112,7 +129,7 @@ void GeneModel::contacts(std::span<const double> genes, double cutoff, std::vect
       const Segment link{points[k - 1], points[k]};
       const double radius = problem_.robot.links[k - 1].radius;
       for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-        if (lower_bound(link, obstacles_[o]) - radius >= cutoff) continue;
+        if (clear_by(obstacles_[o].centre, link, obstacles_[o].bound, radius, cutoff)) continue;
         const double c = clearance_at(link, radius, obstacles_[o], cutoff).clearance;
         if (c < cutoff) out.push_back({{i, k, o}, c});
       }
@@ -177,7 +194,7 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
       const Segment link{points[k - 1], points[k]};
       const double radius = problem_.robot.links[k - 1].radius;
       for (const Obstacle& o : obstacles_) {
-        if (lower_bound(link, o) - radius >= target) continue;
+        if (clear_by(o.centre, link, o.bound, radius, target)) continue;
         const ClearanceGradient v = clearance_at(link, radius, o, std::max(target, level));
         if (v.clearance < level) worst = std::max(worst, level - v.clearance);
         const double deficit = target - v.clearance;

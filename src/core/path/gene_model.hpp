@@ -98,7 +98,6 @@ class GeneModel {
     double bound = 0.0;
   };
   std::span<const double> theta_at(std::span<const double> genes, std::size_t sample, std::vector<double>& theta) const;
-  double lower_bound(const Segment& link, const Obstacle& o) const;
   // The clearance to o when it is below cutoff (else some value >= cutoff, without gradient).
   ClearanceGradient clearance_at(const Segment& link, double radius, const Obstacle& o, double cutoff) const;
   // Adds weight * d(clearance)/d(genes) of link k at a checked point to gradient.
