@@ -109,9 +109,23 @@ ClearanceGradient clearance_gradient(const Segment& link, double radius, const C
   return at_point(d - circle.radius - radius, p.t, d > 0 ? Vec2(v / d) : link_normal(link));
 }
 
+PreparedConvex::PreparedConvex(Polygon convex) : polygon(std::move(convex)) {
+  const auto& v = polygon.vertices;
+  const double turn = signed_area(polygon) > 0 ? 1.0 : -1.0;
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
+    const Vec2 e = v[(i + 1) % n] - v[i];
+    const double length = e.norm();
+    outward.push_back(length == 0 ? Vec2::Zero() : Vec2(turn * Vec2(e.y(), -e.x()) / length));
+  }
+}
+
 ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, const Polygon& convex, double cutoff) {
-  const auto& v = convex.vertices;
-  const double turn = signed_area(convex) > 0 ? 1.0 : -1.0;
+  return clearance_gradient_convex(link, radius, PreparedConvex(convex), cutoff);
+}
+
+ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, const PreparedConvex& convex,
+                                            double cutoff) {
+  const auto& v = convex.polygon.vertices;
   constexpr std::size_t kStack = 16;  // on the stack for small pieces: this is the search's inner loop
   std::array<Line, kStack> small;
   std::vector<Line> large(v.size() > kStack ? v.size() : 0);
@@ -120,14 +134,11 @@ ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, 
   // How far both ends are beyond one edge's line, the most for any edge: > 0, outside the piece.
   double apart = -kInf;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
-    const Vec2 e = v[(i + 1) % n] - v[i];
-    const double length = e.norm();
-    if (length == 0) continue;
-    const Vec2 outward = turn * Vec2(e.y(), -e.x()) / length;
+    const Vec2& outward = convex.outward[i];
+    if (outward.x() == 0 && outward.y() == 0) continue;
     const Line& line = lines[count++] = {outward.dot(link.a - v[i]), outward.dot(link.b - link.a), outward};
     apart = std::max(apart, std::min(line.at(0.0), line.at(1.0)));
   }
-  // The piece lies behind every edge's line, so no nearer to the link than that distance.
   if (count == 0 || apart - radius >= cutoff) return {kInf, Vec2::Zero(), Vec2::Zero()};
   // Some point of the link lies in the piece iff min over t of max_e line_e(t) <= 0, which that
   // one line keeps above zero: the O(n^3) search for the minimum is needed only without one.

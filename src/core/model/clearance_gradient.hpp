@@ -15,6 +15,7 @@
 
 #include <limits>
 #include <span>
+#include <vector>
 
 namespace heptaplan {
 
@@ -26,9 +27,19 @@ struct ClearanceGradient {
 
 // A disc.
 ClearanceGradient clearance_gradient(const Segment& link, double radius, const Circle& circle);
+// A convex polygon with its edges' outward unit normals, worked out once for the many links the
+// search measures against it.
+struct PreparedConvex {
+  explicit PreparedConvex(Polygon convex);
+  Polygon polygon;
+  std::vector<Vec2> outward;  // of the edge from vertex i to i + 1; none (zero) for a repeated vertex
+};
+
 // A convex polygon (either winding; repeated or collinear vertices allowed). +infinity, without
 // gradient, when the link is seen (from both its ends beyond one edge's line) to be at least
 // `cutoff` clear of it.
+ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, const PreparedConvex& convex,
+                                            double cutoff = std::numeric_limits<double>::infinity());
 ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, const Polygon& convex,
                                             double cutoff = std::numeric_limits<double>::infinity());
 // A simple polygon as convex pieces that tile it: the piece of least clearance (as

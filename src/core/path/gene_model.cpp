@@ -11,13 +11,44 @@
 
 namespace heptaplan {
 
+namespace {
+
+std::vector<std::vector<PreparedConvex>> prepared_pieces(const World& world) {
+  std::vector<std::vector<PreparedConvex>> out;
+  for (std::vector<Polygon>& pieces : convex_pieces(world)) {
+    out.emplace_back();
+    for (Polygon& piece : pieces) out.back().emplace_back(std::move(piece));
+  }
+  return out;
+}
+
+// distance(p, link) - bound - radius >= floor, decided as those operations round it: by squares,
+// without a call or a square root, where the two sides differ by more than a relative 1e-9, and
+// by the operations themselves where they do not (so the decisions, and every result, are the
+// same bits). The broad phase asks this of every link, obstacle and sample.
+bool clear_by(const Vec2& p, const Segment& link, double bound, double radius, double floor) {
+  const double reach = bound + radius + floor;
+  if (reach > 0 && reach < std::numeric_limits<double>::infinity()) {
+    const Vec2 d = link.b - link.a, w = p - link.a;
+    const double t = w.dot(d), length2 = d.squaredNorm();
+    const double c = cross(d, w);
+    const double d2 = t <= 0 ? w.squaredNorm() : t >= length2 ? (p - link.b).squaredNorm() : c * c / length2;
+    const double r2 = reach * reach;
+    if (d2 > r2 * (1 + 1e-9)) return true;
+    if (d2 < r2 * (1 - 1e-9)) return false;
+  }
+  return heptaplan::distance(p, link) - bound - radius >= floor;
+}
+
+}  // namespace
+
 GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin)
     : GeneModel(problem, options, reach_margin, chromosome_family(problem, options)) {}
 
 GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin,
                      std::shared_ptr<const LinearFamily> family, int derivatives)
     : problem_(problem),
-      pieces_(convex_pieces(problem.world)),
+      pieces_(prepared_pieces(problem.world)),
       family_(std::move(family)),
       per_joint_(family_->genes_per_joint()),
       orders_(static_cast<std::size_t>(std::clamp(derivatives, 0, 3)) + 1) {
@@ -41,11 +72,11 @@ GeneModel::GeneModel(const Problem& problem, const Options& options, double reac
   }
   for (const auto& pieces : pieces_) {
     piece_discs_.emplace_back();
-    for (const Polygon& piece : pieces) {
-      const Box box = bounding_box(piece);
+    for (const PreparedConvex& piece : pieces) {
+      const Box box = bounding_box(piece.polygon);
       const Vec2 centre(0.5 * (box.xlo + box.xhi), 0.5 * (box.ylo + box.yhi));
       double bound = 0.0;
-      for (const Vec2& v : piece.vertices) bound = std::max(bound, (v - centre).norm());
+      for (const Vec2& v : piece.polygon.vertices) bound = std::max(bound, (v - centre).norm());
       piece_discs_.back().push_back({centre, bound * (1 + 1e-12)});
     }
   }
@@ -69,28 +100,6 @@ std::span<const double> GeneModel::theta_at(std::span<const double> genes, std::
   for (std::size_t k = 0; k < dof(); ++k) theta[k] = angle(genes, sample, k);
   return theta;
 }
-
-namespace {
-
-// distance(p, link) - bound - radius >= floor, decided as those operations round it: by squares,
-// without a call or a square root, where the two sides differ by more than a relative 1e-9, and
-// by the operations themselves where they do not (so the decisions, and every result, are the
-// same bits). The broad phase asks this of every link, obstacle and sample.
-bool clear_by(const Vec2& p, const Segment& link, double bound, double radius, double floor) {
-  const double reach = bound + radius + floor;
-  if (reach > 0 && reach < std::numeric_limits<double>::infinity()) {
-    const Vec2 d = link.b - link.a, w = p - link.a;
-    const double t = w.dot(d), length2 = d.squaredNorm();
-    const double c = cross(d, w);
-    const double d2 = t <= 0 ? w.squaredNorm() : t >= length2 ? (p - link.b).squaredNorm() : c * c / length2;
-    const double r2 = reach * reach;
-    if (d2 > r2 * (1 + 1e-9)) return true;
-    if (d2 < r2 * (1 - 1e-9)) return false;
-  }
-  return heptaplan::distance(p, link) - bound - radius >= floor;
-}
-
-}  // namespace
 
 ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, const Obstacle& o, double cutoff) const {
   if (o.is_circle) return clearance_gradient(link, radius, problem_.world.circles[o.circle]);

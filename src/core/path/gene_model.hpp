@@ -106,7 +106,7 @@ class GeneModel {
 
   const Problem& problem_;
   std::vector<Obstacle> obstacles_;
-  std::vector<std::vector<Polygon>> pieces_;  // every polygon's convex pieces
+  std::vector<std::vector<PreparedConvex>> pieces_;  // every polygon's convex pieces
   struct Disc {
     Vec2 centre;
     double bound = 0.0;
