@@ -30,18 +30,6 @@ bool intersect(const Segment& s, const Segment& t) {
          (d4 == 0 && within(s, t.b));
 }
 
-// Squared distance from p to s; one division at most, as this sits in the collision loop.
-double distance2(const Vec2& p, const Segment& s) {
-  const Vec2 d = s.b - s.a;
-  const Vec2 w = p - s.a;
-  const double t = w.dot(d);
-  if (t <= 0) return w.squaredNorm();
-  const double len2 = d.squaredNorm();
-  if (t >= len2) return (p - s.b).squaredNorm();
-  const double c = cross(d, w);
-  return c * c / len2;
-}
-
 bool on_boundary(const Segment& edge, const Vec2& p) { return orient(edge.a, edge.b, p) == 0 && within(edge, p); }
 
 // Whether every vertex lies within tiny_area / |c0 cf| of the line through c0 and the vertex

@@ -44,7 +44,20 @@ struct Box {
 
 Box bounding_box(const Polygon& polygon);
 
-// Euclidean distance from a point to a segment.
+// Squared distance from p to s; one division at most, as this sits in the collision loop and
+// the search's broad phase.
+inline double distance2(const Vec2& p, const Segment& s) {
+  const Vec2 d = s.b - s.a;
+  const Vec2 w = p - s.a;
+  const double t = w.dot(d);
+  if (t <= 0) return w.squaredNorm();
+  const double len2 = d.squaredNorm();
+  if (t >= len2) return (p - s.b).squaredNorm();
+  const double c = cross(d, w);
+  return c * c / len2;
+}
+
+// Euclidean distance from a point to a segment: the square root of distance2.
 double distance(const Vec2& p, const Segment& s);
 // Distance between two segments (0 when they touch or cross).
 double distance(const Segment& s, const Segment& t);

@@ -22,22 +22,18 @@ std::vector<std::vector<PreparedConvex>> prepared_pieces(const World& world) {
   return out;
 }
 
-// distance(p, link) - bound - radius >= floor, decided as those operations round it: by squares,
-// without a call or a square root, where the two sides differ by more than a relative 1e-9, and
-// by the operations themselves where they do not (so the decisions, and every result, are the
-// same bits). The broad phase asks this of every link, obstacle and sample.
+// distance(p, link) - bound - radius >= floor, decided as those operations round it: by squares
+// where the two sides differ by more than a relative 1e-9, by the operations themselves (the
+// square root of the same distance2) where they do not, so the decisions, and every result, are
+// the same bits. The broad phase asks this of every link, obstacle and sample.
 bool clear_by(const Vec2& p, const Segment& link, double bound, double radius, double floor) {
-  const double reach = bound + radius + floor;
+  const double d2 = distance2(p, link), reach = bound + radius + floor;
   if (reach > 0 && reach < std::numeric_limits<double>::infinity()) {
-    const Vec2 d = link.b - link.a, w = p - link.a;
-    const double t = w.dot(d), length2 = d.squaredNorm();
-    const double c = cross(d, w);
-    const double d2 = t <= 0 ? w.squaredNorm() : t >= length2 ? (p - link.b).squaredNorm() : c * c / length2;
     const double r2 = reach * reach;
     if (d2 > r2 * (1 + 1e-9)) return true;
     if (d2 < r2 * (1 - 1e-9)) return false;
   }
-  return heptaplan::distance(p, link) - bound - radius >= floor;
+  return std::sqrt(d2) - bound - radius >= floor;
 }
 
 }  // namespace
@@ -108,8 +104,9 @@ ClearanceGradient GeneModel::clearance_at(const Segment& link, double radius, co
   const auto& pieces = pieces_[o.polygon];
   const auto& discs = piece_discs_[o.polygon];
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    if (clear_by(discs[i].centre, link, discs[i].bound, radius, std::min(cutoff, best.clearance))) continue;
-    const ClearanceGradient g = clearance_gradient_convex(link, radius, pieces[i], std::min(cutoff, best.clearance));
+    const double needed = std::min(cutoff, best.clearance);  // a piece at least this clear changes nothing
+    if (clear_by(discs[i].centre, link, discs[i].bound, radius, needed)) continue;
+    const ClearanceGradient g = clearance_gradient_convex(link, radius, pieces[i], needed);
     if (g.clearance < best.clearance) best = g;
   }
   return best;
