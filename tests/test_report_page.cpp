@@ -47,6 +47,21 @@ TEST(FillPlaceholders, ReplacesEachByItsText) {
   EXPECT_EQ(report::fill_placeholders("{{empty}}", {{"empty", ""}}), "");
 }
 
+TEST(FillPlaceholders, ASinkGetsThePageInPiecesOrNothing) {
+  std::string page;
+  const report::Placeholders texts{{"name", "A"}, {"n", "2"}};
+  const auto into_page = [&page](std::string_view piece) {
+    EXPECT_FALSE(piece.empty());
+    page.append(piece);
+  };
+  report::fill_placeholders("<h1>{{name}}</h1><p>{{n}} of {{name}}</p>\n", texts, into_page);
+  EXPECT_EQ(page, report::fill_placeholders("<h1>{{name}}</h1><p>{{n}} of {{name}}</p>\n", texts));
+  // A mismatch found at the end of the template reaches the sink before anything else does.
+  page.clear();
+  EXPECT_THROW(report::fill_placeholders("<h1>{{name}}</h1><p>{{title</p>", texts, into_page), std::logic_error);
+  EXPECT_EQ(page, "");
+}
+
 TEST(FillPlaceholders, DoesNotSearchTheTextsAgain) {
   // A scene named "{{style}}" is shown as that name, not as the style sheet.
   EXPECT_EQ(report::fill_placeholders("<h1>{{name}}</h1>", {{"name", "{{style}}"}}), "<h1>{{style}}</h1>");

@@ -5,6 +5,8 @@
 #include "heptaplan/io/scene.hpp"
 #include "heptaplan/plan.hpp"
 #include "heptaplan/verify.hpp"
+#include "io/atomic_file.hpp"
+#include "io/trajectory_csv.hpp"
 #include "test_texts.hpp"
 
 #include <gtest/gtest.h>
@@ -249,6 +251,60 @@ TEST(ResultIo, TrajectoryRowsFollowThePathAndTheDynamics) {
     EXPECT_NEAR(rows.back()[4 + k], 0.0, 1e-9);
     EXPECT_NEAR(rows.back()[1 + k], s.problem.goal[k], 1e-9);
   }
+}
+
+TEST(ResultIo, TrajectoryCsvInPiecesOfWholeRowsIsTheSameText) {
+  const Scene s = free_space();
+  const Result r = plan(s.problem, s.options);
+  ASSERT_TRUE(r.trajectory);
+  std::vector<std::string> pieces;
+  trajectory_csv_pieces(*r.trajectory, kTrajectoryRows, [&](std::string_view p) { pieces.emplace_back(p); });
+  ASSERT_GT(pieces.size(), 2u) << "the whole text is more than 64 kB";
+  std::string all;
+  for (const std::string& p : pieces) {
+    EXPECT_LT(p.size(), 64u * 1024 + 1024) << "a piece is 64 kB and at most one row more";
+    EXPECT_EQ(p.back(), '\n') << "pieces end with whole rows";
+    all += p;
+  }
+  EXPECT_EQ(all, trajectory_csv(*r.trajectory));
+}
+
+TEST(ResultIo, AnAtomicFileAppearsWholeOnCommitAndLeavesNothingOtherwise) {
+  const fs::path dir = fs::temp_directory_path() / ("heptaplan_atomic_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "out.txt";
+  const auto entries = [&dir] {
+    int n = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+    return n;
+  };
+  write_atomically(file, "old");
+  {
+    AtomicFile f(file);
+    f.write("new ");
+    f.sink()("text");
+    EXPECT_EQ(read(file), "old") << "nothing shows before the commit";
+    f.finish();
+    EXPECT_THROW(f.write("late"), std::logic_error);
+    EXPECT_EQ(read(file), "old");
+    f.commit();
+  }
+  EXPECT_EQ(read(file), "new text");
+  EXPECT_EQ(entries(), 1) << "its temporary is gone";
+  {
+    AtomicFile abandoned(file);
+    abandoned.write("half");
+  }
+  {
+    AtomicFile unfinished(file);
+    unfinished.write("half");
+    EXPECT_THROW(unfinished.commit(), std::logic_error);
+  }
+  EXPECT_EQ(read(file), "new text");
+  EXPECT_EQ(entries(), 1) << "a file not committed leaves nothing behind";
+  EXPECT_THROW(AtomicFile(dir / "no such folder" / "x"), std::runtime_error);
+  fs::remove_all(dir);
 }
 
 TEST(ResultIo, WriteOutputsReplacesWholeFilesAndDropsAStaleTrajectory) {

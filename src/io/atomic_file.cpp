@@ -1,28 +1,58 @@
 #include "io/atomic_file.hpp"
 
 #include <unistd.h>
-#include <cstdio>
 #include <stdexcept>
+#include <system_error>
 
 namespace heptaplan {
+namespace {
 
-std::filesystem::path write_temporary(const std::filesystem::path& file, const std::string& content, bool sync) {
-  std::string name = file.filename().string();
-  name.append(".tmp.").append(std::to_string(::getpid()));
-  const std::filesystem::path tmp = file.parent_path() / std::string(".").append(name);
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0 &&
-                  (!sync || ::fsync(::fileno(f)) == 0);
-  if (std::fclose(f) != 0 || !ok) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(tmp.string() + ": write failed");
+std::filesystem::path temporary_beside(const std::filesystem::path& file) {
+  std::string name = ".";
+  name.append(file.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+  return file.parent_path() / name;
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path file) : file_(std::move(file)), temporary_(temporary_beside(file_)) {
+  stream_ = std::fopen(temporary_.c_str(), "wb");
+  if (!stream_) throw std::runtime_error(temporary_.string() + ": cannot write");
+}
+
+AtomicFile::~AtomicFile() {
+  if (stream_) std::fclose(stream_);
+  if (!committed_) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored);
   }
-  return tmp;
+}
+
+void AtomicFile::write(std::string_view text) {
+  if (finished_) throw std::logic_error(temporary_.string() + ": written after it was finished");
+  failed_ = failed_ || std::fwrite(text.data(), 1, text.size(), stream_) != text.size();
+}
+
+void AtomicFile::finish(bool sync) {
+  if (finished_) return;
+  finished_ = true;
+  const bool ok = !failed_ && std::fflush(stream_) == 0 && (!sync || ::fsync(::fileno(stream_)) == 0);
+  const bool closed = std::fclose(stream_) == 0;
+  stream_ = nullptr;
+  if (!ok || !closed) throw std::runtime_error(temporary_.string() + ": write failed");
+}
+
+void AtomicFile::commit() {
+  if (!finished_) throw std::logic_error(temporary_.string() + ": committed before it was finished");
+  std::filesystem::rename(temporary_, file_);
+  committed_ = true;
 }
 
 void write_atomically(const std::filesystem::path& file, const std::string& content, bool sync) {
-  std::filesystem::rename(write_temporary(file, content, sync), file);
+  AtomicFile out(file);
+  out.write(content);
+  out.finish(sync);
+  out.commit();
 }
 
 }  // namespace heptaplan

@@ -2,27 +2,28 @@
 #include "heptaplan/io/result.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/trajectory_csv.hpp"
+
+#include <optional>
 
 namespace heptaplan {
 
 void write_outputs(const std::filesystem::path& folder, const Result& result) {
   std::filesystem::create_directories(folder);
-  const auto json_file = folder / "result.json", csv_file = folder / "trajectory.csv";
-  const auto json_tmp = write_temporary(json_file, to_json(result));
-  std::filesystem::path csv_tmp;
+  const auto csv_file = folder / "trajectory.csv";
+  AtomicFile json(folder / "result.json");
+  json.write(to_json(result));
+  json.finish();
+  std::optional<AtomicFile> csv;
   if (result.trajectory) {
-    try {
-      csv_tmp = write_temporary(csv_file, trajectory_csv(*result.trajectory));
-    } catch (...) {
-      std::filesystem::remove(json_tmp);
-      throw;
-    }
-  }
-  if (!csv_tmp.empty())
-    std::filesystem::rename(csv_tmp, csv_file);
-  else
+    csv.emplace(csv_file);
+    trajectory_csv_pieces(*result.trajectory, kTrajectoryRows, csv->sink());
+    csv->finish();
+    csv->commit();
+  } else {
     std::filesystem::remove(csv_file);  // a trajectory of an earlier run would mislead
-  std::filesystem::rename(json_tmp, json_file);
+  }
+  json.commit();
 }
 
 }  // namespace heptaplan

@@ -1,10 +1,13 @@
-// Writing the figures and the page of a result, all drawn before any file is written.
+// Writing the figures and the page of a result: drawn before any file is written, and no file
+// renamed into place before all are written.
 #include "heptaplan/report/report.hpp"
 
 #include "io/atomic_file.hpp"
 #include "report/figures.hpp"
 #include "report/report_detail.hpp"
 
+#include <deque>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
@@ -26,30 +29,35 @@ std::string study_svg(const std::vector<StudyRun>& runs) { return to_svg(study_f
 std::vector<std::filesystem::path> write_report(const std::filesystem::path& folder, const Problem& s, const Result& r,
                                                 bool png) {
   detail::check_fits(s, r);
-  std::vector<std::pair<std::string, std::string>> files;  // name, content
   const Figure motion = motion_figure(s, r), search = search_figure(r);
-  const bool trajectory = r.trajectory.has_value();
-  files.emplace_back("motion.svg", to_svg(motion));
   std::optional<Figure> joints;
-  if (trajectory) {
-    joints = joints_figure(s, r);
-    files.emplace_back("joints.svg", to_svg(*joints));
-  }
-  files.emplace_back("search.svg", to_svg(search));
-  files.emplace_back("report.html", detail::report_page(s, r, files.front().second, trajectory ? files[1].second : "",
-                                                        files[trajectory ? 2 : 1].second));
+  if (r.trajectory) joints = joints_figure(s, r);
+  const std::string motion_svg = to_svg(motion), joints_svg = joints ? to_svg(*joints) : "",
+                    search_svg = to_svg(search);
+  std::vector<std::pair<const char*, std::string>> pngs;
   if (png) {
-    files.emplace_back("motion.png", to_png(motion));
-    if (joints) files.emplace_back("joints.png", to_png(*joints));
-    files.emplace_back("search.png", to_png(search));
+    pngs.emplace_back("motion.png", to_png(motion));
+    if (joints) pngs.emplace_back("joints.png", to_png(*joints));
+    pngs.emplace_back("search.png", to_png(search));
   }
+
+  // Everything but the page is drawn before the folder is touched. Every file is written whole
+  // to its temporary before any is renamed; the page goes out as it is filled, never held whole.
   std::filesystem::create_directories(folder);
+  std::deque<AtomicFile> files;
   std::vector<std::filesystem::path> written;
-  for (const auto& [name, content] : files) {
-    write_atomically(folder / name, content, /*sync=*/false);  // redrawn from result.json at will
+  const auto open = [&](const char* name) -> AtomicFile& {
     written.push_back(folder / name);
-  }
-  if (!trajectory) {  // figures of an earlier run would mislead
+    return files.emplace_back(written.back());
+  };
+  open("motion.svg").write(motion_svg);
+  if (joints) open("joints.svg").write(joints_svg);
+  open("search.svg").write(search_svg);
+  detail::report_page(s, r, motion_svg, joints_svg, search_svg, open("report.html").sink());
+  for (const auto& [name, content] : pngs) open(name).write(content);
+  for (AtomicFile& file : files) file.finish(/*sync=*/false);  // redrawn from result.json at will
+  for (AtomicFile& file : files) file.commit();
+  if (!joints) {  // figures of an earlier run would mislead
     std::error_code ignored;
     for (const char* stale : {"joints.svg", "joints.png"}) std::filesystem::remove(folder / stale, ignored);
   }

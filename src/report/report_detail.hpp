@@ -2,6 +2,7 @@
 #pragma once
 
 #include "heptaplan/report/report.hpp"
+#include "io/atomic_file.hpp"
 
 namespace heptaplan::detail {
 
@@ -9,7 +10,9 @@ namespace heptaplan::detail {
 // is drawn, when the result's path has another number of joints than the problem's arm.
 void check_fits(const Problem& problem, const Result& result);
 
-std::string report_page(const Problem& scene, const Result& result, const std::string& motion_svg,
-                        const std::string& joints_svg, const std::string& search_svg);
+// report.html around the figures' SVG text (joints_svg empty without a trajectory), handed to
+// `out` in pieces.
+void report_page(const Problem& scene, const Result& result, std::string_view motion_svg, std::string_view joints_svg,
+                 std::string_view search_svg, const TextSink& out);
 
 }  // namespace heptaplan::detail

@@ -201,22 +201,16 @@ std::string motion_data(const Problem& s, const Result& r) {
   return data;
 }
 
-std::string joints_section(const std::string& joints_svg) {
-  if (joints_svg.empty()) return "";
-  return "<section class=\"card\" aria-labelledby=\"h-joints\"><h2 id=\"h-joints\">Joints against time</h2>\n"
-         "<figure id=\"joints-figure\">" +
-         joints_svg + "</figure></section>\n";
-}
-
 }  // namespace
 
 namespace detail {
 
-std::string report_page(const Problem& s, const Result& r, const std::string& motion_svg, const std::string& joints_svg,
-                        const std::string& search_svg) {
+void report_page(const Problem& s, const Result& r, std::string_view motion_svg, std::string_view joints_svg,
+                 std::string_view search_svg, const TextSink& out) {
   const std::vector<LimitShare> shares = limit_shares(s, r);
+  const bool joints = !joints_svg.empty();
   // The texts built here live until the end of the statement, so until the page is filled.
-  return report::fill_placeholders(
+  report::fill_placeholders(
       report::assets::report_html,
       {{"scene_name", html(s.name)},
        {"style", report::assets::report_css},
@@ -228,11 +222,16 @@ std::string report_page(const Problem& s, const Result& r, const std::string& mo
        {"limits_table", limits_table(s, r, shares)},
        {"summary_table", summary_table(s, r)},
        {"settings_table", settings_table(r)},
-       {"joints_section", joints_section(joints_svg)},
+       {"joints_open", joints ? "<section class=\"card\" aria-labelledby=\"h-joints\"><h2 id=\"h-joints\">"
+                                "Joints against time</h2>\n<figure id=\"joints-figure\">"
+                              : ""},
+       {"joints_svg", joints_svg},
+       {"joints_close", joints ? "</figure></section>\n" : ""},
        {"motion_svg", motion_svg},
        {"search_svg", search_svg},
        {"motion_data", motion_data(s, r)},
-       {"script", report::assets::report_js}});
+       {"script", report::assets::report_js}},
+      out);
 }
 
 }  // namespace detail
@@ -240,8 +239,10 @@ std::string report_page(const Problem& s, const Result& r, const std::string& mo
 std::string report_html(const Problem& s, const Result& r) {
   detail::check_fits(s, r);
   const bool trajectory = r.trajectory.has_value();
-  return detail::report_page(s, r, to_svg(motion_figure(s, r)), trajectory ? to_svg(joints_figure(s, r)) : "",
-                             to_svg(search_figure(r)));
+  std::string page;
+  detail::report_page(s, r, to_svg(motion_figure(s, r)), trajectory ? to_svg(joints_figure(s, r)) : "",
+                      to_svg(search_figure(r)), [&page](std::string_view piece) { page.append(piece); });
+  return page;
 }
 
 }  // namespace heptaplan

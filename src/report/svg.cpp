@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <type_traits>
 
 namespace heptaplan {
 namespace {
@@ -100,10 +101,30 @@ void mark(std::string& out, const TextMark& t) {
   out += "</text>\n";
 }
 
+// More than the text of the figure will take, so that it is allocated once: pages reserved but
+// never written cost nothing, while each doubling of a growing string writes fresh ones.
+std::size_t room(const Figure& f) {
+  std::size_t size = 1024 + f.title.size();
+  for (const Group& g : f.groups) {
+    size += 128 + g.id.size() + g.role.size() + g.data.size();
+    for (const Mark& m : g.marks)
+      std::visit(
+          [&](const auto& x) {
+            size += 384 + x.role.size();
+            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, PathMark>) size += 32 * x.points.size();
+            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, TextMark>) size += 6 * x.text.size();
+          },
+          m);
+  }
+  return size;
+}
+
 }  // namespace
 
 std::string to_svg(const Figure& f) {
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
+  std::string out;
+  out.reserve(room(f));
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
   number(out, f.width), out += "\" height=\"", number(out, f.height), out += "\" viewBox=\"0 0 ";
   number(out, f.width), out += ' ', number(out, f.height);
   out += "\" font-family=\"DejaVu Sans, Verdana, Arial, sans-serif\">\n";
@@ -118,7 +139,8 @@ std::string to_svg(const Figure& f) {
     for (const Mark& m : g.marks) std::visit([&](const auto& x) { mark(out, x); }, m);
     out += "</g>\n";
   }
-  return out + "</svg>\n";
+  out += "</svg>\n";
+  return out;
 }
 
 }  // namespace heptaplan

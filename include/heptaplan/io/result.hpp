@@ -26,8 +26,10 @@ std::string to_json(const Result& result);
 Result from_json(std::string_view text, const Problem& problem, const std::string& source = "result.json");
 Result read_result(const std::filesystem::path& file, const Problem& problem);
 
-// One row per sample, evenly spaced in time from 0 to T inclusive.
-std::string trajectory_csv(const Trajectory& trajectory, int rows = 1001);
+// One row per sample, evenly spaced in time from 0 to T inclusive; write_outputs writes
+// kTrajectoryRows of them.
+inline constexpr int kTrajectoryRows = 1001;
+std::string trajectory_csv(const Trajectory& trajectory, int rows = kTrajectoryRows);
 
 // result.json and (on success) trajectory.csv into `folder`, created if missing. Both are
 // written to temporary files first; nothing is renamed until both are complete.
