@@ -85,3 +85,6 @@ set_source_files_properties(pieces/waypoint_search.cpp PROPERTIES COMPILE_DEFINI
 target_link_options(heptaplan_core INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${HEPTAPLAN_PAGMO_INSTALL_DIR}>")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/heptaplan/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heptaplan
   FILES_MATCHING PATTERN "*.hpp" PATTERN io EXCLUDE PATTERN report EXCLUDE)
+# Eq. 9's gradient takes sqrt(1 + theta'^2) at every Simpson node. Without errno (never read
+# here: the argument is at least 1) the compiler vectorises it; sqrt itself rounds the same.
+set_source_files_properties(path/travel_gradient.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")
