@@ -413,6 +413,35 @@ TEST(GeneModel, PenaltyAndDistanceOverTheGenesMatchDifferences) {
   EXPECT_GE(checked, trials - trials / 10);
 }
 
+TEST(GeneModel, APenaltyThatGivesUpAnswersOnlyWhetherItIsBelowTheBound) {
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> u(-20.0, 20.0), share(0.0, 1.5);
+  int cut = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Problem problem = crowded_problem(1 + trial % 6);
+    Options options;
+    options.samples = 21;
+    const GeneModel model(problem, options, 1.0);
+    std::vector<double> genes(2 * problem.start.size());
+    for (double& g : genes) g = u(rng);
+    double worst = 0.0;
+    const double full = model.penalty(genes, 0.05, 0.02, worst, {});
+    if (full == 0.0) continue;
+    const double bound = share(rng) * full;
+    const double early = model.penalty(genes, 0.05, 0.02, worst, {}, bound);
+    EXPECT_EQ(early < bound, full < bound) << "trial " << trial;
+    EXPECT_LE(early, full);
+    if (bound >= full) {
+      EXPECT_EQ(early, full) << "below the bound it is the whole sum, to the bit";
+    }
+    cut += early < full;
+    // With a gradient it never gives up.
+    std::vector<double> gradient(genes.size());
+    EXPECT_EQ(model.penalty(genes, 0.05, 0.02, worst, gradient, 0.0), full);
+  }
+  EXPECT_GT(cut, 10) << "the bound ended some sums early";
+}
+
 // A chain of pieces through random interior knots between problem's start and goal (at rest).
 std::vector<Knot> random_chain(const Problem& problem, std::mt19937_64& rng, int interior) {
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -172,7 +172,7 @@ void GeneModel::clearances(std::span<const double> genes, std::span<const Triple
 }
 
 double GeneModel::penalty(std::span<const double> genes, double target, double level, double& worst,
-                          std::span<double> gradient) const {
+                          std::span<double> gradient, double give_up) const {
   thread_local std::vector<double> theta;
   thread_local std::vector<Vec2> points;
   points.resize(dof() + 1);
@@ -181,6 +181,7 @@ double GeneModel::penalty(std::span<const double> genes, double target, double l
   double total = 0.0;
   worst = 0.0;
   for (std::size_t i = 0; i < samples(); ++i) {
+    if (total > give_up && !with_gradient) return total;  // every term is >= 0
     const auto angles = theta_at(genes, i, theta);
     for (std::size_t k = 0; k < dof(); ++k) {
       const Link& link = problem_.robot.links[k];

@@ -16,6 +16,7 @@
 #include "heptaplan/problem.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -73,8 +74,11 @@ class GeneModel {
   // squared joint-range excess of every joint at every checked point; its gradient into
   // gradient (overwritten) when not empty. `worst` receives the largest of the clearance
   // deficits below `level` and the joint excesses (0 when every triple keeps `level`).
-  double penalty(std::span<const double> genes, double target, double level, double& worst,
-                 std::span<double> gradient) const;
+  // With `give_up` finite and no gradient, it may stop at a checked point where the sum
+  // already exceeds `give_up` and return that partial sum (and `worst` so far): enough for
+  // a caller that only asks whether the penalty is below `give_up`.
+  double penalty(std::span<const double> genes, double target, double level, double& worst, std::span<double> gradient,
+                 double give_up = std::numeric_limits<double>::infinity()) const;
 
   // Eq. 9's f_1 + ... + f_N, and its gradient into gradient (overwritten) when not empty.
   double distance(std::span<const double> genes, std::span<double> gradient) const {

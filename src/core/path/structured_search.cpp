@@ -182,7 +182,7 @@ class Search {
       }
       double worst = 0.0;
       ++evaluations_;
-      const double p = model_.penalty(y, margin_ + 2 * delta(), target(), worst, {});
+      const double p = model_.penalty(y, margin_ + 2 * delta(), target(), worst, {}, least);
       if (p < least) least = p, best = y;
     }
     return best;
