@@ -39,15 +39,25 @@ Vec2 link_normal(const Segment& s) {
 ClearanceGradient at_point(double clearance, double t, const Vec2& n) { return {clearance, (1 - t) * n, t * n}; }
 
 // Separated from p's nearest point q of the obstacle: distance |p - q| along n = (p - q) / |p - q|.
+// Candidates are compared by their squares, which decide as the distances do except within a
+// relative 1e-9 of a tie, where the distances themselves decide: the first of equal distances
+// stays. Only the winner's distance and normal are computed.
 struct Contact {
-  double distance = kInf;
+  double distance2 = kInf;
   double t = 0.0;  // the link's parameter of p
-  Vec2 n = Vec2::Zero();
+  Vec2 from = Vec2::Zero(), to = Vec2::Zero();
 };
 
-void consider(Contact& best, double distance, double t, const Vec2& from, const Vec2& to, const Segment& link) {
-  if (distance >= best.distance) return;
-  best = {distance, t, distance > 0 ? Vec2((to - from) / distance) : link_normal(link)};
+void consider(Contact& best, double t, const Vec2& from, const Vec2& to) {
+  const double d2 = (to - from).squaredNorm();
+  if (!(d2 < best.distance2)) return;  // no nearer: sqrt is monotonic
+  if (!(d2 < best.distance2 * (1 - 1e-9)) && !(std::sqrt(d2) < std::sqrt(best.distance2))) return;
+  best = {d2, t, from, to};
+}
+
+ClearanceGradient at_contact(const Contact& best, double radius, const Segment& link) {
+  const double distance = std::sqrt(best.distance2);  // (to - from).norm(), to the bit
+  return at_point(distance - radius, best.t, distance > 0 ? Vec2((best.to - best.from) / distance) : link_normal(link));
 }
 
 // One edge line of a convex piece along the link: value + t * slope, with its outward normal.
@@ -153,15 +163,14 @@ ClearanceGradient clearance_gradient_convex(const Segment& link, double radius, 
   Contact best;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     const Nearest p = nearest_on(link, v[i]);
-    consider(best, (p.point - v[i]).norm(), p.t, v[i], p.point, link);
+    consider(best, p.t, v[i], p.point);
     const Segment edge{v[i], v[(i + 1) % n]};
     for (const double t : {0.0, 1.0}) {
       const Vec2& end = t == 0.0 ? link.a : link.b;
-      const Vec2 q = nearest_on(edge, end).point;
-      consider(best, (end - q).norm(), t, q, end, link);
+      consider(best, t, nearest_on(edge, end).point, end);
     }
   }
-  return at_point(best.distance - radius, best.t, best.n);
+  return at_contact(best, radius, link);
 }
 
 ClearanceGradient clearance_gradient(const Segment& link, double radius, std::span<const Polygon> pieces) {
