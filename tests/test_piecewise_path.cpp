@@ -86,7 +86,9 @@ TEST(PiecewisePath, PeaksAndRangesAreExactAgainstDenseSampling) {
       EXPECT_GE(ehi, hi - 1e-12);
       EXPECT_NEAR(elo, lo, 1e-6);
       EXPECT_NEAR(ehi, hi, 1e-6);
+      const std::vector<double> together = p.peaks(k, 1, 3);
       for (int d = 1; d <= 3; ++d) {
+        EXPECT_EQ(together[static_cast<std::size_t>(d - 1)], p.peak(k, d)) << "peaks() is peak() to the bit";
         EXPECT_GE(p.peak(k, d), sampled[d] * (1 - 1e-12));
         EXPECT_NEAR(p.peak(k, d), sampled[d], 1e-3 * sampled[d]) << "d " << d;
       }

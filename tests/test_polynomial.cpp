@@ -95,3 +95,26 @@ TEST(Polynomial, ExtremaMatchDenseSampling) {
     EXPECT_NEAR(hi, sampled_hi, scale);
   }
 }
+
+TEST(Polynomial, ExtremaOfDerivativesAreEachDerivativesExtremaToTheBit) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-100.0, 100.0);
+  for (int trial = 0; trial < 600; ++trial) {
+    // Degrees 0-7, some with double roots and with a zero leading coefficient (the cascade stops
+    // early and the derivatives below it are searched on their own).
+    std::vector<double> p = trial % 5 == 0 ? from_roots({0.3, 0.3, 0.7}, u(rng)) : std::vector<double>(1 + trial % 8);
+    if (trial % 5 != 0)
+      for (double& c : p) c = u(rng);
+    if (trial % 7 == 0) p.push_back(0.0);
+    const int first = trial % 3, last = first + trial % 4;
+    const auto together = polynomial::extrema_of_derivatives(p, first, last, 0.0, 1.0);
+    ASSERT_EQ(together.size(), static_cast<std::size_t>(last - first + 1));
+    std::vector<double> q = p;
+    for (int j = 0; j < first; ++j) q = polynomial::derivative(q);
+    for (int j = first; j <= last; ++j, q = polynomial::derivative(q)) {
+      const auto alone = polynomial::extrema(q, 0.0, 1.0);
+      EXPECT_EQ(together[static_cast<std::size_t>(j - first)].first, alone.first) << trial << " d" << j;
+      EXPECT_EQ(together[static_cast<std::size_t>(j - first)].second, alone.second) << trial << " d" << j;
+    }
+  }
+}

@@ -28,8 +28,9 @@ class Sweep {
  public:
   Sweep(const Robot& robot, const JointPath& path) : robot_(robot), path_(path) {
     for (int k = 0; k < path.dof(); ++k) {
-      speed_.push_back(path.peak(k, 1));
-      jerk_.push_back(path.peak(k, 3));
+      const std::vector<double> peaks = path.peaks(k, 1, 3);
+      speed_.push_back(peaks[0]);
+      jerk_.push_back(peaks[2]);
     }
     velocity_.resize(path.dof());
     acceleration_.resize(path.dof());

@@ -59,18 +59,31 @@ std::vector<double> derivative(std::span<const double> c) {
 // Derivative cascade: between consecutive roots of p' (and the interval's ends) p is
 // monotone, so each such piece holds at most one root, found by bisection. A root of even
 // multiplicity is a root of p' where p vanishes to rounding error.
-std::vector<double> real_roots(std::span<const double> coefficients, double lo, double hi) {
+namespace {
+
+// real_roots(coefficients, lo, hi); when `levels` is given, it also receives the roots of each
+// derivative the cascade finds on the way: (*levels)[j] = real_roots(p^(j), lo, hi), for as
+// many j as the cascade goes down (it stops at a line).
+std::vector<double> roots_of(std::span<const double> coefficients, double lo, double hi,
+                             std::vector<std::vector<double>>* levels, std::size_t depth) {
   const std::vector<double> p = trimmed(coefficients);
   std::vector<double> roots;
-  if (p.size() <= 1) return roots;
+  const auto done = [&]() -> std::vector<double> {
+    if (levels) {
+      if (levels->size() <= depth) levels->resize(depth + 1);
+      (*levels)[depth] = roots;
+    }
+    return roots;
+  };
+  if (p.size() <= 1) return done();
   if (p.size() == 2) {
     const double x = -p[0] / p[1];
     if (x >= lo && x <= hi) roots.push_back(x);
-    return roots;
+    return done();
   }
   const std::vector<double> dp = derivative(p);
   std::vector<double> knots{lo};
-  for (double c : real_roots(dp, lo, hi)) knots.push_back(c);
+  for (double c : roots_of(dp, lo, hi, levels, depth + 1)) knots.push_back(c);
   knots.push_back(hi);
 
   constexpr double eps = std::numeric_limits<double>::epsilon();
@@ -88,19 +101,46 @@ std::vector<double> real_roots(std::span<const double> coefficients, double lo, 
     }
   }
   if (is_zero(hi, evaluate(p, hi))) add(hi);
-  return roots;
+  return done();
 }
 
-std::pair<double, double> extrema(std::span<const double> coefficients, double lo, double hi) {
-  double min = std::min(evaluate(coefficients, lo), evaluate(coefficients, hi));
-  double max = std::max(evaluate(coefficients, lo), evaluate(coefficients, hi));
-  const std::vector<double> dp = derivative(coefficients);
-  for (double x : real_roots(dp, lo, hi)) {
-    const double y = evaluate(coefficients, x);
+// The least and greatest of p at lo, hi and the given points.
+std::pair<double, double> extrema_at(std::span<const double> p, std::span<const double> at, double lo, double hi) {
+  double min = std::min(evaluate(p, lo), evaluate(p, hi));
+  double max = std::max(evaluate(p, lo), evaluate(p, hi));
+  for (double x : at) {
+    const double y = evaluate(p, x);
     min = std::min(min, y);
     max = std::max(max, y);
   }
   return {min, max};
+}
+
+}  // namespace
+
+std::vector<double> real_roots(std::span<const double> coefficients, double lo, double hi) {
+  return roots_of(coefficients, lo, hi, nullptr, 0);
+}
+
+std::pair<double, double> extrema(std::span<const double> coefficients, double lo, double hi) {
+  return extrema_at(coefficients, real_roots(derivative(coefficients), lo, hi), lo, hi);
+}
+
+std::vector<std::pair<double, double>> extrema_of_derivatives(std::span<const double> coefficients, int first, int last,
+                                                              double lo, double hi) {
+  std::vector<std::vector<double>> rows{std::vector<double>(coefficients.begin(), coefficients.end())};
+  for (int j = 1; j <= last + 1; ++j) rows.push_back(derivative(rows.back()));
+  // levels[i] = the roots of rows[first + 1 + i], as extrema(rows[first + i]) would find them.
+  std::vector<std::vector<double>> levels;
+  roots_of(rows[static_cast<std::size_t>(first + 1)], lo, hi, &levels, 0);
+  std::vector<std::pair<double, double>> out;
+  for (int j = first; j <= last; ++j) {
+    const auto level = static_cast<std::size_t>(j - first);
+    const std::vector<double> roots =
+        level < levels.size() ? levels[level] : real_roots(rows[static_cast<std::size_t>(j + 1)], lo, hi);
+    out.push_back(extrema_at(rows[static_cast<std::size_t>(j)], roots, lo, hi));
+  }
+  return out;
 }
 
 }  // namespace heptaplan::polynomial

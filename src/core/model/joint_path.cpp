@@ -115,6 +115,20 @@ double JointPath::peak(int joint, int d) const {
   return best;
 }
 
+std::vector<double> JointPath::peaks(int joint, int first, int last) const {
+  std::vector<double> best(static_cast<std::size_t>(std::max(0, last - first + 1)), 0.0);
+  for (const PathPiece& p : pieces) {
+    const Coefficients& c = p.joints[static_cast<std::size_t>(joint)];
+    const auto extrema =
+        polynomial::extrema_of_derivatives(std::vector<double>(c.begin(), c.end()), first, last, 0.0, 1.0);
+    for (std::size_t i = 0; i < best.size(); ++i) {
+      const auto [lo, hi] = extrema[i];
+      best[i] = std::max(best[i], std::max(std::abs(lo), std::abs(hi)) * chain(p, first + static_cast<int>(i)));
+    }
+  }
+  return best;
+}
+
 std::pair<double, double> JointPath::range(int joint) const {
   std::pair<double, double> out{INFINITY, -INFINITY};
   for (const PathPiece& p : pieces) {

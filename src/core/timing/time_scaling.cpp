@@ -187,9 +187,10 @@ DurationProfile duration_profile(const Robot& robot, const JointPath& path, int 
   p.dof = robot.dof();
   p.path = path;
   for (int k = 0; k < p.dof; ++k) {
-    p.peak_velocity.push_back(path.peak(k, 1));
-    p.peak_acceleration.push_back(path.peak(k, 2));
-    p.peak_jerk.push_back(path.peak(k, 3));
+    const std::vector<double> peaks = path.peaks(k, 1, 3);
+    p.peak_velocity.push_back(peaks[0]);
+    p.peak_acceleration.push_back(peaks[1]);
+    p.peak_jerk.push_back(peaks[2]);
   }
   if (checks == TorqueChecks::dense_grid)
     torque_parts(robot, path, kTorqueGrid, p.check_r, p.check_inertial, p.check_gravity);
