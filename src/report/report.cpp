@@ -1,5 +1,5 @@
-// Writing the figures and the page of a result: drawn before any file is written, and no file
-// renamed into place before all are written.
+// Writing the figures and the page of a result: the figures drawn before any file is written,
+// and no file renamed into place before all are written.
 #include "heptaplan/report/report.hpp"
 
 #include "io/atomic_file.hpp"
