@@ -4,6 +4,7 @@
 #include "core/certify/torque_certificate.hpp"
 #include "core/path/feasibility.hpp"
 #include "core/path/path_search.hpp"
+#include "core/path/travel_gradient.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 #include "heptaplan/io/scene.hpp"
@@ -134,6 +135,14 @@ void PathFitnessOneChromosome(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fitness(genes));  // a feasible one: all samples checked
 }
 BENCHMARK(PathFitnessOneChromosome)->Unit(benchmark::kMicrosecond);
+
+// Eq. 9 of one joint with its gradient, as the structured search takes it at every evaluation.
+void TravelDistanceGradientOneJoint(benchmark::State& state) {
+  const Coefficients c = solved().path.path->joints().front();
+  const int intervals = simpson_intervals(paper_case().options.samples);
+  for (auto _ : state) benchmark::DoNotOptimize(travel_distance_gradient(c, intervals));
+}
+BENCHMARK(TravelDistanceGradientOneJoint)->Unit(benchmark::kNanosecond);
 
 void ContinuousCertificate(benchmark::State& state) {
   const Scene s = paper_case();

@@ -50,11 +50,23 @@ void JointsPng(benchmark::State& state) {
 }
 BENCHMARK(JointsPng)->Unit(benchmark::kMillisecond);
 
-void WriteReport(benchmark::State& state) {  // four files, each written atomically (fsync)
+void WriteReport(benchmark::State& state) {  // four files, written atomically (not flushed to disk)
   const auto dir = std::filesystem::temp_directory_path() / "heptaplan_bench_report";
   for (auto _ : state) benchmark::DoNotOptimize(write_report(dir, saved().scene, saved().result));
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(WriteReport)->Unit(benchmark::kMillisecond);
+
+void TrajectoryCsvText(benchmark::State& state) {  // 1,001 rows, as one string
+  for (auto _ : state) benchmark::DoNotOptimize(trajectory_csv(*saved().result.trajectory));
+}
+BENCHMARK(TrajectoryCsvText)->Unit(benchmark::kMillisecond);
+
+void WriteOutputs(benchmark::State& state) {  // result.json and trajectory.csv, both fsynced
+  const auto dir = std::filesystem::temp_directory_path() / "heptaplan_bench_outputs";
+  for (auto _ : state) write_outputs(dir, saved().result);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(WriteOutputs)->Unit(benchmark::kMillisecond);
 
 }  // namespace
