@@ -118,3 +118,10 @@ TEST(Polynomial, ExtremaOfDerivativesAreEachDerivativesExtremaToTheBit) {
     }
   }
 }
+
+TEST(Polynomial, ExtremaOfNoDerivativesAreNone) {
+  const std::vector<double> p{1.0, -2.0, 0.5, 3.0};
+  EXPECT_TRUE(polynomial::extrema_of_derivatives(p, 3, 1, 0.0, 1.0).empty());
+  EXPECT_TRUE(polynomial::extrema_of_derivatives(p, -1, 2, 0.0, 1.0).empty());
+  EXPECT_EQ(polynomial::extrema_of_derivatives(p, 0, 0, 0.0, 1.0).front(), polynomial::extrema(p, 0.0, 1.0));
+}

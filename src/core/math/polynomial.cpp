@@ -56,11 +56,12 @@ std::vector<double> derivative(std::span<const double> c) {
   return d;
 }
 
+namespace {
+
 // Derivative cascade: between consecutive roots of p' (and the interval's ends) p is
 // monotone, so each such piece holds at most one root, found by bisection. A root of even
 // multiplicity is a root of p' where p vanishes to rounding error.
-namespace {
-
+//
 // real_roots(coefficients, lo, hi); when `levels` is given, it also receives the roots of each
 // derivative the cascade finds on the way: (*levels)[j] = real_roots(p^(j), lo, hi), for as
 // many j as the cascade goes down (it stops at a line).
@@ -128,6 +129,7 @@ std::pair<double, double> extrema(std::span<const double> coefficients, double l
 
 std::vector<std::pair<double, double>> extrema_of_derivatives(std::span<const double> coefficients, int first, int last,
                                                               double lo, double hi) {
+  if (first < 0 || last < first) return {};
   std::vector<std::vector<double>> rows{std::vector<double>(coefficients.begin(), coefficients.end())};
   for (int j = 1; j <= last + 1; ++j) rows.push_back(derivative(rows.back()));
   // levels[i] = the roots of rows[first + 1 + i], as extrema(rows[first + i]) would find them.

@@ -23,9 +23,9 @@ std::vector<double> real_roots(std::span<const double> coefficients, double lo, 
 // ends and at the real roots of p'.
 std::pair<double, double> extrema(std::span<const double> coefficients, double lo, double hi);
 
-// extrema(p^(j), lo, hi) for j = first, ..., last, p^(j) the j-th derivative by derivative():
-// the same values, with the roots of each derivative found once for all of them (the roots of
-// p^(j+1) are found on the way to those of p^(j)).
+// extrema(p^(j), lo, hi) for j = first, ..., last (none unless 0 <= first <= last), p^(j) the
+// j-th derivative by derivative(): the same values, with the roots of each derivative found
+// once for all of them (the roots of p^(j+1) are found on the way to those of p^(j)).
 std::vector<std::pair<double, double>> extrema_of_derivatives(std::span<const double> coefficients, int first, int last,
                                                               double lo, double hi);
 
