@@ -28,8 +28,9 @@ void append_row(std::string& out, const State& s) {
   out.push_back('\n');
 }
 
-// Room for one row: 24 characters a number at most (to_chars' shortest text of a double).
-std::size_t row_room(std::size_t dof) { return (5 * dof + 3) * 24; }
+// Room for one row: 25 characters a number at most (to_chars' shortest text of a double, 24 at
+// most, and its comma or newline).
+std::size_t row_room(std::size_t dof) { return (5 * dof + 3) * 25; }
 
 }  // namespace
 
