@@ -87,6 +87,8 @@ TEST(PiecewisePath, PeaksAndRangesAreExactAgainstDenseSampling) {
       EXPECT_NEAR(elo, lo, 1e-6);
       EXPECT_NEAR(ehi, hi, 1e-6);
       const std::vector<double> together = p.peaks(k, 1, 3);
+      EXPECT_TRUE(p.peaks(k, 3, 1).empty());
+      EXPECT_TRUE(p.peaks(k, -1, 1).empty());
       for (int d = 1; d <= 3; ++d) {
         EXPECT_EQ(together[static_cast<std::size_t>(d - 1)], p.peak(k, d)) << "peaks() is peak() to the bit";
         EXPECT_GE(p.peak(k, d), sampled[d] * (1 - 1e-12));

@@ -52,8 +52,8 @@ struct JointPath {
   void evaluate(double r, int derivative, std::span<double> out) const;
   // Exact largest |d-th derivative| of joint k over r in [0, 1].
   double peak(int joint, int derivative) const;
-  // peak(joint, d) for d = first, ..., last: the same values, found together (each
-  // derivative's roots once).
+  // peak(joint, d) for d = first, ..., last (none unless 0 <= first <= last): the same values,
+  // found together (each derivative's roots once).
   std::vector<double> peaks(int joint, int first, int last) const;
   // Exact minimum and maximum of joint k's angle over r in [0, 1].
   std::pair<double, double> range(int joint) const;

@@ -116,7 +116,8 @@ double JointPath::peak(int joint, int d) const {
 }
 
 std::vector<double> JointPath::peaks(int joint, int first, int last) const {
-  std::vector<double> best(static_cast<std::size_t>(std::max(0, last - first + 1)), 0.0);
+  if (first < 0 || last < first) return {};
+  std::vector<double> best(static_cast<std::size_t>(last - first + 1), 0.0);
   for (const PathPiece& p : pieces) {
     const Coefficients& c = p.joints[static_cast<std::size_t>(joint)];
     const auto extrema =
