@@ -90,7 +90,7 @@ TEST(PiecewisePath, PeaksAndRangesAreExactAgainstDenseSampling) {
       EXPECT_TRUE(p.peaks(k, 3, 1).empty());
       EXPECT_TRUE(p.peaks(k, -1, 1).empty());
       for (int d = 1; d <= 3; ++d) {
-        EXPECT_EQ(together[static_cast<std::size_t>(d - 1)], p.peak(k, d)) << "peaks() is peak() to the bit";
+        EXPECT_EQ(together[static_cast<std::size_t>(d - 1)], p.peak(k, d)) << "found together as alone, to the bit";
         EXPECT_GE(p.peak(k, d), sampled[d] * (1 - 1e-12));
         EXPECT_NEAR(p.peak(k, d), sampled[d], 1e-3 * sampled[d]) << "d " << d;
       }

@@ -50,7 +50,7 @@ struct JointPath {
   double value(int joint, double r, int derivative = 0) const;
   // All joints at r; out.size() == dof().
   void evaluate(double r, int derivative, std::span<double> out) const;
-  // Exact largest |d-th derivative| of joint k over r in [0, 1].
+  // Exact largest |d-th derivative| of joint k over r in [0, 1] (0 <= d).
   double peak(int joint, int derivative) const;
   // peak(joint, d) for d = first, ..., last (none unless 0 <= first <= last): the same values,
   // found together (each derivative's roots once).

@@ -1,17 +1,14 @@
 // Files written whole or not at all: a temporary file in the same folder, then a rename.
 #pragma once
 
+#include "io/text_sink.hpp"
+
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <string_view>
 
 namespace heptaplan {
-
-// Where a long text goes piece by piece as it is made, so that it is never held whole: a page of
-// fresh memory costs a page fault, ~10 us on a virtual machine (docs/benchmarks.md).
-using TextSink = std::function<void(std::string_view)>;
 
 // A file written in pieces to a temporary file beside it. Nothing appears under the file's own
 // name until commit(); a file not committed leaves nothing behind.
@@ -22,6 +19,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile();
 
+  const std::filesystem::path& file() const { return file_; }
   void write(std::string_view text);
   TextSink sink() {
     return [this](std::string_view text) { write(text); };

@@ -34,8 +34,8 @@ std::size_t row_room(std::size_t dof) { return (5 * dof + 3) * 25; }
 
 }  // namespace
 
-// Appended to a string rather than streamed: the text of 18,000 numbers is most of the cost
-// (an ostringstream made it 4x slower), the states a sixth of it.
+// Rows appended to a string that is handed on every 64 kB, not an ostringstream (4x slower):
+// the text of 18,000 numbers is most of the cost, the states a sixth of it.
 void trajectory_csv_pieces(const Trajectory& trajectory, int rows, const TextSink& sink) {
   const auto n = static_cast<std::size_t>(trajectory.dof());
   std::string out = header(n);

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "heptaplan/trajectory.hpp"
-#include "io/atomic_file.hpp"
+#include "io/text_sink.hpp"
 
 namespace heptaplan {
 

@@ -1,7 +1,7 @@
 // {{name}} placeholders of a page template, each replaced by its text (private to the report).
 #pragma once
 
-#include "io/atomic_file.hpp"
+#include "io/text_sink.hpp"
 
 #include <map>
 #include <string>

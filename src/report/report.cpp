@@ -45,18 +45,15 @@ std::vector<std::filesystem::path> write_report(const std::filesystem::path& fol
   // to its temporary before any is renamed; the page goes out as it is filled, never held whole.
   std::filesystem::create_directories(folder);
   std::deque<AtomicFile> files;
-  std::vector<std::filesystem::path> written;
-  const auto open = [&](const char* name) -> AtomicFile& {
-    written.push_back(folder / name);
-    return files.emplace_back(written.back());
-  };
+  const auto open = [&](const char* name) -> AtomicFile& { return files.emplace_back(folder / name); };
   open("motion.svg").write(motion_svg);
   if (joints) open("joints.svg").write(joints_svg);
   open("search.svg").write(search_svg);
   detail::report_page(s, r, motion_svg, joints_svg, search_svg, open("report.html").sink());
   for (const auto& [name, content] : pngs) open(name).write(content);
   for (AtomicFile& file : files) file.finish(/*sync=*/false);  // redrawn from result.json at will
-  for (AtomicFile& file : files) file.commit();
+  std::vector<std::filesystem::path> written;
+  for (AtomicFile& file : files) file.commit(), written.push_back(file.file());
   if (!joints) {  // figures of an earlier run would mislead
     std::error_code ignored;
     for (const char* stale : {"joints.svg", "joints.png"}) std::filesystem::remove(folder / stale, ignored);

@@ -11,13 +11,6 @@
 namespace heptaplan {
 namespace {
 
-// Coefficients of the d-th derivative of a 7th-degree polynomial (8 - d of them).
-std::vector<double> derivative_coefficients(const Coefficients& c, int d) {
-  std::vector<double> out(c.begin(), c.end());
-  for (int i = 0; i < d; ++i) out = polynomial::derivative(out);
-  return out;
-}
-
 // kFalling[d][i] = i! / (i - d)!, the factor the d-th derivative puts on the x^i term.
 constexpr auto kFalling = [] {
   std::array<std::array<double, 8>, 8> f{};
@@ -105,15 +98,7 @@ void JointPath::evaluate(double r, int d, std::span<double> out) const {
   for (int k = 0; k < dof(); ++k) out[static_cast<std::size_t>(k)] = value(k, r, d);
 }
 
-double JointPath::peak(int joint, int d) const {
-  double best = 0.0;
-  for (const PathPiece& p : pieces) {
-    const auto [lo, hi] =
-        polynomial::extrema(derivative_coefficients(p.joints[static_cast<std::size_t>(joint)], d), 0.0, 1.0);
-    best = std::max(best, std::max(std::abs(lo), std::abs(hi)) * chain(p, d));  // 1 exactly for [0, 1]
-  }
-  return best;
-}
+double JointPath::peak(int joint, int d) const { return peaks(joint, d, d).front(); }
 
 std::vector<double> JointPath::peaks(int joint, int first, int last) const {
   if (first < 0 || last < first) return {};
@@ -124,6 +109,7 @@ std::vector<double> JointPath::peaks(int joint, int first, int last) const {
         polynomial::extrema_of_derivatives(std::vector<double>(c.begin(), c.end()), first, last, 0.0, 1.0);
     for (std::size_t i = 0; i < best.size(); ++i) {
       const auto [lo, hi] = extrema[i];
+      // chain() is 1 exactly for [0, 1]
       best[i] = std::max(best[i], std::max(std::abs(lo), std::abs(hi)) * chain(p, first + static_cast<int>(i)));
     }
   }

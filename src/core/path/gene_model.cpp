@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace heptaplan {
 
@@ -36,6 +37,16 @@ bool clear_by(const Vec2& p, const Segment& link, double bound, double radius, d
   return std::sqrt(d2) - bound - radius >= floor;
 }
 
+// A disc that holds the polygon: its bounding box's centre, and a radius enlarged by 1e-12 so
+// that rounding never puts a vertex outside it.
+std::pair<Vec2, double> bounding_disc(const Polygon& polygon) {
+  const Box box = bounding_box(polygon);
+  const Vec2 centre(0.5 * (box.xlo + box.xhi), 0.5 * (box.ylo + box.yhi));
+  double bound = 0.0;
+  for (const Vec2& v : polygon.vertices) bound = std::max(bound, (v - centre).norm());
+  return {centre, bound * (1 + 1e-12)};
+}
+
 }  // namespace
 
 GeneModel::GeneModel(const Problem& problem, const Options& options, double reach_margin)
@@ -60,20 +71,14 @@ GeneModel::GeneModel(const Problem& problem, const Options& options, double reac
     keep({i, 0, true, c.center, c.radius});
   }
   for (std::size_t i = 0; i < problem.world.polygons.size(); ++i) {
-    const Box box = bounding_box(problem.world.polygons[i]);
-    const Vec2 centre(0.5 * (box.xlo + box.xhi), 0.5 * (box.ylo + box.yhi));
-    double bound = 0.0;
-    for (const Vec2& v : problem.world.polygons[i].vertices) bound = std::max(bound, (v - centre).norm());
-    keep({0, i, false, centre, bound * (1 + 1e-12)});
+    const auto [centre, bound] = bounding_disc(problem.world.polygons[i]);
+    keep({0, i, false, centre, bound});
   }
   for (const auto& pieces : pieces_) {
     piece_discs_.emplace_back();
     for (const PreparedConvex& piece : pieces) {
-      const Box box = bounding_box(piece.polygon);
-      const Vec2 centre(0.5 * (box.xlo + box.xhi), 0.5 * (box.ylo + box.yhi));
-      double bound = 0.0;
-      for (const Vec2& v : piece.polygon.vertices) bound = std::max(bound, (v - centre).norm());
-      piece_discs_.back().push_back({centre, bound * (1 + 1e-12)});
+      const auto [centre, bound] = bounding_disc(piece.polygon);
+      piece_discs_.back().push_back({centre, bound});
     }
   }
   const int n = std::max(2, options.samples);

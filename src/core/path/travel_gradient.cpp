@@ -10,7 +10,7 @@ namespace {
 // with their weights and the slopes of the shapes there, which do not depend on the coefficients.
 struct SimpsonNodes {
   int intervals = -1;
-  std::vector<double> r, weight, s6, s7;
+  std::vector<double> r, weight, slope6, slope7;  // slope6 = s6'(r), slope7 = s7'(r)
 };
 
 const SimpsonNodes& nodes(int m) {
@@ -19,11 +19,12 @@ const SimpsonNodes& nodes(int m) {
   t = SimpsonNodes{m, {}, {}, {}, {}};
   const double h = 1.0 / m;
   auto add = [&](double r, double weight) {
-    // s6 = r^6 - 3r^5 + 3r^4 - r^3 and s7 = r^7 - 6r^5 + 8r^4 - 3r^3 (joint_polynomial).
+    // The derivatives of s6 = r^6 - 3r^5 + 3r^4 - r^3 and s7 = r^7 - 6r^5 + 8r^4 - 3r^3
+    // (joint_polynomial).
     const double r2 = r * r;
     t.r.push_back(r), t.weight.push_back(weight);
-    t.s6.push_back(r2 * (-3.0 + r * (12.0 + r * (-15.0 + 6.0 * r))));
-    t.s7.push_back(r2 * (-9.0 + r * (32.0 + r * (-30.0 + r * r * 7.0))));
+    t.slope6.push_back(r2 * (-3.0 + r * (12.0 + r * (-15.0 + 6.0 * r))));
+    t.slope7.push_back(r2 * (-9.0 + r * (32.0 + r * (-30.0 + r * r * 7.0))));
   };
   add(0.0, 1.0);
   add(1.0, 1.0);
@@ -53,8 +54,8 @@ TravelGradient travel_distance_gradient(const Coefficients& c, int intervals) {
   TravelGradient out;
   for (std::size_t j = 0; j < n; ++j) {
     out.distance += t.weight[j] * root[j];
-    out.d_a6 += slope[j] * t.s6[j];
-    out.d_a7 += slope[j] * t.s7[j];
+    out.d_a6 += slope[j] * t.slope6[j];
+    out.d_a7 += slope[j] * t.slope7[j];
   }
   out.distance = out.distance * h / 3.0;  // as travel_distance rounds it
   out.d_a6 *= h / 3.0;
