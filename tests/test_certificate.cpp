@@ -190,6 +190,53 @@ TEST(Certificate, VerdictOnlyDecidesTheSameLeavesInTheSameOrder) {
   for (int c : counts) EXPECT_GT(c, 5);  // each verdict met
 }
 
+// A verdict is the path's: any first partition ends in it, as the bisection splits every leaf
+// whose bound reaches an obstacle (the waypoint search's motion checks start from 4 leaves).
+// Random straight segments in joint space, as RRTConnect's motions are, and random polynomials.
+TEST(Certificate, AVerdictDoesNotDependOnTheFirstPartition) {
+  const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), step(-0.6, 0.6), gene(-5, 5),
+      coordinate(-1.3, 1.3), size(0.02, 0.15);
+  World world{.polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}}, .circles = {}};
+  for (int i = 0; i < 24; ++i) {
+    const Vec2 c(coordinate(rng), coordinate(rng));
+    if (c.norm() < 0.3) continue;  // keep the base free
+    if (i % 3)
+      world.circles.push_back({c, 0.3 * size(rng)});
+    else
+      world.polygons.push_back({{c, c + Vec2(size(rng), 0), c + Vec2(0, size(rng))}});
+  }
+  const WorldIndex index(world);
+  int counts[3] = {};
+  long fine = 0, coarse = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    JointPath path;
+    if (trial % 2) {
+      std::vector<double> genes(6);
+      for (double& g : genes) g = gene(rng);
+      path = JointPath::from_genes(start, goal, genes);
+    } else {
+      std::vector<Coefficients> rows;
+      for (int k = 0; k < 3; ++k) rows.push_back({angle(rng), step(rng), 0, 0, 0, 0, 0, 0});
+      path = JointPath::single(std::move(rows));
+    }
+    const Certificate a = certify_path(robot, index, path, {.verdict_only = true});
+    for (const int first : {1, 4, 13}) {
+      const Certificate b = certify_path(robot, index, path, {.initial_intervals = first, .verdict_only = true});
+      ASSERT_EQ(a.verdict, b.verdict) << trial << " from " << first;
+      if (first == 4) fine += a.intervals, coarse += b.intervals;
+    }
+    ++counts[static_cast<int>(a.verdict)];
+  }
+  std::cout << counts[0] << " proven, " << counts[1] << " violated, " << counts[2] << " undecided; " << fine
+            << " leaves from 100, " << coarse << " from 4\n";
+  EXPECT_GT(counts[0], 50);
+  EXPECT_GT(counts[1], 50);
+  EXPECT_EQ(counts[2], 0);
+  EXPECT_LT(coarse, fine / 2);
+}
+
 TEST(Certificate, VerdictsAgreeWithDenseSamplingOnRandomPaths) {
   const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
   const World world{

@@ -27,10 +27,18 @@ const ompl_boundary::Entry* ompl_module(std::string& why) {
 
 // Proof only: any positive clearance of the grown robot, undecided (so refused) at the deadline.
 // A motion check needs the verdict alone, so clearances are measured only as far as they decide it.
+// The verdict is the segment's, not the first partition's (the bisection splits every leaf whose
+// bound reaches an obstacle until a midpoint collides or every leaf is clear; only contact
+// narrower than min_width could tell partitions apart), so the first one is coarse: on five
+// random scenes that need pieces RRTConnect made the same checks with the same answers, examining
+// 4-20x fewer leaves than from the certificate's default 100 (docs/method.md).
+constexpr int kMotionLeaves = 4;
+
 CertificateOptions proof_only(const Deadline& deadline) {
   CertificateOptions o;
   o.verdict_only = true;  // and so an infinite tolerance
   o.deadline = &deadline;
+  o.initial_intervals = kMotionLeaves;
   return o;
 }
 
