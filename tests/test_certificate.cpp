@@ -146,25 +146,36 @@ TEST(Certificate, UndecidedWhenOutOfIntervals) {
   EXPECT_LE(c.clearance_lower, c.clearance_upper);
 }
 
+namespace {
+
+// Up to `count` small circles and triangles (two of three circles) in [-1.3, 1.3]^2, none
+// within 0.3 of the base.
+void scatter(World& world, int count, std::mt19937& rng) {
+  std::uniform_real_distribution<double> coordinate(-1.3, 1.3), size(0.02, 0.15);
+  for (int i = 0; i < count; ++i) {
+    const Vec2 c(coordinate(rng), coordinate(rng));
+    if (c.norm() < 0.3) continue;  // keep the base free
+    if (i % 3)
+      world.circles.push_back({c, 0.3 * size(rng)});
+    else
+      world.polygons.push_back({{c, c + Vec2(size(rng), 0), c + Vec2(0, size(rng))}});
+  }
+}
+
+}  // namespace
+
 // verdict_only measures a clearance only as far as its bound: the bisection must still split the
 // same leaves in the same order, so the verdict and the intervals examined are the full
 // certificate's, with or without a limit that leaves it undecided, scanned or indexed.
 TEST(Certificate, VerdictOnlyDecidesTheSameLeavesInTheSameOrder) {
   const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> gene(-20, 20), coordinate(-1.3, 1.3), size(0.02, 0.15);
+  std::uniform_real_distribution<double> gene(-20, 20);
   World sparse{
       .polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}, {{{-0.3, -0.9}, {0.3, -0.9}, {0.0, -0.6}}}},
       .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
   World dense = sparse;  // indexed: more than WorldIndex::kMinIndexed obstacles
-  for (int i = 0; i < 120; ++i) {
-    const Vec2 c(coordinate(rng), coordinate(rng));
-    if (c.norm() < 0.3) continue;  // keep the base free
-    if (i % 3)
-      dense.circles.push_back({c, 0.3 * size(rng)});
-    else
-      dense.polygons.push_back({{c, c + Vec2(size(rng), 0), c + Vec2(0, size(rng))}});
-  }
+  scatter(dense, 120, rng);
   int counts[3] = {};
   for (const World* world : {&sparse, &dense}) {
     const WorldIndex index(*world);
@@ -196,17 +207,9 @@ TEST(Certificate, VerdictOnlyDecidesTheSameLeavesInTheSameOrder) {
 TEST(Certificate, AVerdictDoesNotDependOnTheFirstPartition) {
   const Robot robot = arm({0.5, 0.4, 0.3}, 0.01);
   std::mt19937 rng(23);
-  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), step(-0.6, 0.6), gene(-5, 5),
-      coordinate(-1.3, 1.3), size(0.02, 0.15);
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), step(-0.6, 0.6), gene(-5, 5);
   World world{.polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}}, .circles = {}};
-  for (int i = 0; i < 24; ++i) {
-    const Vec2 c(coordinate(rng), coordinate(rng));
-    if (c.norm() < 0.3) continue;  // keep the base free
-    if (i % 3)
-      world.circles.push_back({c, 0.3 * size(rng)});
-    else
-      world.polygons.push_back({{c, c + Vec2(size(rng), 0), c + Vec2(0, size(rng))}});
-  }
+  scatter(world, 24, rng);
   const WorldIndex index(world);
   int counts[3] = {};
   long fine = 0, coarse = 0;
