@@ -159,3 +159,19 @@ TEST(PathEvaluator, AnAddedSampleCatchesAPathThatSlipsBetweenSamples) {
   }
   GTEST_SKIP() << "no chromosome slipped between the samples";
 }
+
+// The verdict alone (a coarse first partition, no witness) is certify_candidate's verdict: on
+// random chromosomes of a bundled scene, certified and refused.
+TEST(CandidateCertified, AgreesWithCertifyCandidate) {
+  const Scene s = bundled("paper_case_1");
+  const WorldIndex index(s.problem.world);
+  int certified = 0, refused = 0;
+  for (const auto& g : chromosomes(3, 3000, 13)) {
+    const JointPath path = JointPath::from_genes(s.problem.start, s.problem.goal, g);
+    const bool verdict = candidate_certified(s.problem, index, s.options, path);
+    ASSERT_EQ(verdict, certify_candidate(s.problem, index, s.options, path).certified);
+    ++(verdict ? certified : refused);
+  }
+  EXPECT_GT(certified, 20);
+  EXPECT_GT(refused, 20);
+}

@@ -88,6 +88,17 @@ CertificateOptions proof_only(const Deadline& deadline) {
   return o;
 }
 
+// The verdict alone, from a coarse first partition: a verdict is the path's, not the
+// partition's (the waypoint search's motion checks, waypoint_search.cpp), but the witness is
+// the first colliding midpoint found, so the searches that add it as a sample keep 100 leaves.
+CertificateOptions verdict_only(const Deadline& deadline) {
+  CertificateOptions o;
+  o.verdict_only = true;
+  o.initial_intervals = 4;
+  o.deadline = &deadline;
+  return o;
+}
+
 }  // namespace
 
 namespace {
@@ -130,8 +141,10 @@ CandidateCheck certify_candidate(const Problem& problem, const Options& options,
   return certify_candidate(problem, WorldIndex(problem.world), options, path, deadline);
 }
 
-CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
-                                 const JointPath& path, const Deadline& deadline) {
+namespace {
+
+CandidateCheck check_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
+                               const JointPath& path, const CertificateOptions& certificate) {
   CandidateCheck out;
   double worst = 0.0;
   for (int k = 0; k < path.dof(); ++k) {
@@ -141,11 +154,22 @@ CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world
     if (excess > worst) worst = excess, out.witness = at;
   }
   if (worst > 0) return out;
-  const Certificate cert =
-      certify_path(inflated(problem.robot, options.path.min_clearance), world, path, proof_only(deadline));
+  const Certificate cert = certify_path(inflated(problem.robot, options.path.min_clearance), world, path, certificate);
   out.certified = cert.verdict == Verdict::proven;
   out.witness = cert.witness;
   return out;
+}
+
+}  // namespace
+
+CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
+                                 const JointPath& path, const Deadline& deadline) {
+  return check_candidate(problem, world, options, path, proof_only(deadline));
+}
+
+bool candidate_certified(const Problem& problem, const WorldIndex& world, const Options& options, const JointPath& path,
+                         const Deadline& deadline) {
+  return check_candidate(problem, world, options, path, verdict_only(deadline)).certified;
 }
 
 namespace {

@@ -100,6 +100,10 @@ CandidateCheck certify_candidate(const Problem& problem, const Options& options,
 // The same with the problem's world indexed once by the caller.
 CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
                                  const JointPath& path, const Deadline& deadline = {});
+// certify_candidate's verdict alone, for callers that want no witness: the same verdict from
+// fewer leaves (path_search.cpp).
+bool candidate_certified(const Problem& problem, const WorldIndex& world, const Options& options, const JointPath& path,
+                         const Deadline& deadline = {});
 
 // True when every joint of `path` stays within its limits for all r (exact extrema).
 bool within_joint_limits(const Robot& robot, const JointPath& path);

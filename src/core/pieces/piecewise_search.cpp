@@ -92,7 +92,7 @@ Waypoints waypoints(const Problem& problem, const WorldIndex& index, const Optio
   for (std::size_t leg = 1; leg < stops.size(); ++leg) {
     const Configuration &a = stops[leg - 1], &b = stops[leg];
     if (a == b) continue;
-    if (certify_candidate(problem, index, roomy, segment_path(a, b), deadline).certified) {
+    if (candidate_certified(problem, index, roomy, segment_path(a, b), deadline)) {
       out.points.push_back(b);
       out.via.push_back(leg + 1 < stops.size());
       continue;
@@ -262,7 +262,7 @@ void respace(const Problem& problem, const WorldIndex& index, const Options& opt
       !(score(problem, path, options, deadline) < score(problem, out.path, options, deadline)) ||
       !(least_duration(problem.robot, path, options, deadline) <=
         least_duration(problem.robot, out.path, options, deadline)) ||
-      !certify_candidate(problem, index, options, path, deadline).certified)
+      !candidate_certified(problem, index, options, path, deadline))
     return;
   out.path = std::move(path);
   out.fitness = 1.0 / eq9(out.path, options.samples);
@@ -311,7 +311,7 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
     JointPath path = hermite_path(knots);
     ++out.ga.evaluations;
     if (!path_defect(path, problem.robot.dof()).empty() ||
-        !certify_candidate(problem, index, options, path, deadline).certified) {
+        !candidate_certified(problem, index, options, path, deadline)) {
       ++out.ga.rejected;
       out.ga.history.push_back(out.found ? out.fitness : 0.0);
       continue;
