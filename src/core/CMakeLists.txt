@@ -16,6 +16,7 @@ heptaplan_component(core
     model/joint_path.cpp
     pieces/hermite_path.cpp
     pieces/chain_family.cpp
+    pieces/fastest_knots.cpp
     pieces/piecewise_search.cpp
     pieces/waypoint_search.cpp
     modules/module_loader.cpp

@@ -28,13 +28,6 @@ constexpr double kJointBand = 0.3;        // rad: joint bounds within this go to
 constexpr double kClearanceDelta = 1e-3;  // clearance kept above the margin at the points, x the arm's reach
 constexpr double kClearanceBand = 0.05;   // triples within this above the target go to the solver, x reach
 
-// The exact least duration of a path (step 2's feasible set), +inf when it has none.
-double least_duration(const Problem& problem, const Options& options, const JointPath& path, const Deadline& deadline) {
-  const DurationProfile profile = duration_profile(problem.robot, path, options.samples, TorqueChecks::samples_only);
-  const DurationResult d = feasible_durations(problem.robot, profile, options, deadline);
-  return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
-}
-
 // Constraints on the genes alone at the checked points (the clearance), each value <= 0 where
 // it holds, with the gradient row-major [c * genes.size() + v].
 struct GeneConstraints {
@@ -231,7 +224,7 @@ struct ClearanceBlock {
 DurationPolish polish_duration(const Problem& problem, const Options& options, std::span<const double> genes,
                                const Deadline& deadline) {
   DurationPolish out;
-  out.start_duration = least_duration(problem, options, chromosome::decode(problem, genes), deadline);
+  out.start_duration = least_duration(problem.robot, chromosome::decode(problem, genes), options, deadline);
   out.duration = out.start_duration;
   if (!std::isfinite(out.start_duration)) return out;
 
@@ -257,7 +250,7 @@ DurationPolish polish_duration(const Problem& problem, const Options& options, s
       near.push_back(polished);  // the contacts of the failed answer join the constraints
       continue;
     }
-    const double duration = least_duration(problem, options, path, deadline);
+    const double duration = least_duration(problem.robot, path, options, deadline);
     if (duration < out.start_duration) out.improved = true, out.genes = polished, out.duration = duration;
     return out;
   }

@@ -4,6 +4,7 @@
 #include "core/model/world_index.hpp"
 #include "core/path/structured_search.hpp"
 #include "core/pieces/chain_family.hpp"
+#include "core/pieces/fastest_knots.hpp"
 #include "core/pieces/hermite_path.hpp"
 #include "core/pieces/waypoint_search.hpp"
 #include "core/timing/time_scaling.hpp"
@@ -176,13 +177,6 @@ double eq9(const JointPath& path, int samples) {
   return total;
 }
 
-// The least T at which the path meets every limit; infinite when none in the duration range.
-double least_duration(const Robot& robot, const JointPath& path, const Options& options, const Deadline& deadline) {
-  const DurationProfile profile = duration_profile(robot, path, options.samples, TorqueChecks::samples_only);
-  const DurationResult d = feasible_durations(robot, profile, options, deadline);
-  return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
-}
-
 // Knots respaced so that every piece gets the share of T it needs: a piece run on its own at
 // duration D (u = t / D) meets its limits from its own least D_p on, and in the chain it runs for
 // L_p T, so T = max_p D_p / L_p, least with L_p = D_p / sum D (then T = sum D). The chain's
@@ -242,6 +236,19 @@ void polish(const Problem& problem, const WorldIndex& index, const Options& opti
   out.ga.history.push_back(out.fitness);
 }
 
+// A chain's angles at its knots, and the knots' r from 0 to 1.
+std::pair<std::vector<Configuration>, std::vector<double>> points_and_knots(const JointPath& path) {
+  std::vector<Configuration> points;
+  for (const Knot& knot : knots_of(path)) {
+    points.emplace_back();
+    for (const KnotValue& v : knot.joints) points.back().push_back(v[0]);
+  }
+  std::vector<double> r{0.0};
+  for (double knot : path.knots()) r.push_back(knot);
+  r.push_back(1.0);
+  return {std::move(points), std::move(r)};
+}
+
 // The chain through the polished angles again, with the winning blend and its knots respaced
 // for those angles (respaced): the polish moves the waypoints but not the knots, and a piece it
 // lengthened needs more of T. Kept when certified, better for the objective and no slower; on 18
@@ -249,14 +256,7 @@ void polish(const Problem& problem, const WorldIndex& index, const Options& opti
 // (docs/method.md).
 void respace(const Problem& problem, const WorldIndex& index, const Options& options, double blend,
              PathSearchResult& out, const Deadline& deadline) {
-  std::vector<Configuration> points;
-  for (const Knot& knot : knots_of(out.path)) {
-    points.emplace_back();
-    for (const KnotValue& v : knot.joints) points.back().push_back(v[0]);
-  }
-  std::vector<double> r{0.0};
-  for (double knot : out.path.knots()) r.push_back(knot);
-  r.push_back(1.0);
+  const auto [points, r] = points_and_knots(out.path);
   JointPath path = chain(points, respaced(problem.robot, points, r, blend, options, deadline), blend);
   if (deadline.expired() || !path_defect(path, problem.robot.dof()).empty() ||
       !(score(problem, path, options, deadline) < score(problem, out.path, options, deadline)) ||
@@ -264,6 +264,29 @@ void respace(const Problem& problem, const WorldIndex& index, const Options& opt
         least_duration(problem.robot, out.path, options, deadline)) ||
       !candidate_certified(problem, index, options, path, deadline))
     return;
+  out.path = std::move(path);
+  out.fitness = 1.0 / eq9(out.path, options.samples);
+  out.ga.history.push_back(out.fitness);
+}
+
+// With `objective: time`, the chain through the same angles with the same blend, its knots
+// moved for the least T (fastest_knots.hpp) from where respace left them. Kept when certified
+// and faster. For Eq. 9 the knots are not moved: the spacing that shortens Eq. 9 most made T
+// 30-180% longer on the random scenes of docs/benchmarks-ompl.md (docs/method.md).
+void time_knots(const Problem& problem, const WorldIndex& index, const Options& options, double blend,
+                PathSearchResult& out, const Deadline& deadline) {
+  const auto [points, r] = points_and_knots(out.path);
+  const int dof = problem.robot.dof();
+  const ChainAt chain_at = [&points, blend, dof](const std::vector<double>& knots) -> std::optional<JointPath> {
+    JointPath path = chain(points, knots, blend);
+    if (!path_defect(path, dof).empty()) return std::nullopt;
+    return path;
+  };
+  const KnotMove move = fastest_knots(chain_at, r, problem.robot, options, deadline);
+  out.ga.evaluations += move.chains;
+  if (deadline.expired() || !(move.duration < least_duration(problem.robot, out.path, options, deadline))) return;
+  JointPath path = chain(points, move.r, blend);
+  if (!candidate_certified(problem, index, options, path, deadline)) return;
   out.path = std::move(path);
   out.fitness = 1.0 / eq9(out.path, options.samples);
   out.ga.history.push_back(out.fitness);
@@ -331,6 +354,8 @@ PathSearchResult piecewise_search(const Problem& problem, const Options& options
   }
   if (out.found) polish(problem, index, options, best_knots, way.via, best, out, deadline);
   if (out.found) respace(problem, index, options, out.ga.best.genes.front(), out, deadline);
+  if (out.found && options.objective == Objective::time)
+    time_knots(problem, index, options, out.ga.best.genes.front(), out, deadline);
   if (out.found) finish_path(problem, index, options, out, deadline);
   if (!out.found)
     out.waypoint_failure = "no chain through the " + std::to_string(way.points.size()) + " waypoints was certified";

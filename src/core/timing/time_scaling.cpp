@@ -264,6 +264,12 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   return uncertified();
 }
 
+double least_duration(const Robot& robot, const JointPath& path, const Options& options, const Deadline& deadline) {
+  const DurationProfile profile = duration_profile(robot, path, options.samples, TorqueChecks::samples_only);
+  const DurationResult d = feasible_durations(robot, profile, options, deadline);
+  return d.found ? d.feasible_min : std::numeric_limits<double>::infinity();
+}
+
 double least_duration_at_points(const Robot& robot, const DurationProfile& p, const Options& o) {
   const TorquePoints points = torque_points(p);
   const DurationResult out = duration_interval(kinematic_bound(robot, p),

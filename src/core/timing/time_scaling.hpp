@@ -66,6 +66,10 @@ struct DurationResult {
 DurationResult feasible_durations(const Robot& robot, const DurationProfile& profile, const Options& options,
                                   const Deadline& deadline = {});
 
+// The least T at which `path` meets every limit, certified (feasible_durations' feasible_min from
+// the samples alone); infinite when no T in duration_range is feasible.
+double least_duration(const Robot& robot, const JointPath& path, const Options& options, const Deadline& deadline = {});
+
 // feasible_durations' least T before the torque certificate's cuts: every kinematic limit
 // exactly, torque at the profile's points only. A lower bound on the certified least T, equal to
 // it wherever torque does not peak between the points; infinite when no T in duration_range is
