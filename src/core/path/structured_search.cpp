@@ -22,7 +22,7 @@ namespace {
 constexpr long kDefaultEvaluations = 300;  // the default budget, x kNoPathExtension while no path is found
 constexpr long kNoPathExtension = 8;       // without a certified path the search may spend this many budgets
 constexpr int kPatience = 3;               // certified starts in a row that improve nothing: converged
-constexpr int kRefinements = 8;            // certify, add the witness, solve again: at most this often
+constexpr int kRefinements = 16;           // certify, add the witness, solve again: at most this often
 constexpr int kRounds = 6;                 // phase 2's working-set rounds per refinement
 constexpr int kSolveEvaluations = 400;     // objective calls per NLopt solve
 // Phase 1 gives a start up once its worst deficit has not fallen by kStallGain in kStall
