@@ -7,6 +7,7 @@
 #include "core/path/pagmo_module.hpp"
 #include "core/path/path_search.hpp"
 #include "core/pieces/piecewise_search.hpp"
+#include "core/pieces/waypoint_search.hpp"
 #include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 
@@ -114,9 +115,15 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
 // most first tries that succeed end sooner and cost nothing (begun at once, it cost free space
 // 0.26 -> 0.38 ms). A begun search is cancelled where it is not needed, and always waited for:
 // a plan leaves nothing running when it returns. Taken before it began, it runs on the taker.
+// The first search for pieces in a process loads the OMPL module, ~5 ms that cannot be
+// interrupted and that a first try which then succeeds waits for: before it is loaded the head
+// start is kColdHeadStart (each `heptaplan plan` is such a process: with two threads paper
+// case 3 took 12.5 ms against 7.5 with one; 8.1 ms with this; docs/method.md).
 class PiecesBeside {
  public:
-  static constexpr double kHeadStart = 0.005;  // s
+  static constexpr double kHeadStart = 0.005;      // s, with the module loaded
+  static constexpr double kColdHeadStart = 0.015;  // s, before
+  static double head_start() { return waypoint_module_loaded() ? kHeadStart : kColdHeadStart; }
 
   PiecesBeside(const Problem& problem, const Options& options, const Deadline& deadline)
       : problem_(problem), options_(options), deadline_(deadline.remaining()) {}
@@ -168,7 +175,7 @@ PathSearchResult search_path_of_family(const Problem& problem, const Options& op
   std::optional<PiecesBeside> beside;
   if (pieces_may_follow && a_second_thread()) beside.emplace(problem, options, deadline);
   Deadline first_try = pieces_may_follow ? Deadline(deadline.remaining() / 2) : Deadline();
-  if (beside) first_try.set_alarm(PiecesBeside::kHeadStart, [&beside] { beside->begin(); });
+  if (beside) first_try.set_alarm(PiecesBeside::head_start(), [&beside] { beside->begin(); });
   PathSearchResult single = search_path(problem, options, pieces_may_follow ? first_try : deadline);
   single.single_cut_short = first_try.reached();  // also when it found a path: one it could not improve
   if (single.found || !pieces_may_follow || deadline.expired()) return single;

@@ -7,6 +7,7 @@
 #include "core/modules/module_loader.hpp"
 #include "core/pieces/ompl_boundary.hpp"
 
+#include <atomic>
 #include <chrono>
 
 namespace heptaplan {
@@ -14,11 +15,14 @@ namespace {
 
 constexpr const char* kFile = HEPTAPLAN_OMPL_FILE;  // heptaplan_ompl.so
 
+std::atomic<bool> module_loaded{false};
+
 // The module's entry, or null with where it was looked for in `why`. A failure is not kept.
 const ompl_boundary::Entry* ompl_module(std::string& why) {
   std::string report;
   const auto* entry = module_loader::load_entry<ompl_boundary::Entry>(
       kFile, "HEPTAPLAN_OMPL_MODULE", "heptaplan_ompl_entry", ompl_boundary::kVersion, ompl_boundary::layout(), report);
+  if (entry) module_loaded.store(true, std::memory_order_relaxed);
   if (!entry)
     why = std::string("the waypoint search runs in heptaplan's OMPL module, which could not be loaded; looked for:") +
           report + "\nInstall " + kFile + " in one of these places or set HEPTAPLAN_OMPL_MODULE to its path";
@@ -100,6 +104,8 @@ std::string defect(const Checks& checks, const Problem& problem, std::span<const
 }
 
 }  // namespace
+
+bool waypoint_module_loaded() { return module_loaded.load(std::memory_order_relaxed); }
 
 JointPath segment_path(std::span<const double> a, std::span<const double> b) {
   std::vector<Coefficients> rows;

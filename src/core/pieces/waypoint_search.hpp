@@ -42,6 +42,9 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
                               std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
                               const Deadline& deadline, long max_checks = 0);
 
+// Whether this process has loaded the OMPL module already (the first waypoint search loads it).
+bool waypoint_module_loaded();
+
 // The straight segment from a to b as a one-piece path (theta(r) = a + (b - a) r), as certified.
 JointPath segment_path(std::span<const double> a, std::span<const double> b);
 
