@@ -22,8 +22,9 @@ const ompl_boundary::Entry* ompl_module(std::string& why) {
   std::string report;
   const auto* entry = module_loader::load_entry<ompl_boundary::Entry>(
       kFile, "HEPTAPLAN_OMPL_MODULE", "heptaplan_ompl_entry", ompl_boundary::kVersion, ompl_boundary::layout(), report);
-  if (entry) module_loaded.store(true, std::memory_order_relaxed);
-  if (!entry)
+  if (entry)
+    module_loaded.store(true, std::memory_order_relaxed);
+  else
     why = std::string("the waypoint search runs in heptaplan's OMPL module, which could not be loaded; looked for:") +
           report + "\nInstall " + kFile + " in one of these places or set HEPTAPLAN_OMPL_MODULE to its path";
   return entry;
