@@ -2,6 +2,7 @@
 // data and lengths; a random C3 chain passes path_defect, agrees with itself across knots, and
 // its exact peaks and ranges bound dense sampling tightly; path_defect names each malformed
 // tiling; the one-piece path is the paper's polynomial.
+#include "core/math/polynomial.hpp"
 #include "core/pieces/hermite_path.hpp"
 #include "heptaplan/joint_path.hpp"
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace heptaplan;
 
@@ -144,4 +146,33 @@ TEST(PathDefect, NamesEveryMalformedTiling) {
   nan.pieces[0].joints[0][5] = NAN;
   EXPECT_NE(path_defect(nan, 2).find("non-finite"), std::string::npos);
   EXPECT_NE(path_defect(JointPath{}, 2), "");
+}
+
+// A straight piece's peaks skip the root cascade (the waypoint search certifies thousands of
+// segments): the same numbers, to the bit, as the cascade's extrema of its derivatives, for
+// slopes of either sign and zero, alone and as one piece of a chain.
+TEST(PiecewisePath, PeaksOfAStraightPieceAreTheCascadesToTheBit) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double slope = trial % 10 == 0 ? 0.0 : u(rng);
+    const Coefficients line{u(rng), slope, 0, 0, 0, 0, 0, 0};
+    const double length = trial % 2 ? 1.0 : 0.25 + 0.5 * (u(rng) + 3) / 6;
+    JointPath p;
+    p.pieces.push_back({0.0, length, {line}});
+    if (length < 1.0) p.pieces.push_back({length, 1.0, {Coefficients{0.1, 0.2, 0.3, -0.4, 0.5, -0.6, 0.7, -0.8}}});
+    for (int first = 0; first <= 3; ++first)
+      for (int last = first; last <= 3; ++last) {
+        std::vector<double> expected(static_cast<std::size_t>(last - first + 1), 0.0);
+        for (const PathPiece& piece : p.pieces) {
+          const Coefficients& c = piece.joints[0];
+          const auto extrema =
+              polynomial::extrema_of_derivatives(std::vector<double>(c.begin(), c.end()), first, last, 0.0, 1.0);
+          for (std::size_t i = 0; i < expected.size(); ++i)
+            expected[i] = std::max(expected[i], std::max(std::abs(extrema[i].first), std::abs(extrema[i].second)) *
+                                                    std::pow(piece.end - piece.begin, -(first + static_cast<int>(i))));
+        }
+        EXPECT_EQ(p.peaks(0, first, last), expected) << trial << " " << first << ".." << last;
+      }
+  }
 }

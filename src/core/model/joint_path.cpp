@@ -105,6 +105,12 @@ std::vector<double> JointPath::peaks(int joint, int first, int last) const {
   std::vector<double> best(static_cast<std::size_t>(last - first + 1), 0.0);
   for (const PathPiece& p : pieces) {
     const Coefficients& c = p.joints[static_cast<std::size_t>(joint)];
+    // A straight piece (each motion the waypoint search checks is one): its slope is c[1] and
+    // every higher derivative 0 for all u, as the cascade finds them, without its allocations.
+    if (first >= 1 && std::all_of(c.begin() + 2, c.end(), [](double x) { return x == 0.0; })) {
+      if (first == 1) best[0] = std::max(best[0], std::abs(c[1]) * chain(p, 1));
+      continue;
+    }
     const auto extrema =
         polynomial::extrema_of_derivatives(std::vector<double>(c.begin(), c.end()), first, last, 0.0, 1.0);
     for (std::size_t i = 0; i < best.size(); ++i) {
