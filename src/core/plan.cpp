@@ -118,7 +118,7 @@ PathSearchResult polish_for_time(const Problem& problem, const Options& options,
 // The first search for pieces in a process loads the OMPL module, ~5 ms that cannot be
 // interrupted and that a first try which then succeeds waits for: before it is loaded the head
 // start is kColdHeadStart (each `heptaplan plan` is such a process: with two threads paper
-// case 3 took 12.5 ms against 7.5 with one; 8.1 ms with this; docs/method.md).
+// case 3 took 12.5 ms against 7.5 with one; 7.8 ms with this; docs/method.md).
 class PiecesBeside {
  public:
   static constexpr double kHeadStart = 0.005;      // s, with the module loaded

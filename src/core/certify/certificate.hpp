@@ -23,6 +23,23 @@ struct CertificateOptions {
   bool verdict_only = false;
 };
 
+// A check that wants the verdict alone (a motion of the waypoint search, a chain of pieces):
+// verdict_only, undecided (so refused) at the deadline, from 4 first leaves. The verdict is the
+// path's, not the first partition's: the bisection splits every leaf whose bound reaches an
+// obstacle until a midpoint collides or every leaf is clear, so only contact narrower than
+// min_width could tell partitions apart (tests/test_certificate.cpp). On five random scenes
+// that need pieces RRTConnect made the same checks with the same answers, examining 4-20x fewer
+// leaves than from 100 (docs/method.md). The witness is then the first colliding midpoint
+// found, which depends on the partition: a search that adds it as a sample keeps 100 leaves.
+inline constexpr int kVerdictLeaves = 4;
+inline CertificateOptions verdict_check(const Deadline& deadline) {
+  CertificateOptions o;
+  o.initial_intervals = kVerdictLeaves;
+  o.deadline = &deadline;
+  o.verdict_only = true;
+  return o;
+}
+
 struct Certificate {
   // proven: the arm keeps a positive clearance for all r in [0, 1]; violated: at r = witness
   // the arm touches or enters an obstacle; undecided: treat as not collision-free.

@@ -88,17 +88,6 @@ CertificateOptions proof_only(const Deadline& deadline) {
   return o;
 }
 
-// The verdict alone, from a coarse first partition: a verdict is the path's, not the
-// partition's (the waypoint search's motion checks, waypoint_search.cpp), but the witness is
-// the first colliding midpoint found, so the searches that add it as a sample keep 100 leaves.
-CertificateOptions verdict_only(const Deadline& deadline) {
-  CertificateOptions o;
-  o.verdict_only = true;
-  o.initial_intervals = 4;
-  o.deadline = &deadline;
-  return o;
-}
-
 }  // namespace
 
 namespace {
@@ -169,7 +158,7 @@ CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world
 
 bool candidate_certified(const Problem& problem, const WorldIndex& world, const Options& options, const JointPath& path,
                          const Deadline& deadline) {
-  return check_candidate(problem, world, options, path, verdict_only(deadline)).certified;
+  return check_candidate(problem, world, options, path, verdict_check(deadline)).certified;
 }
 
 namespace {

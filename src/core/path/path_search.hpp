@@ -101,7 +101,7 @@ CandidateCheck certify_candidate(const Problem& problem, const Options& options,
 CandidateCheck certify_candidate(const Problem& problem, const WorldIndex& world, const Options& options,
                                  const JointPath& path, const Deadline& deadline = {});
 // certify_candidate's verdict alone, for callers that want no witness: the same verdict from
-// fewer leaves (path_search.cpp).
+// fewer leaves (verdict_check, certificate.hpp).
 bool candidate_certified(const Problem& problem, const WorldIndex& world, const Options& options, const JointPath& path,
                          const Deadline& deadline = {});
 

@@ -25,7 +25,8 @@ struct KnotMove {
   long chains = 0;        // chains built and timed
 };
 
-// Each piece's share of r may grow or shrink by up to e^kShareRange times its given share.
+// Each piece's length relative to the first piece's may grow or shrink by up to e^kShareRange
+// times its given ratio.
 inline constexpr double kShareRange = 1.0;
 inline constexpr long kKnotEvaluations = 100;  // chains timed at most
 

@@ -272,7 +272,7 @@ void respace(const Problem& problem, const WorldIndex& index, const Options& opt
 // With `objective: time`, the chain through the same angles with the same blend, its knots
 // moved for the least T (fastest_knots.hpp) from where respace left them. Kept when certified
 // and faster. For Eq. 9 the knots are not moved: the spacing that shortens Eq. 9 most made T
-// 30-180% longer on the random scenes of docs/benchmarks-ompl.md (docs/method.md).
+// 29-180% longer on the random scenes of docs/benchmarks-ompl.md (docs/method.md).
 void time_knots(const Problem& problem, const WorldIndex& index, const Options& options, double blend,
                 PathSearchResult& out, const Deadline& deadline) {
   const auto [points, r] = points_and_knots(out.path);

@@ -30,23 +30,6 @@ const ompl_boundary::Entry* ompl_module(std::string& why) {
   return entry;
 }
 
-// Proof only: any positive clearance of the grown robot, undecided (so refused) at the deadline.
-// A motion check needs the verdict alone, so clearances are measured only as far as they decide it.
-// The verdict is the segment's, not the first partition's (the bisection splits every leaf whose
-// bound reaches an obstacle until a midpoint collides or every leaf is clear; only contact
-// narrower than min_width could tell partitions apart), so the first one is coarse: on five
-// random scenes that need pieces RRTConnect made the same checks with the same answers, examining
-// 4-20x fewer leaves than from the certificate's default 100 (docs/method.md).
-constexpr int kMotionLeaves = 4;
-
-CertificateOptions proof_only(const Deadline& deadline) {
-  CertificateOptions o;
-  o.verdict_only = true;  // and so an infinite tolerance
-  o.deadline = &deadline;
-  o.initial_intervals = kMotionLeaves;
-  return o;
-}
-
 // What the callbacks see.
 struct Checks {
   const Robot& grown;
@@ -139,7 +122,7 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
   if (!module) return finish();
 
   const Robot grown = inflated(problem.robot, margin);
-  const CertificateOptions certify = proof_only(deadline);
+  const CertificateOptions certify = verdict_check(deadline);  // the grown robot's, so any positive clearance
   Checks checks{grown, world, certify, deadline, dof, out.waypoints};
   std::vector<double> low, high;
   for (const Link& link : problem.robot.links) {
