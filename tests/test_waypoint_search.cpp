@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -129,6 +130,29 @@ TEST(WaypointSearch, TheSameSeedGivesTheSameWaypoints) {
     ways.insert(other.waypoints);
   }
   std::cout << ways.size() << " different ways from 5 seeds\n";
+}
+
+// RRTConnect's steps are at most its range, so its raw path has at least 1 + |goal - start| /
+// range states; OMPL's default range is a fifth of the joint box's diagonal.
+TEST(WaypointSearch, ARangeShareShortensRrtConnectsSteps) {
+  const Problem p = paper_case_1();
+  double diagonal = 0.0, move = 0.0;
+  for (std::size_t k = 0; k < p.start.size(); ++k) {
+    const Link& link = p.robot.links[k];
+    diagonal += (link.joint_max - link.joint_min) * (link.joint_max - link.joint_min);
+    move += (p.goal[k] - p.start[k]) * (p.goal[k] - p.start[k]);
+  }
+  const double range = 0.2 * std::sqrt(diagonal), distance = std::sqrt(move);
+  const WaypointSearch plain = find_waypoints(p, p.start, p.goal, 0.0, 7, 10.0, Deadline());
+  const WaypointSearch full = find_waypoints(p, p.start, p.goal, 0.0, 7, 10.0, Deadline(), 0, 1.0);
+  EXPECT_EQ(full.waypoints, plain.waypoints) << "share 1 is OMPL's default range";
+  for (const double share : {1.0, 0.2, 0.05}) {
+    const WaypointSearch s = find_waypoints(p, p.start, p.goal, 0.0, 7, 10.0, Deadline(), 0, share);
+    expect_certified_way(p, s, 0.0);
+    EXPECT_GE(static_cast<double>(s.raw_states), 1 + distance / (share * range)) << "share " << share;
+  }
+  const WaypointSearch shortest = find_waypoints(p, p.start, p.goal, 0.0, 7, 10.0, Deadline(), 0, 0.05);
+  EXPECT_GT(shortest.raw_states, 3 * plain.raw_states) << "a twentieth of the range takes many more steps";
 }
 
 TEST(WaypointSearch, AnEnclosedGoalIsNotFoundWithinTheTimeLimit) {

@@ -26,6 +26,7 @@ struct Query {
   std::uint64_t seed = 0;    // the same seed and checks give the same waypoints
   double max_seconds = 0.0;  // for RRTConnect's search (the simplification is bounded in steps)
   long max_checks = 0;       // RRTConnect's search stops after this many motion checks (0: no bound)
+  double range_share = 1.0;  // RRTConnect's range, as a share of OMPL's default for the box
   void* context = nullptr;   // handed back to every callback
   // Nonzero when the robot at q (dof angles) is collision-free.
   int (*state_valid)(const double* q, void* context) = nullptr;
@@ -49,7 +50,7 @@ struct Answer {
 using Find = void (*)(const Query&, Answer&);
 
 // Bumped whenever anything in this header changes meaning.
-inline constexpr int kVersion = 2;
+inline constexpr int kVersion = 3;
 
 // The layout both sides must agree on: the sizes of the types that cross.
 using Layout = std::array<std::size_t, 2>;

@@ -109,8 +109,10 @@ void find(const Query& query, Answer& answer) {
     goal[k] = query.to[k];
   }
   setup.setStartAndGoalStates(start, goal);
-  setup.setPlanner(std::make_shared<og::RRTConnect>(si));
-  setup.setup();
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  setup.setPlanner(planner);
+  setup.setup();  // sets OMPL's default range, a fifth of the box's diagonal
+  planner->setRange(query.range_share * planner->getRange());
 
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(query.max_seconds);
   const ob::PlannerTerminationCondition ptc([&] {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 
 namespace heptaplan {
 namespace {
@@ -42,6 +43,11 @@ constexpr double kWaypointSeconds = 5.0;
 constexpr double kRoomySeconds = 0.5;
 constexpr long kRoomyChecks = 2000;
 constexpr int kWaysPerLeg = 4;  // RRTConnect runs (seeds) per leg, the fastest way kept
+// The search at the bare margin (bare_waypoints): its first bound on motion checks, and the
+// shorter range it alternates with OMPL's default.
+constexpr long kFirstChecks = 4000;
+constexpr double kShortRange = 0.3;
+constexpr int kMaxBareRuns = 40;  // a cap that keeps the doubling bound far from overflow
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // Mixes of even knot spacing into the time-proportional one, tried until the chain's knots meet
@@ -72,6 +78,32 @@ double rest_to_rest(const Robot& robot, const std::vector<Configuration>& points
   double total = 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) total += rest_to_rest(robot, points[i - 1], points[i]);
   return total;
+}
+
+// RRTConnect at the bare margin, restarted from a new seed with a bound on its motion checks
+// that doubles every second run, alternately at OMPL's default range (from kFirstChecks) and at
+// kShortRange of it (half as many checks), until a way is found or `seconds` are spent. Where
+// no way with room exists its checks to a way are heavy-tailed, and which range finds one
+// sooner depends on the scene: random-s1-0021 needs a median 444,641 checks at the default
+// range and 9,563 at 0.3 of it, random-s11-0013 52,589 and none in 10 s (docs/method.md).
+WaypointSearch bare_waypoints(const Problem& problem, const WorldIndex& index, std::span<const double> a,
+                              std::span<const double> b, double margin, std::uint64_t seed, double seconds,
+                              const Deadline& deadline) {
+  const auto begin = std::chrono::steady_clock::now();
+  long checks = 0;
+  for (int run = 0;; ++run) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const bool shorter = run % 2 == 1;
+    const long bound = (kFirstChecks << (run / 2)) / (shorter ? 2 : 1);
+    WaypointSearch found = find_waypoints(problem, index, a, b, margin, run == 0 ? seed : mix(seed, 1000 + run),
+                                          std::max(0.0, seconds - spent), deadline, bound, shorter ? kShortRange : 1.0);
+    const bool stopped_early = found.motion_checks < bound;  // at an invalid end, or out of time
+    checks += found.motion_checks;
+    found.motion_checks = checks;
+    found.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (found.found || stopped_early || deadline.expired() || found.seconds >= seconds || run >= kMaxBareRuns)
+      return found;
+  }
 }
 
 struct Waypoints {
@@ -113,7 +145,7 @@ Waypoints waypoints(const Problem& problem, const WorldIndex& index, const Optio
         found = std::move(other);
     }
     if (!found.found && !deadline.expired())
-      found = find_waypoints(problem, index, a, b, options.path.min_clearance, seed, std::max(0.0, seconds - spent),
+      found = bare_waypoints(problem, index, a, b, options.path.min_clearance, seed, std::max(0.0, seconds - spent),
                              deadline);
     if (!found.found) {
       out.failure = "leg " + std::to_string(leg) + " of " + std::to_string(stops.size() - 1) + ": " + found.why;

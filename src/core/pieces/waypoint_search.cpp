@@ -99,13 +99,14 @@ JointPath segment_path(std::span<const double> a, std::span<const double> b) {
 
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
                               double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline,
-                              long max_checks) {
-  return find_waypoints(problem, WorldIndex(problem.world), from, to, margin, seed, max_seconds, deadline, max_checks);
+                              long max_checks, double range_share) {
+  return find_waypoints(problem, WorldIndex(problem.world), from, to, margin, seed, max_seconds, deadline, max_checks,
+                        range_share);
 }
 
 WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, std::span<const double> from,
                               std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
-                              const Deadline& deadline, long max_checks) {
+                              const Deadline& deadline, long max_checks, double range_share) {
   const auto begin = std::chrono::steady_clock::now();
   WaypointSearch out;
   const auto finish = [&] {
@@ -146,6 +147,7 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
   query.seed = seed;
   query.max_seconds = max_seconds;
   query.max_checks = max_checks;
+  query.range_share = range_share;
   query.context = &checks;
   query.state_valid = &state_valid;
   query.motion_valid = &motion_valid;
@@ -154,6 +156,7 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
   ompl_boundary::Answer answer;
   module->find(query, answer);
   out.motion_checks = answer.motion_checks;
+  out.raw_states = answer.raw_states;
   if (answer.status != ompl_boundary::found) {
     out.why = status_text(answer, deadline);
     return finish();

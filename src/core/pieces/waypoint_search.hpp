@@ -21,6 +21,7 @@ struct WaypointSearch {
   std::vector<std::vector<double>> waypoints;  // start first, goal last (joint angles), simplified
   double seconds = 0.0;                        // wall time spent
   long motion_checks = 0;                      // segments certified for RRTConnect and the simplifier
+  long raw_states = 0;                         // of RRTConnect's path before simplification
   std::string why;  // when not found: what happened (time out, invalid start, module missing...)
 };
 
@@ -31,16 +32,17 @@ struct WaypointSearch {
 // the same checks, and every returned segment is certified again. The same inputs give the same
 // waypoints (OMPL seeded from `seed`) unless the time runs out. Stops after `max_seconds` of
 // search, after `max_checks` motion checks when it is positive (a bound that, unlike the time,
-// gives the same result on every machine), or at the deadline. Start and goal are checked first:
+// gives the same result on every machine), or at the deadline. RRTConnect's range is
+// `range_share` times OMPL's default (a fifth of the joint box's diagonal). Start and goal are checked first:
 // an end the grown robot collides at is reported at once. Never throws for a missing module:
 // `why` names where it looked.
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
                               double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline,
-                              long max_checks = 0);
+                              long max_checks = 0, double range_share = 1.0);
 // The same with the problem's world indexed once by the caller.
 WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, std::span<const double> from,
                               std::span<const double> to, double margin, std::uint64_t seed, double max_seconds,
-                              const Deadline& deadline, long max_checks = 0);
+                              const Deadline& deadline, long max_checks = 0, double range_share = 1.0);
 
 // Whether this process has loaded the OMPL module already (the first waypoint search loads it).
 bool waypoint_module_loaded();
