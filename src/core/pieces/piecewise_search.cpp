@@ -43,11 +43,10 @@ constexpr double kWaypointSeconds = 5.0;
 constexpr double kRoomySeconds = 0.5;
 constexpr long kRoomyChecks = 2000;
 constexpr int kWaysPerLeg = 4;  // RRTConnect runs (seeds) per leg, the fastest way kept
-// The search at the bare margin (bare_waypoints): its first bound on motion checks, and the
-// shorter range it alternates with OMPL's default.
-constexpr long kFirstChecks = 4000;
+// The search at the bare margin (bare_waypoints) tries a shorter range first, this share of
+// OMPL's default, for at most this many motion checks.
 constexpr double kShortRange = 0.3;
-constexpr int kMaxBareRuns = 40;  // a cap that keeps the doubling bound far from overflow
+constexpr long kShortChecks = 16000;
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // Mixes of even knot spacing into the time-proportional one, tried until the chain's knots meet
@@ -80,30 +79,24 @@ double rest_to_rest(const Robot& robot, const std::vector<Configuration>& points
   return total;
 }
 
-// RRTConnect at the bare margin, restarted from a new seed with a bound on its motion checks
-// that doubles every second run, alternately at OMPL's default range (from kFirstChecks) and at
-// kShortRange of it (half as many checks), until a way is found or `seconds` are spent. Where
-// no way with room exists its checks to a way are heavy-tailed, and which range finds one
-// sooner depends on the scene: random-s1-0021 needs a median 444,641 checks at the default
-// range and 9,563 at 0.3 of it, random-s11-0013 52,589 and none in 10 s (docs/method.md).
+// RRTConnect at the bare margin: first at kShortRange of OMPL's default range (a fifth of the
+// joint box's diagonal) for at most kShortChecks motion checks, then at the default range with
+// the leg's own seed for what is left of `seconds`. Which range finds a way sooner depends on the
+// scene: random-s1-0021 needs a median 444,641 checks at the default range and 9,563 at 0.3 of
+// it, random-s11-0013 52,589 and none in 10 s (docs/method.md).
 WaypointSearch bare_waypoints(const Problem& problem, const WorldIndex& index, std::span<const double> a,
                               std::span<const double> b, double margin, std::uint64_t seed, double seconds,
                               const Deadline& deadline) {
   const auto begin = std::chrono::steady_clock::now();
-  long checks = 0;
-  for (int run = 0;; ++run) {
-    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    const bool shorter = run % 2 == 1;
-    const long bound = (kFirstChecks << (run / 2)) / (shorter ? 2 : 1);
-    WaypointSearch found = find_waypoints(problem, index, a, b, margin, run == 0 ? seed : mix(seed, 1000 + run),
-                                          std::max(0.0, seconds - spent), deadline, bound, shorter ? kShortRange : 1.0);
-    const bool stopped_early = found.motion_checks < bound;  // at an invalid end, or out of time
-    checks += found.motion_checks;
-    found.motion_checks = checks;
-    found.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    if (found.found || stopped_early || deadline.expired() || found.seconds >= seconds || run >= kMaxBareRuns)
-      return found;
-  }
+  const WaypointSearch shorter =
+      find_waypoints(problem, index, a, b, margin, mix(seed, -1), seconds, deadline, kShortChecks, kShortRange);
+  // Found, or stopped before its bound: at an invalid end, or out of time.
+  if (shorter.found || shorter.motion_checks < kShortChecks || deadline.expired()) return shorter;
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  WaypointSearch found = find_waypoints(problem, index, a, b, margin, seed, std::max(0.0, seconds - spent), deadline);
+  found.motion_checks += shorter.motion_checks;
+  found.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return found;
 }
 
 struct Waypoints {
