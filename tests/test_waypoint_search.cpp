@@ -155,6 +155,21 @@ TEST(WaypointSearch, ARangeShareShortensRrtConnectsSteps) {
   EXPECT_GT(shortest.raw_states, 3 * plain.raw_states) << "a twentieth of the range takes many more steps";
 }
 
+// valid_checks counts the motion checks that found the motion valid: all of them in free space,
+// fewer where the goal is walled in (every way to it is blocked).
+TEST(WaypointSearch, CountsTheMotionsRrtConnectFoundValid) {
+  const Problem free = two_links(World{});
+  const WaypointSearch open = find_waypoints(free, free.start, free.goal, 0.0, 1, 10.0, Deadline());
+  ASSERT_TRUE(open.found) << open.why;
+  EXPECT_GT(open.valid_checks, 0);
+  EXPECT_EQ(open.valid_checks, open.motion_checks) << "nothing to hit";
+  const Problem walled = goal_enclosed();
+  const WaypointSearch closed = find_waypoints(walled, walled.start, walled.goal, 0.0, 1, 1e6, Deadline(), 300);
+  ASSERT_FALSE(closed.found);
+  EXPECT_GT(closed.valid_checks, 0) << "the start's side is open";
+  EXPECT_LT(closed.valid_checks, closed.motion_checks);
+}
+
 TEST(WaypointSearch, AnEnclosedGoalIsNotFoundWithinTheTimeLimit) {
   const Problem p = goal_enclosed();
   ASSERT_FALSE(arm_collides(p.robot, p.world, p.start));

@@ -44,6 +44,7 @@ struct Answer {
   int status = failed;
   long raw_states = 0;     // of RRTConnect's path, before simplification
   long motion_checks = 0;  // motion_valid calls
+  long valid_checks = 0;   // of which found the motion valid
   char message[256] = {};  // OMPL's status, when not found
 };
 

@@ -121,6 +121,7 @@ void find(const Query& query, Answer& answer) {
   });
   const ob::PlannerStatus status = setup.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    answer.valid_checks = si->getMotionValidator()->getValidMotionCount();
     // RRTConnect's approximate solution is what it has when the time runs out.
     const bool out_of_time = status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
     answer.status = status == ob::PlannerStatus::INVALID_START  ? invalid_start
@@ -133,6 +134,7 @@ void find(const Query& query, Answer& answer) {
   og::PathGeometric path = setup.getSolutionPath();
   answer.raw_states = static_cast<long>(path.getStateCount());
   simplify(path, si, query);
+  answer.valid_checks = si->getMotionValidator()->getValidMotionCount();
   for (std::size_t i = 0; i < path.getStateCount(); ++i) query.waypoint(values(path.getState(i)), query.context);
   answer.status = found;
 }

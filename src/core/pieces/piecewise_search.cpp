@@ -43,10 +43,13 @@ constexpr double kWaypointSeconds = 5.0;
 constexpr double kRoomySeconds = 0.5;
 constexpr long kRoomyChecks = 2000;
 constexpr int kWaysPerLeg = 4;  // RRTConnect runs (seeds) per leg, the fastest way kept
-// The search at the bare margin (bare_waypoints) tries a shorter range first, this share of
-// OMPL's default, for at most this many motion checks.
+// The search at the bare margin (bare_waypoints): the motion checks of its brief first run, the
+// share of them found valid below which the space counts as crowded, and the share of OMPL's
+// default range it then goes on with. Measured valid shares after 4,000 checks: constricted-10
+// 0.03-0.3%, random-s1-0021 3-5%, random-s11-0013 18%, random-s1-0039 25%, -0019 28%.
+constexpr long kBriefChecks = 4000;
+constexpr double kCrowded = 0.1;
 constexpr double kShortRange = 0.3;
-constexpr long kShortChecks = 16000;
 // Velocity scales at the waypoints, tried in turn; 0 stops at each (the straight segments).
 constexpr double kBlends[] = {1.0, 0.75, 0.5, 0.35, 0.2, 0.1, 0.0};
 // Mixes of even knot spacing into the time-proportional one, tried until the chain's knots meet
@@ -79,22 +82,25 @@ double rest_to_rest(const Robot& robot, const std::vector<Configuration>& points
   return total;
 }
 
-// RRTConnect at the bare margin: first at kShortRange of OMPL's default range (a fifth of the
-// joint box's diagonal) for at most kShortChecks motion checks, then at the default range with
-// the leg's own seed for what is left of `seconds`. Which range finds a way sooner depends on the
-// scene: random-s1-0021 needs a median 444,641 checks at the default range and 9,563 at 0.3 of
-// it, random-s11-0013 52,589 and none in 10 s (docs/method.md).
+// RRTConnect at the bare margin: a brief run at OMPL's default range (a fifth of the joint box's
+// diagonal); if it finds no way, the rest of `seconds` at the default range from the same seed
+// (so the brief run's checks are repeated, and the way found is the one a single run finds),
+// unless fewer than kCrowded of the brief run's motions were valid: then at kShortRange of it.
+// Long steps mostly fail there, and a shorter range finds a way sooner (docs/method.md:
+// random-s1-0021, 3-5% valid, needs a median 444,641 checks at the default range and 9,563 at
+// 0.3 of it; random-s11-0013, 18% valid, 52,589 and none in 10 s).
 WaypointSearch bare_waypoints(const Problem& problem, const WorldIndex& index, std::span<const double> a,
                               std::span<const double> b, double margin, std::uint64_t seed, double seconds,
                               const Deadline& deadline) {
   const auto begin = std::chrono::steady_clock::now();
-  const WaypointSearch shorter =
-      find_waypoints(problem, index, a, b, margin, mix(seed, -1), seconds, deadline, kShortChecks, kShortRange);
+  const WaypointSearch brief = find_waypoints(problem, index, a, b, margin, seed, seconds, deadline, kBriefChecks);
   // Found, or stopped before its bound: at an invalid end, or out of time.
-  if (shorter.found || shorter.motion_checks < kShortChecks || deadline.expired()) return shorter;
+  if (brief.found || brief.motion_checks < kBriefChecks || deadline.expired()) return brief;
+  const bool crowded = static_cast<double>(brief.valid_checks) < kCrowded * static_cast<double>(brief.motion_checks);
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  WaypointSearch found = find_waypoints(problem, index, a, b, margin, seed, std::max(0.0, seconds - spent), deadline);
-  found.motion_checks += shorter.motion_checks;
+  WaypointSearch found = find_waypoints(problem, index, a, b, margin, crowded ? mix(seed, -1) : seed,
+                                        std::max(0.0, seconds - spent), deadline, 0, crowded ? kShortRange : 1.0);
+  found.motion_checks += brief.motion_checks;
   found.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return found;
 }

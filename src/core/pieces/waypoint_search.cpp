@@ -157,6 +157,7 @@ WaypointSearch find_waypoints(const Problem& problem, const WorldIndex& world, s
   module->find(query, answer);
   out.motion_checks = answer.motion_checks;
   out.raw_states = answer.raw_states;
+  out.valid_checks = answer.valid_checks;
   if (answer.status != ompl_boundary::found) {
     out.why = status_text(answer, deadline);
     return finish();

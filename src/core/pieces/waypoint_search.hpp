@@ -22,6 +22,7 @@ struct WaypointSearch {
   double seconds = 0.0;                        // wall time spent
   long motion_checks = 0;                      // segments certified for RRTConnect and the simplifier
   long raw_states = 0;                         // of RRTConnect's path before simplification
+  long valid_checks = 0;                       // of the motion checks, those that found the motion valid
   std::string why;  // when not found: what happened (time out, invalid start, module missing...)
 };
 
