@@ -54,6 +54,40 @@ TEST(HermiteRow, MeetsBothEndsToTheThirdDerivative) {
   }
 }
 
+// A chain at rest at every knot (the straight segments between waypoints): each row is the
+// smoothstep times its move, and its derivatives at the knots must come out exactly zero, or
+// the jerk's rounding, divided by the length cubed, breaks formats.md's 1e-9 on short pieces.
+TEST(HermiteRow, AChainAtRestAtItsKnotsIsExactlyStillThere) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> angle(-6.0, 6.0), length(0.001, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Knot> knots;
+    double r = 0.0;
+    const int pieces = 2 + trial % 12;
+    std::vector<double> lengths;
+    for (int i = 0; i < pieces; ++i) lengths.push_back(length(rng)), r += lengths.back();
+    double at = 0.0;
+    for (int i = 0; i <= pieces; ++i) {
+      Knot k{i == pieces ? 1.0 : at / r, {}};
+      for (int j = 0; j < 3; ++j) k.joints.push_back({angle(rng), 0.0, 0.0, 0.0});
+      knots.push_back(k);
+      if (i < pieces) at += lengths[static_cast<std::size_t>(i)];
+    }
+    const JointPath p = hermite_path(knots);
+    ASSERT_EQ(path_defect(p, 3), "") << trial;
+    for (const PathPiece& piece : p.pieces)
+      for (std::size_t j = 0; j < 3; ++j)
+        for (int d = 1; d <= 3; ++d) {
+          const JointPath alone = JointPath::single({piece.joints[j]});
+          EXPECT_EQ(alone.value(0, 0.0, d), 0.0) << trial;
+          EXPECT_EQ(alone.value(0, 1.0, d), 0.0) << trial;
+        }
+    for (std::size_t i = 0; i < knots.size(); ++i)  // the angles, to well within the tolerance
+      for (int j = 0; j < 3; ++j)
+        EXPECT_NEAR(p.value(j, knots[i].r, 0), knots[i].joints[static_cast<std::size_t>(j)][0], 1e-10);
+  }
+}
+
 TEST(PiecewisePath, ARandomChainIsC3AndValid) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 100; ++trial) {
