@@ -31,6 +31,15 @@ bool at_rest(const KnotValue& v) { return v[1] == 0.0 && v[2] == 0.0 && v[3] == 
 }  // namespace
 
 Coefficients hermite_row(const KnotValue& from, const KnotValue& to, double length) {
+  // At rest at both ends the row is the move times 35, -84, 70, -20 (the smoothstep). With the
+  // move rounded to 39 significant bits every product and sum in its derivatives at u = 0 and 1
+  // is exact in double: a chain that stops at its knots meets formats.md's 1e-9 on d3theta/dr3
+  // there however short its pieces (otherwise a sum of terms up to 8,400 times the move that
+  // cancel, divided by the length cubed; docs/method.md). The end angle moves by < 2e-12 of the move.
+  if (at_rest(from) && at_rest(to)) {
+    const double move = to_39_bits(to[0] - from[0]);
+    return Coefficients{from[0], 0, 0, 0, 35 * move, -84 * move, 70 * move, -20 * move};
+  }
   // In u the d-th derivative is length^d times the one in r.
   const double l2 = length * length, l3 = l2 * length;
   const double a[4] = {from[0], from[1] * length, from[2] * l2, from[3] * l3};
@@ -42,15 +51,6 @@ Coefficients hermite_row(const KnotValue& from, const KnotValue& to, double leng
   c[3] = a[3] / 6;
   // What c0..c3 contribute at u = 1 to each derivative.
   // The angle as a difference, so that its size does not cost the derivatives digits.
-  // At rest at both ends the row is the move times 35, -84, 70, -20 (the smoothstep). With the
-  // move rounded to 39 significant bits every product and sum in its derivatives at u = 0 and 1
-  // is exact in double: a chain that stops at its knots meets formats.md's 1e-9 on
-  // d3theta/dr3 there however short its pieces (a sum of terms up to 8,400 times the move that
-  // cancel, divided by the length cubed; docs/method.md). The end angle moves by < 2e-12 of the move.
-  if (at_rest(from) && at_rest(to)) {
-    const double move = to_39_bits(b[0] - a[0]);
-    return Coefficients{a[0], 0, 0, 0, 35 * move, -84 * move, 70 * move, -20 * move};
-  }
   const Eigen::Vector4d rest(b[0] - a[0] - (c[1] + c[2] + c[3]), b[1] - (c[1] + 2 * c[2] + 3 * c[3]),
                              b[2] - (2 * c[2] + 6 * c[3]), b[3] - 6 * c[3]);
   const Eigen::Vector4d high = upper_inverse() * rest;

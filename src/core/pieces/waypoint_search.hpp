@@ -34,9 +34,9 @@ struct WaypointSearch {
 // waypoints (OMPL seeded from `seed`) unless the time runs out. Stops after `max_seconds` of
 // search, after `max_checks` motion checks when it is positive (a bound that, unlike the time,
 // gives the same result on every machine), or at the deadline. RRTConnect's range is
-// `range_share` times OMPL's default (a fifth of the joint box's diagonal). Start and goal are checked first:
-// an end the grown robot collides at is reported at once. Never throws for a missing module:
-// `why` names where it looked.
+// `range_share` times OMPL's default (a fifth of the joint box's diagonal). Start and goal are
+// checked first: an end the grown robot collides at is reported at once. Never throws for a
+// missing module: `why` names where it looked.
 WaypointSearch find_waypoints(const Problem& problem, std::span<const double> from, std::span<const double> to,
                               double margin, std::uint64_t seed, double max_seconds, const Deadline& deadline,
                               long max_checks = 0, double range_share = 1.0);
