@@ -1,13 +1,15 @@
 // Every gradient the structured path search uses, against central finite differences at random
 // configurations: link clearances to discs, convex and non-convex polygons (apart, nearly
 // touching and overlapping), the arm's Jacobian, and Eq. 9's distance over the free coefficients;
-// and the linear path families the searches read paths through (the chromosome's and a chain's).
+// and the linear path families the searches read paths through (the chromosome's and a chain's),
+// and the scaled genes phase 2 steps in (gene_scaling.hpp).
 // A difference quotient straddling a kink of the function (where one-sided quotients disagree)
 // is not a test of the gradient; such draws are counted and must stay rare.
 #include "core/model/arm_jacobian.hpp"
 #include "core/model/clearance_gradient.hpp"
 #include "core/model/geometry_queries.hpp"
 #include "core/path/gene_model.hpp"
+#include "core/path/gene_scaling.hpp"
 #include "core/path/linear_family.hpp"
 #include "core/path/path_search.hpp"
 #include "core/path/travel_gradient.hpp"
@@ -605,3 +607,67 @@ TEST(GeneModel, ChainClearancesAndPenaltyMatchDifferences) {
 }
 
 }  // namespace
+
+// Eq. 9's Hessian over the scaled genes u (g = M u), by second differences of the family's own
+// distance, where every joint stands still (start = goal, genes zero): the identity.
+void expect_identity_hessian_where_still(const LinearFamily& family) {
+  const GeneScaling scaling(family);
+  const std::size_t n = family.genes();
+  auto f = [&](const std::vector<double>& u) {
+    std::vector<double> g(n);
+    scaling.to_genes(u, g);
+    return family.distance(g, {});
+  };
+  const double h = 1e-3;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<double> pp(n, 0.0), pm(n, 0.0), mp(n, 0.0), mm(n, 0.0);
+      pp[i] += h, pp[j] += h, pm[i] += h, pm[j] -= h, mp[i] -= h, mp[j] += h, mm[i] -= h, mm[j] -= h;
+      const double second = (f(pp) - f(pm) - f(mp) + f(mm)) / (4 * h * h);
+      EXPECT_NEAR(second, i == j ? 1.0 : 0.0, 2e-3) << "u " << i << ", " << j;
+    }
+}
+
+TEST(GeneScaling, MakesEq9sHessianTheIdentityWhereTheJointsStandStill) {
+  Problem problem = crowded_problem(3);
+  problem.goal = problem.start;
+  Options options;
+  expect_identity_hessian_where_still(*chromosome_family(problem, options));
+  // A chain at rest at three angles: its genes move the interior knots' angles and derivatives.
+  for (std::size_t free = 1; free <= 4; ++free) {
+    std::vector<Knot> knots;
+    for (double r : {0.0, 0.3, 0.55, 1.0}) knots.push_back({r, {{0.4, 0, 0, 0}, {1.1, 0, 0, 0}}});
+    expect_identity_hessian_where_still(*chain_family(knots, 201, free));
+  }
+}
+
+TEST(GeneScaling, MapsGenesRowsAndTheGeneRangeAsOneLinearMap) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Problem problem = crowded_problem(3);
+  const Options options;
+  const auto chromosome = chromosome_family(problem, options);
+  const auto chain = chain_family(random_chain(problem, rng, 2), 101, 3);
+  for (const LinearFamily* family : {chromosome.get(), chain.get()}) {
+    const GeneScaling scaling(*family);
+    const std::size_t n = family->genes();
+    ASSERT_EQ(scaling.genes(), n);
+    std::vector<double> x(n), g(n), back(n), a(n), du(n);
+    for (double& v : x) v = u(rng);
+    for (double& v : a) v = u(rng);
+    scaling.to_genes(x, g);
+    scaling.to_scaled(g, back);
+    for (std::size_t j = 0; j < n; ++j) EXPECT_NEAR(back[j], x[j], 1e-9 * (1 + std::abs(x[j])));
+    // A linear function a . g of the genes, read over u: (a M) . u.
+    scaling.row_to_scaled(a, du);
+    double over_g = 0.0, over_u = 0.0;
+    for (std::size_t j = 0; j < n; ++j) over_g += a[j] * g[j], over_u += du[j] * x[j];
+    EXPECT_NEAR(over_u, over_g, 1e-9 * (1 + std::abs(over_g)));
+    for (std::size_t j = 0; j < n; ++j) {
+      scaling.gene_row(j, du);
+      double gj = 0.0;
+      for (std::size_t c = 0; c < n; ++c) gj += du[c] * x[c];
+      EXPECT_NEAR(gj, g[j], 1e-9 * (1 + std::abs(g[j])));
+    }
+  }
+}

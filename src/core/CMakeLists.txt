@@ -29,6 +29,7 @@ heptaplan_component(core
     path/duration_polish.cpp
     path/linear_family.cpp
     path/gene_model.cpp
+    path/gene_scaling.cpp
     path/structured_search.cpp
     path/travel_gradient.cpp
     timing/time_scaling.cpp

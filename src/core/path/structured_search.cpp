@@ -4,6 +4,7 @@
 #include "core/model/arm_reach.hpp"
 #include "core/path/feasibility.hpp"
 #include "core/path/gene_model.hpp"
+#include "core/path/gene_scaling.hpp"
 #include "core/path/linear_family.hpp"
 
 #include <nlopt.h>
@@ -110,6 +111,7 @@ class Search {
         polish_(family != nullptr),
         model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_,
                polish_ ? std::move(family) : chromosome_family(problem, options), caps_.empty() ? 0 : 3),
+        scaling_(model_.family()),
         index_(world),
         n_(model_.genes()),
         budget_(options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations),
@@ -317,64 +319,127 @@ class Search {
         }
   }
 
-  // One solve of phase 2 over the working set; empty when it ends in error.
+  // One solve of phase 2 over the working set; empty when it ends in error. SLSQP steps in the
+  // scaled genes u (gene_scaling.hpp), with the gene range as 2n linear constraints on them.
   std::vector<double> solve(const std::vector<double>& x, const std::vector<GeneModel::Triple>& triples,
                             const std::vector<JointBound>& bounds) {
+    const auto m = static_cast<unsigned>(triples.size() + bounds.size());
+    // Without constraints in the working set the bounded problem needs no SLSQP (whose dense
+    // quadratic subproblems dominate the time at 100 links): L-BFGS, in the genes.
+    if (m == 0) return descend_distance(x);
     struct Data {
       Search* self;
       nlopt_opt opt;
       const std::vector<GeneModel::Triple>* triples;
       const std::vector<JointBound>* bounds;
+      std::vector<double> genes, row, jacobian;  // g = M u, and a gradient and m rows over g
     };
-    // Without constraints in the working set the bounded problem needs no SLSQP (whose dense
-    // quadratic subproblems dominate the time at 100 links): L-BFGS.
-    const auto m = static_cast<unsigned>(triples.size() + bounds.size());
-    Solver solver(m > 0 ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, static_cast<unsigned>(n_));
-    Data data{this, solver.get(), &triples, &bounds};
+    Solver solver(NLOPT_LD_SLSQP, static_cast<unsigned>(n_));
+    Data data{this,
+              solver.get(),
+              &triples,
+              &bounds,
+              std::vector<double>(n_),
+              std::vector<double>(n_),
+              std::vector<double>(std::size_t{m} * n_)};
+    auto objective = [](unsigned n, const double* u, double* grad, void* p) {
+      auto& d = *static_cast<Data*>(p);
+      Search& s = *d.self;
+      ++s.evaluations_;
+      if (s.out_of_time()) nlopt_force_stop(d.opt);
+      s.scaling_.to_genes({u, n}, d.genes);
+      const double value = s.model_.distance(d.genes, grad ? std::span<double>(d.row) : std::span<double>());
+      if (grad) s.scaling_.row_to_scaled(d.row, {grad, n});
+      return value;
+    };
+    // c <= 0: target - clearance for the triples, theta - max or min - theta for the bounds, then
+    // g_j - gene_max and gene_min - g_j.
+    auto constraints = [](unsigned m, double* result, unsigned n, const double* u, double* grad, void* p) {
+      auto& d = *static_cast<Data*>(p);
+      const Search& s = *d.self;
+      s.scaling_.to_genes({u, n}, d.genes);
+      const std::size_t rows = d.triples->size() + d.bounds->size();
+      s.working_set_constraints(d.genes, *d.triples, *d.bounds, result, grad ? d.jacobian.data() : nullptr);
+      if (grad)
+        for (std::size_t row = 0; row < rows; ++row)
+          s.scaling_.row_to_scaled({d.jacobian.data() + row * n, n}, {grad + row * n, n});
+      const double lo = s.model_.family().gene_min(), hi = s.model_.family().gene_max();
+      for (std::size_t j = 0; j < n; ++j) {
+        result[rows + 2 * j] = d.genes[j] - hi;
+        result[rows + 2 * j + 1] = lo - d.genes[j];
+        if (!grad) continue;
+        double* up = grad + (rows + 2 * j) * n;
+        double* down = up + n;
+        s.scaling_.gene_row(j, {up, n});
+        for (std::size_t c = 0; c < n; ++c) down[c] = -up[c];
+      }
+      (void)m;
+    };
+    nlopt_set_maxeval(solver.get(), kSolveEvaluations);
+    nlopt_set_xtol_rel(solver.get(), polish_ ? kPolishTolerance : 1e-10);
+    nlopt_set_ftol_rel(solver.get(), polish_ ? kPolishTolerance : 1e-12);
+    nlopt_set_min_objective(solver.get(), objective, &data);
+    const unsigned total = m + 2 * static_cast<unsigned>(n_);
+    const std::vector<double> tolerance(total, 1e-10);
+    nlopt_add_inequality_mconstraint(solver.get(), total, constraints, &data, tolerance.data());
+    std::vector<double> u(n_), y(n_);
+    scaling_.to_scaled(x, u);
+    double value = 0.0;
+    const nlopt_result r = nlopt_optimize(solver.get(), u.data(), &value);
+    if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED) return {};
+    scaling_.to_genes(u, y);
+    // Within the constraints' tolerance of the range is not in it.
+    for (double& g : y) g = std::clamp(g, model_.family().gene_min(), model_.family().gene_max());
+    return y;
+  }
+
+  // Phase 2 with nothing in the working set: the shortest path in the gene range.
+  std::vector<double> descend_distance(const std::vector<double>& x) {
+    struct Data {
+      Search* self;
+      nlopt_opt opt;
+    };
+    Solver solver(NLOPT_LD_LBFGS, static_cast<unsigned>(n_));
+    Data data{this, solver.get()};
     auto objective = [](unsigned n, const double* x, double* grad, void* p) {
       auto& d = *static_cast<Data*>(p);
       ++d.self->evaluations_;
       if (d.self->out_of_time()) nlopt_force_stop(d.opt);
       return d.self->model_.distance({x, n}, {grad, grad ? n : 0u});
     };
-    // c <= 0: target - clearance for the triples, then theta - max or min - theta.
-    auto constraints = [](unsigned m, double* result, unsigned n, const double* x, double* grad, void* p) {
-      auto& d = *static_cast<Data*>(p);
-      const Search& s = *d.self;
-      const std::span<const double> genes(x, n);
-      const std::size_t count = d.triples->size();
-      s.model_.clearances(genes, *d.triples, {result, count}, {grad, grad ? count * n : 0u});
-      for (std::size_t row = 0; row < count; ++row) {
-        result[row] = s.target() - result[row];
-        if (grad)
-          for (unsigned j = 0; j < n; ++j) grad[row * n + j] = -grad[row * n + j];
-      }
-      std::size_t row = count;
-      for (const JointBound& b : *d.bounds) {
-        const double q = s.model_.derivative(genes, b.sample, b.joint, b.derivative);
-        result[row] = b.upper ? q - s.limit(b) : s.limit(b) - q;
-        if (grad) {
-          std::fill(grad + row * n, grad + (row + 1) * n, 0.0);
-          const ShapeRow& shapes = s.model_.shapes(b.sample, b.derivative);
-          const double sign = b.upper ? 1.0 : -1.0;
-          double* g = grad + row * n + b.joint * s.model_.family().genes_per_joint() + shapes.first;
-          for (std::size_t j = 0; j < shapes.count; ++j) g[j] = sign * shapes.value[j];
-        }
-        ++row;
-      }
-      (void)m;
-    };
     configure(solver.get());
     nlopt_set_min_objective(solver.get(), objective, &data);
-    if (m > 0) {
-      const std::vector<double> tolerance(m, 1e-10);
-      nlopt_add_inequality_mconstraint(solver.get(), m, constraints, &data, tolerance.data());
-    }
     std::vector<double> y = x;
     double value = 0.0;
     const nlopt_result r = nlopt_optimize(solver.get(), y.data(), &value);
     if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED) return {};
     return y;
+  }
+
+  // The working set's constraints at the genes, c <= 0 (see solve), and their rows over the
+  // genes into jacobian when not null.
+  void working_set_constraints(std::span<const double> genes, const std::vector<GeneModel::Triple>& triples,
+                               const std::vector<JointBound>& bounds, double* result, double* jacobian) const {
+    const std::size_t n = n_, count = triples.size();
+    model_.clearances(genes, triples, {result, count}, {jacobian, jacobian ? count * n : 0u});
+    for (std::size_t row = 0; row < count; ++row) {
+      result[row] = target() - result[row];
+      if (jacobian)
+        for (std::size_t j = 0; j < n; ++j) jacobian[row * n + j] = -jacobian[row * n + j];
+    }
+    std::size_t row = count;
+    for (const JointBound& b : bounds) {
+      const double q = model_.derivative(genes, b.sample, b.joint, b.derivative);
+      result[row] = b.upper ? q - limit(b) : limit(b) - q;
+      if (jacobian) {
+        std::fill(jacobian + row * n, jacobian + (row + 1) * n, 0.0);
+        const ShapeRow& shapes = model_.shapes(b.sample, b.derivative);
+        const double sign = b.upper ? 1.0 : -1.0;
+        double* g = jacobian + row * n + b.joint * model_.family().genes_per_joint() + shapes.first;
+        for (std::size_t j = 0; j < shapes.count; ++j) g[j] = sign * shapes.value[j];
+      }
+      ++row;
+    }
   }
 
   // feasibility.hpp's measure of the candidate with the least deficit seen, for a search
@@ -391,6 +456,7 @@ class Search {
   double reach_;
   bool polish_;
   GeneModel model_;
+  GeneScaling scaling_;
   WorldIndex index_;
   std::size_t n_;
   long budget_;
