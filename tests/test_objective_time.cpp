@@ -79,6 +79,21 @@ TEST(ObjectiveTime, ReshapesTheFreeSpacePathForAShorterDuration) {
   EXPECT_EQ(from_genes.joints(), time.path.path->joints());
 }
 
+// Among obstacles the polished path grazes a corner between its checked points again and again:
+// on paper case 3, seeds 2 and 3, the certificate found contact 4 and 5 times before a faster
+// path was certified (measured: T 3.57 -> 2.87 s and 3.67 -> 2.61 s). With 4 refinements, as
+// until 2026-12-25, neither got faster.
+TEST(ObjectiveTime, KeepsRefiningUntilAFasterPathIsCertified) {
+  for (std::uint64_t seed : {2, 3}) {
+    const Scene length_scene = bundled("paper_case_3", seed, Objective::length);
+    const Scene time_scene = bundled("paper_case_3", seed, Objective::time);
+    const Result length = plan(length_scene.problem, length_scene.options);
+    const Result time = plan(time_scene.problem, time_scene.options);
+    ASSERT_TRUE(length.success() && time.success()) << "seed " << seed;
+    EXPECT_LT(time.trajectory->duration(), 0.9 * length.trajectory->duration()) << "seed " << seed;
+  }
+}
+
 TEST(ObjectiveTime, NeedsTheExactDurationSearch) {
   Scene s = bundled("free_space", 1, Objective::time);
   s.options.duration.search = DurationSearch::ga;
