@@ -254,9 +254,13 @@ class Search {
     return true;
   }
 
-  void configure(nlopt_opt opt) const {
-    nlopt_set_lower_bounds1(opt, model_.family().gene_min());
-    nlopt_set_upper_bounds1(opt, model_.family().gene_max());
+  // The budget and tolerances of one NLopt solve, and the gene range as bounds unless the solve
+  // is over scaled genes (which take it as constraints).
+  void configure(nlopt_opt opt, bool bounded = true) const {
+    if (bounded) {
+      nlopt_set_lower_bounds1(opt, model_.family().gene_min());
+      nlopt_set_upper_bounds1(opt, model_.family().gene_max());
+    }
     nlopt_set_maxeval(opt, kSolveEvaluations);
     nlopt_set_xtol_rel(opt, polish_ ? kPolishTolerance : 1e-10);
     nlopt_set_ftol_rel(opt, polish_ ? kPolishTolerance : 1e-12);
@@ -375,9 +379,7 @@ class Search {
       }
       (void)m;
     };
-    nlopt_set_maxeval(solver.get(), kSolveEvaluations);
-    nlopt_set_xtol_rel(solver.get(), polish_ ? kPolishTolerance : 1e-10);
-    nlopt_set_ftol_rel(solver.get(), polish_ ? kPolishTolerance : 1e-12);
+    configure(solver.get(), false);
     nlopt_set_min_objective(solver.get(), objective, &data);
     const unsigned total = m + 2 * static_cast<unsigned>(n_);
     const std::vector<double> tolerance(total, 1e-10);
