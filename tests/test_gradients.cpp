@@ -608,6 +608,8 @@ TEST(GeneModel, ChainClearancesAndPenaltyMatchDifferences) {
 
 }  // namespace
 
+namespace {
+
 // Eq. 9's Hessian over the scaled genes u (g = M u), by second differences of the family's own
 // distance, where every joint stands still (start = goal, genes zero): the identity.
 void expect_identity_hessian_where_still(const LinearFamily& family) {
@@ -628,12 +630,15 @@ void expect_identity_hessian_where_still(const LinearFamily& family) {
     }
 }
 
+}  // namespace
+
 TEST(GeneScaling, MakesEq9sHessianTheIdentityWhereTheJointsStandStill) {
   Problem problem = crowded_problem(3);
   problem.goal = problem.start;
   Options options;
   expect_identity_hessian_where_still(*chromosome_family(problem, options));
-  // A chain at rest at three angles: its genes move the interior knots' angles and derivatives.
+  // A chain standing still, every knot at the same two angles: its genes move the two interior
+  // knots' angles and derivatives.
   for (std::size_t free = 1; free <= 4; ++free) {
     std::vector<Knot> knots;
     for (double r : {0.0, 0.3, 0.55, 1.0}) knots.push_back({r, {{0.4, 0, 0, 0}, {1.1, 0, 0, 0}}});
