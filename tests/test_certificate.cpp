@@ -137,6 +137,28 @@ TEST(Certificate, LooseToleranceNeedsFewerIntervals) {
   EXPECT_GT(loose.clearance_lower, 0.0);
 }
 
+// A relative tolerance stops once the bound is within that share of the smallest clearance
+// measured, says so in `tolerance`, and stays a lower bound of the true minimum; an absolute
+// tolerance above it wins.
+TEST(Certificate, RelativeToleranceIsAShareOfTheClearance) {
+  const Robot robot = arm({0.5, 0.4, 0.3}, 0.02);
+  const World world{.polygons = {{{{0.6, -0.6}, {0.8, -0.6}, {0.8, -0.4}, {0.6, -0.4}}}},
+                    .circles = {Circle{{1.15, 0.0}, 0.1}, Circle{{0.55, 1.2}, 0.1}}};
+  const JointPath path = JointPath::from_genes(start, goal, genes);
+  const auto [truth, at] = sampled_minimum(robot, world, path);
+  const Certificate tight = certify_path(robot, world, path, {.tolerance = 1e-4});
+  const Certificate share = certify_path(robot, world, path, {.tolerance = 1e-4, .relative_tolerance = 0.02});
+  ASSERT_EQ(share.verdict, Verdict::proven);
+  EXPECT_GT(0.02 * share.clearance_upper, 1e-4);  // the share is the looser of the two here
+  EXPECT_EQ(share.tolerance, 0.02 * share.clearance_upper);
+  EXPECT_LE(share.clearance_lower, truth);
+  EXPECT_GE(share.clearance_lower, share.clearance_upper - share.tolerance);
+  EXPECT_LT(share.intervals, tight.intervals);  // it did stop earlier
+  EXPECT_EQ(tight.tolerance, 1e-4);
+  const Certificate absolute = certify_path(robot, world, path, {.tolerance = 1.0, .relative_tolerance = 0.02});
+  EXPECT_EQ(absolute.tolerance, 1.0);
+}
+
 TEST(Certificate, UndecidedWhenOutOfIntervals) {
   const Robot robot = arm({1});
   const JointPath path = JointPath::single({joint_polynomial(0.0, 3.0, 0.0, 0.0)});

@@ -140,8 +140,8 @@ TEST(ResultIo, AClaimTheFileOmitsFailsItsCheck) {
   }
 }
 
-// The claimed clearance is a certified lower bound within certificate.tolerance (1e-4 m by
-// default, 1e-6 m in the paper's mode). verify refuses a claim above the true minimum, even one
+// The claimed clearance is a certified lower bound within certificate.tolerance (by default
+// 1e-4 m or 0.5% of the clearance, whichever is looser; 1e-6 m in the paper's mode). verify refuses a claim above the true minimum, even one
 // below every sampled clearance, and one further below it than the stated tolerance.
 TEST(ResultIo, TheClearanceClaimIsALowerBoundWithinItsTolerance) {
   const Scene s = load_scene(HEPTAPLAN_SOURCE_DIR "/examples/paper_case_1.yaml");

@@ -481,10 +481,15 @@ def check_success(scene, res, outdir):
         if margin > 0:
             report(best >= margin and claimed is not None and float(claimed) >= margin, "min_clearance kept",
                    f"sampled minimum {best:.9g} m and claimed {claimed!r} must be >= planner.min_clearance {margin:g} m")
-        ok = claimed is not None and best - 1e-3 <= float(claimed) <= best + 1e-6
+        # A lower bound within the tolerance the result states, which may not exceed 1 mm or 1% of
+        # the clearance (heptaplan's: 1e-4 m or 0.5%; 1e-6 m in the paper's mode).
+        tolerance = float(res.get("certificate", {}).get("tolerance", 1e-3))
+        loosest = max(1e-3, 0.01 * best)
+        ok = claimed is not None and tolerance <= loosest and best - tolerance - 1e-6 <= float(claimed) <= best + 1e-6
         report(ok, "claimed clearance", f"claimed {claimed!r} vs sampled minimum {best:.9g}, "
-               f"claimed - measured = {float(claimed or 0) - best:.2e} m (must be <= +1e-6 and >= -1e-3: "
-               f"sampling only overestimates the true minimum)")
+               f"claimed - measured = {float(claimed or 0) - best:.2e} m (must be <= +1e-6 and >= -{tolerance:.3g} "
+               f"- 1e-6, the stated certificate.tolerance, itself <= {loosest:.3g}: sampling only overestimates "
+               f"the true minimum)")
 
     # Path fitness: composite Simpson on 20000 intervals in all, per piece (the integrand is
     # smooth within each; error << 1e-4).

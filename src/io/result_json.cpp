@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -366,8 +367,11 @@ void read_rest(const JsonReader& in, const json& j, Result& r) {
       r.certificates.intervals = in.integer<long>(*v, "certificate.intervals", 0, std::numeric_limits<long>::max());
     if (const json* v = in.find(*c, "tolerance")) {
       r.certificates.tolerance = in.number(*v, "certificate.tolerance");
-      if (!(r.certificates.tolerance >= 0 && r.certificates.tolerance <= 1e-3))
-        in.fail("certificate.tolerance", "expected a number in [0, 0.001] (m)");
+      // The planner's are 1e-6 m, or 1e-4 m or 0.5% of the clearance: a claim looser than 1 mm
+      // or 1% would make verify's check of the clearance vacuous.
+      const double clearance = r.certificates.clearance ? std::abs(*r.certificates.clearance) : 0.0;
+      if (!(r.certificates.tolerance >= 0 && r.certificates.tolerance <= std::max(1e-3, 0.01 * clearance)))
+        in.fail("certificate.tolerance", "expected a number in [0, max(0.001, 1% of clearance)] (m)");
     }
   }
   if (const json* v = in.find(j, "time_limit_reached")) r.time_limit_reached = in.boolean(*v, "time_limit_reached");

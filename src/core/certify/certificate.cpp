@@ -108,15 +108,19 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
   };
   // Once the weakest leaf is positive and within tolerance of the measured minimum, every
   // other leaf is at least as good.
+  // The leaves examined grow as 1 / tolerance where the clearance stays near its minimum over a
+  // stretch of r (the bound's slack is linear in a leaf's width), hence the relative tolerance.
+  auto allowed = [&] { return std::max(tolerance, options.relative_tolerance * cert.clearance_upper); };
   auto settle = [&](const BisectionLeaf& weakest) {
     cert.clearance_lower = weakest.key;
-    return weakest.key > 0 && weakest.key >= cert.clearance_upper - tolerance ? Verdict::proven : Verdict::undecided;
+    return weakest.key > 0 && weakest.key >= cert.clearance_upper - allowed() ? Verdict::proven : Verdict::undecided;
   };
   const BisectionLimits limits{options.max_intervals, options.min_width, options.deadline};
   const Bisection<BisectionLeaf> bisection =
       best_first_bisection<BisectionLeaf>(0.0, 1.0, options.initial_intervals, limits, examine, settle);
   cert.verdict = bisection.verdict;
   cert.intervals = bisection.examined;
+  if (cert.verdict == Verdict::proven) cert.tolerance = allowed();
   if (cert.verdict == Verdict::violated) {
     // Distances are >= 0, so no clearance is below minus the largest link radius.
     double radius = 0.0;

@@ -13,7 +13,11 @@ namespace heptaplan {
 struct CertificateOptions {
   int initial_intervals = 100;  // the first partition of [0, 1]
   double tolerance = 1e-6;      // m: how tight the certified clearance must be
-  double min_width = 1e-9;      // narrowest sub-interval before giving up (undecided)
+  // ... or this share of the smallest clearance measured, where that is looser: a bound within
+  // 0.5% of a 0.25 m clearance says as much to a user as one within 1e-4 m, for a fraction of
+  // the intervals (certificate.cpp).
+  double relative_tolerance = 0.0;
+  double min_width = 1e-9;  // narrowest sub-interval before giving up (undecided)
   long max_intervals = 2'000'000;
   const Deadline* deadline = nullptr;  // undecided once it expires (checked every 256 intervals)
   // Only the verdict and `intervals` are wanted, as with an infinite tolerance (which it implies):
@@ -49,8 +53,10 @@ struct Certificate {
   double clearance_lower = 0.0;
   double clearance_upper = 0.0;  // smallest clearance actually measured, at r = witness
   double witness = 0.0;
-  long intervals = 0;      // sub-intervals examined
-  double tolerance = 0.0;  // m: CertificateOptions::tolerance, the one it was tightened to
+  long intervals = 0;  // sub-intervals examined
+  // m: the larger of CertificateOptions::tolerance and relative_tolerance x clearance_upper,
+  // the one it was tightened to
+  double tolerance = 0.0;
 };
 
 // Bounds how far any point of each link can move within a sub-interval of r (from the exact

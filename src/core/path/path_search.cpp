@@ -79,6 +79,11 @@ double PathFitness::operator()(std::span<const double> genes) const {
 
 namespace {
 
+// The returned path's clearance is certified to within 1e-4 m or this share of it, whichever is
+// looser: on vertical_plane (clearance 0.25 m) 1e-4 m alone took 4x the intervals, a third of
+// the plan.
+constexpr double kClearanceShare = 0.005;
+
 // Inside the search a proof of positive clearance is enough; the tight clearance is computed
 // once, for the path returned.
 CertificateOptions proof_only(const Deadline& deadline) {
@@ -219,7 +224,11 @@ void finish_path(const Problem& problem, const WorldIndex& world, const Options&
   for (int k = 0; k < out.path.dof(); ++k) out.joint_distance.push_back(travel_distance(out.path, k, intervals));
   CertificateOptions tight;
   tight.deadline = &deadline;
-  tight.tolerance = options.path.optimizer == Optimizer::paper_ga ? 1e-6 : 1e-4;
+  // Not in the paper's mode, whose bits stay fixed (docs/method.md, "The continuous collision
+  // certificate").
+  const bool paper = options.path.optimizer == Optimizer::paper_ga;
+  tight.tolerance = paper ? 1e-6 : 1e-4;
+  tight.relative_tolerance = paper ? 0.0 : kClearanceShare;
   out.certificate = certify_path(inflated(problem.robot, options.path.min_clearance), world, out.path, tight);
   // The tight certificate can run out of intervals (a clearance that stays at its minimum over
   // a stretch of r, e.g. an obstacle nearest to the base) or of time; verify() could not
