@@ -8,6 +8,7 @@
 #include "core/model/dynamics.hpp"
 #include "core/path/path_search.hpp"
 #include "core/pieces/hermite_path.hpp"
+#include "core/timing/motion_peaks.hpp"
 #include "core/timing/time_scaling.hpp"
 #include "heptaplan/kinematics.hpp"
 #include "heptaplan/trajectory.hpp"
@@ -194,6 +195,27 @@ TEST(PiecewiseTorque, KnotsOnAndBesideTheFirstPartitionsEdges) {
 
 // Two links that reach, at the knot r = 0.4, the pose the obstacle is put at: the contact there
 // is found; the same obstacle moved away is proven clear, with a bound below the sampled minimum.
+// The grid scan's runs of points never straddle a knot, wherever the knots fall (here also on
+// grid points): the maxima and their first points are those of all 1001.
+TEST(PiecewiseTorque, TheGridScanFindsTheWholeGridsMaxima) {
+  std::mt19937_64 rng(41);
+  for (int trial = 0; trial < 12; ++trial) {
+    const Robot robot = arm(3, trial % 2 ? Vec2(0, -9.81) : Vec2::Zero());
+    JointPath path = random_chain(rng, 2 + trial % 3, {0.5, 1.0, -0.5}, {1.5, -0.5, 0.5});
+    if (trial % 4 == 3) {  // the same chain with its knots moved onto grid points
+      for (std::size_t i = 1; i < path.pieces.size(); ++i)
+        path.pieces[i].begin = path.pieces[i - 1].end = std::round(path.pieces[i].begin * 1000) / 1000;
+    }
+    for (const double t : {2.0, 6.0}) {
+      const GridMaxima scan = torque_grid_maxima(robot, path, t);
+      const GridMaxima all = torque_grid_maxima(robot, path, t, GridScan::every_point);
+      EXPECT_EQ(scan.value, all.value) << trial << " T " << t;
+      EXPECT_EQ(scan.at, all.at) << trial << " T " << t;
+      EXPECT_LT(scan.points, all.points / 2) << trial << " T " << t;
+    }
+  }
+}
+
 TEST(PiecewiseCollision, ContactAtAKnotIsFoundAndAClearPathProven) {
   Robot robot = arm(2);
   for (Link& l : robot.links) l.radius = 0.01;

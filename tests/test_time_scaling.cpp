@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 
@@ -394,6 +395,31 @@ TEST(TimeScalingWithoutGrid, OptimumOfEq11IsTheDenseSamplingOptimum) {
     EXPECT_EQ(certify_torque(robot, p, d.duration, 0.0).verdict, Verdict::proven) << trial;
   }
   EXPECT_GE(interior, 3) << "the optimum should be inside the interval in some trials";
+}
+
+// The scan that skips the grid points an interval enclosure rules out finds the maxima of all
+// 1001, and the first point that has each, to the bit; at the solved T and at longer ones
+// (where gravity dominates), and on far fewer points.
+TEST(TimeScalingWithoutGrid, TheGridScanFindsTheWholeGridsMaxima) {
+  std::mt19937_64 rng(31);
+  long pruned_points = 0, all_points = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Robot robot = random_robot(rng, trial % 2 == 1);
+    const JointPath p = random_path(rng);
+    const DurationResult d = exact_duration(robot, sparse_profile(robot, p), Options{});
+    ASSERT_TRUE(d.found) << trial;
+    for (const double t : {d.duration, 3 * d.duration}) {
+      const GridMaxima scan = torque_grid_maxima(robot, p, t);
+      const GridMaxima all = torque_grid_maxima(robot, p, t, GridScan::every_point);
+      EXPECT_EQ(scan.value, all.value) << trial << " T " << t;
+      EXPECT_EQ(scan.at, all.at) << trial << " T " << t;
+      EXPECT_EQ(all.points, kPeakGrid);
+      EXPECT_EQ(all.value, grid_peaks(robot, p, t, kPeakGrid)) << trial;  // the test's own grid
+      pruned_points += scan.points, all_points += all.points;
+    }
+  }
+  std::cout << "grid points evaluated: " << pruned_points << " of " << all_points << "\n";
+  EXPECT_LT(pruned_points, all_points / 2);
 }
 
 TEST(TimeScalingWithoutGrid, TorquePeaksAreThoseOfA100001PointGrid) {

@@ -4,6 +4,8 @@
 #include "core/timing/time_scaling.hpp"
 #include "heptaplan/result.hpp"
 
+#include <vector>
+
 namespace heptaplan {
 
 // Without the dense grid (TorqueChecks::samples_only), torque peaks are sought on this many
@@ -13,5 +15,18 @@ inline constexpr int kPeakGrid = 1001;
 // Exact for velocity, acceleration and jerk. Torque: at the largest of the kTorqueGrid points
 // of the profile (or, without them, of kPeakGrid points), refined to the local maximum around it.
 Peaks motion_peaks(const Robot& robot, const DurationProfile& profile, double duration);
+
+// The largest |torque_k| over the kPeakGrid points r_j = j / (kPeakGrid - 1) of `path` timed to
+// `duration`, and the first r_j that has it.
+struct GridMaxima {
+  std::vector<double> value, at;
+  int points = 0;  // grid points evaluated
+};
+enum class GridScan {
+  pruned,       // points only where an interval enclosure of the torque does not rule them out
+  every_point,  // the reference: all kPeakGrid points
+};
+GridMaxima torque_grid_maxima(const Robot& robot, const JointPath& path, double duration,
+                              GridScan scan = GridScan::pruned);
 
 }  // namespace heptaplan
