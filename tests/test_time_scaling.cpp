@@ -312,6 +312,29 @@ TEST(TimeScalingWithoutGrid, ShortestTIsTheBruteForceOptimumOnA100001PointGrid) 
   EXPECT_GE(torque_bound, kSanitized ? 1 : 4) << "torque should bind in half the trials";
 }
 
+// Where torque at a sample sets the shortest T, the local peak beside it is cut in before any
+// certificate, so each end of the interval is certified once, not found violated first; the
+// interval is the dense grid solver's, to rounding.
+TEST(TimeScalingWithoutGrid, ABindingTorquesPeakIsCutBeforeTheCertificate) {
+  std::mt19937_64 rng(27);
+  int once = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Robot robot = random_robot(rng, trial % 2 == 1);
+    for (Link& l : robot.links) l.max_velocity = l.max_acceleration = l.max_jerk = 1e9;  // torque binds
+    const JointPath p = random_path(rng);
+    const DurationProfile prof = sparse_profile(robot, p);
+    const DurationResult d = feasible_durations(robot, prof, Options{});
+    ASSERT_TRUE(d.found && d.torque_certified) << trial;
+    ASSERT_EQ(d.binding.rfind("torque", 0), 0u) << trial;
+    // Once per end (the longest T needs none without gravity), unless a second peak binds too.
+    once += d.torque_certificates == (robot.gravity.squaredNorm() > 0 ? 2 : 1) && d.torque_points_added == 1;
+    // The dense grid's solver (the 10,001 points, then its own cuts) finds the same interval.
+    const DurationResult dense = feasible_durations(robot, duration_profile(robot, p, 101), Options{});
+    EXPECT_NEAR(d.feasible_min, dense.feasible_min, 1e-9 * dense.feasible_min) << trial;
+  }
+  EXPECT_GE(once, 10);
+}
+
 TEST(TimeScalingWithoutGrid, TheLeastTAtThePointsIsTheCertifiedOneBeforeItsCuts) {
   // Equal to feasible_durations' least T where the certificate added no torque point, a lower
   // bound where it did (torque peaking between the samples), infinite where none is feasible.

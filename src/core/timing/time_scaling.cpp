@@ -126,6 +126,9 @@ KinematicBound kinematic_bound(const Robot& robot, const DurationProfile& p) {
 struct UInterval {
   double lo = 0.0, hi = kInf;
   std::string binding;  // the constraint that sets hi
+  // A torque point that sets hi: its r and joint (0-based; -1 for none).
+  double binding_r = 0.0;
+  int binding_joint = -1;
   bool empty() const { return !(lo <= hi); }
 };
 
@@ -149,15 +152,17 @@ UInterval torque_feasible_u(const Robot& robot, const std::vector<double>& inert
       if (hi < u.hi) u.hi = hi, binding_j = j, binding_k = k;
     }
   }
-  if (!std::isinf(u.hi))
+  if (!std::isinf(u.hi)) {
     u.binding = "torque joint " + std::to_string(binding_k + 1) + " at r = " + std::to_string(r[binding_j]);
+    u.binding_r = r[binding_j], u.binding_joint = static_cast<int>(binding_k);
+  }
   return u;
 }
 
 // u-interval a, narrowed to b; the binding is whichever sets the upper end.
 UInterval intersect(UInterval a, const UInterval& b) {
   a.lo = std::max(a.lo, b.lo);
-  if (b.hi < a.hi) a.hi = b.hi, a.binding = b.binding;
+  if (b.hi < a.hi) a.hi = b.hi, a.binding = b.binding, a.binding_r = b.binding_r, a.binding_joint = b.binding_joint;
   return a;
 }
 
@@ -234,18 +239,33 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   const TorquePoints points = torque_points(p);
   const UInterval grid = torque_feasible_u(robot, points.inertial, points.gravity, points.r);
   std::vector<double> extra_r, extra_inertial, extra_gravity, proven;
+  int certificates = 0;
   // The first round runs even after the deadline: a path that certifies quickly still gets a
   // duration, while the certificate itself gives up (undecided) soon after the deadline.
   for (int round = 0; round < kMaxCuttingRounds && (round == 0 || !deadline.expired()); ++round) {
-    DurationResult out =
-        duration_interval(kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
+    const UInterval torque = intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r));
+    DurationResult out = duration_interval(kin, torque, o);
     if (!out.found) return out;
+    // Where torque at a sample sets the shortest T, its peak lies between samples but near it:
+    // the local peak there is the cut the certificate's first violation would add, found without
+    // that certificate (on vertical_plane a third of the torque intervals). Not on the paper's
+    // dense grid, whose bits stay fixed.
+    if (round == 0 && p.check_r.empty() && torque.binding_joint >= 0 && out.binding == torque.binding) {
+      const double spacing = 1.0 / static_cast<double>(std::max<std::size_t>(2, points.r.size()) - 1);
+      double peak_r = torque.binding_r;
+      local_torque_peak(robot, p.path, out.feasible_min, torque.binding_joint, torque.binding_r, spacing, &peak_r);
+      add_torque_points(robot, p.path, std::array{peak_r}, extra_r, extra_inertial, extra_gravity);
+      out =
+          duration_interval(kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
+      if (!out.found) return out;
+    }
     bool certified = true;
     for (const double t : {out.feasible_min, out.feasible_max}) {
       if (t == out.feasible_max && no_gravity && certified) continue;
       // An end that a cut did not move was proven in an earlier round: the same proof again.
       if (std::find(proven.begin(), proven.end(), t) != proven.end()) continue;
       const TorqueCertificate c = certify_torque(robot, p.path, t, kCertifyMargin, certificate);
+      ++certificates;
       if (c.verdict == Verdict::proven) {
         proven.push_back(t);
         continue;
@@ -258,6 +278,7 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
     if (certified) {
       out.torque_certified = true;
       out.torque_points_added = static_cast<int>(extra_r.size());
+      out.torque_certificates = certificates;
       return out;
     }
   }

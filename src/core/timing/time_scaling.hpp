@@ -55,6 +55,7 @@ struct DurationResult {
   std::string binding;                            // which limit sets feasible_min
   bool torque_certified = false;                  // torque proven within its limit for all r, all T in the interval
   int torque_points_added = 0;                    // local torque peaks added to the check grid
+  int torque_certificates = 0;                    // torque certificates run (feasible_durations)
   std::optional<GaResult> ga;                     // the paper's GA, when it was used
 };
 
