@@ -34,17 +34,17 @@ struct WorldIndex::Tree {
   std::size_t circles = 0;
   // The obstacles out of reach of `centre`: no point of their boxes is nearer to it than
   // far_floor, so a query box nearer throughout cannot meet one. Their tree is built on first need.
+  // Their boxes are not kept: a plan that never needs them (the usual case) then allocates
+  // nothing for them, where 10,000 far circles' boxes were 400 KB of fresh pages a plan.
   Vec2 centre = Vec2::Zero();
-  double far_floor = inf;
-  std::vector<Entry> far_entries;
+  double reach = inf, far_floor = inf;
+  std::size_t far_count = 0;
+  const World* world = nullptr;
   mutable std::once_flag far_built;
   mutable RTree far_rtree;
 
-  bool has_far() const { return !far_entries.empty(); }
-  const RTree& far() const {
-    std::call_once(far_built, [this] { far_rtree = RTree(far_entries); });
-    return far_rtree;
-  }
+  bool has_far() const { return far_count > 0; }
+  const RTree& far() const;
 };
 
 namespace {
@@ -63,44 +63,67 @@ double rounding_margin(const Box& b, double reach) {
 }
 
 // The distances from c to the nearest and the farthest point of b, less and more a margin for
-// rounding: a lower and an upper bound.
+// rounding: a lower and an upper bound. By sqrt, not std::hypot: no overflow at a scene's
+// scale, within the margin of it, and with 10,000 far circles a plan took 0.23 ms more by hypot.
 double distance_from(const Vec2& c, const Box& b) {
   const double dx = std::max({b.xlo - c.x(), 0.0, c.x() - b.xhi}), dy = std::max({b.ylo - c.y(), 0.0, c.y() - b.yhi});
-  return std::hypot(dx, dy) - rounding_margin(b, c.lpNorm<Eigen::Infinity>());
+  return std::sqrt(dx * dx + dy * dy) - rounding_margin(b, c.lpNorm<Eigen::Infinity>());
 }
 double farthest_from(const Vec2& c, const Box& b) {
   const double dx = std::max(std::abs(b.xlo - c.x()), std::abs(b.xhi - c.x()));
   const double dy = std::max(std::abs(b.ylo - c.y()), std::abs(b.yhi - c.y()));
-  return std::hypot(dx, dy) + rounding_margin(b, c.lpNorm<Eigen::Infinity>());
+  return std::sqrt(dx * dx + dy * dy) + rounding_margin(b, c.lpNorm<Eigen::Infinity>());
 }
 
-// Every obstacle's box into one tree; with a reach, those beyond it kept aside for the far tree.
+// f(box, id) for every obstacle: circles first, then polygons, id their index in that order.
+template <class F>
+void for_each_box(const World& world, F&& f) {
+  std::size_t id = 0;
+  for (const Circle& c : world.circles) {
+    const double r = c.radius;
+    f(Box{c.center.x() - r, c.center.x() + r, c.center.y() - r, c.center.y() + r}, id++);
+  }
+  for (const Polygon& p : world.polygons) f(probes::bounds_of(p), id++);
+}
+
+// Every obstacle's box into one tree; with a reach, those beyond it left for the far tree.
 std::shared_ptr<const WorldIndex::Tree> build(const World& world, const Vec2& centre, double reach) {
   auto tree = std::make_shared<WorldIndex::Tree>();
   tree->centre = centre;
+  tree->reach = reach;
+  tree->world = &world;
   std::vector<Entry> entries;
-  auto add = [&](const Box& b) {
-    const std::size_t id = entries.size() + tree->far_entries.size();
+  for_each_box(world, [&](const Box& b, std::size_t id) {
+    if (id >= world.circles.size()) tree->polygon_boxes.push_back(b);
     const double from = distance_from(centre, b);
     if (from > reach) {
-      tree->far_entries.emplace_back(tree_box(b), id);
+      ++tree->far_count;
       tree->far_floor = std::min(tree->far_floor, from);
     } else {
       entries.emplace_back(tree_box(b), id);
     }
-  };
-  for (const Circle& c : world.circles) {
-    const double r = c.radius;
-    add({c.center.x() - r, c.center.x() + r, c.center.y() - r, c.center.y() + r});
-  }
-  for (const Polygon& p : world.polygons) {
-    tree->polygon_boxes.push_back(probes::bounds_of(p));
-    add(tree->polygon_boxes.back());
-  }
+  });
   tree->circles = world.circles.size();
   tree->rtree = RTree(entries);  // bulk-loaded (packed)
   return tree;
 }
+
+}  // namespace
+
+// The obstacles build() left out, in the same order: the same entries as if it had kept them.
+const RTree& WorldIndex::Tree::far() const {
+  std::call_once(far_built, [this] {
+    std::vector<Entry> entries;
+    entries.reserve(far_count);
+    for_each_box(*world, [&](const Box& b, std::size_t id) {
+      if (distance_from(centre, b) > reach) entries.emplace_back(tree_box(b), id);
+    });
+    far_rtree = RTree(entries);
+  });
+  return far_rtree;
+}
+
+namespace {
 
 // The far tree is looked at only where box b may meet one of its boxes.
 bool may_reach_far(const WorldIndex::Tree& tree, const Box& b) {
@@ -186,7 +209,7 @@ double nearest(const WorldIndex::Tree& tree, const World& world, const Probe& l,
   tree.rtree.query(bgi::intersects(tree_box(grown)), visit);
   if (!may_reach_far(tree, grown)) return best;
   const RTree& far = tree.far();
-  if (tree.far_entries.size() < kFarByNearest) {
+  if (tree.far_count < kFarByNearest) {
     far.query(bgi::intersects(tree_box(grown)), visit);
     return best;
   }
