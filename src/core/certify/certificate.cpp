@@ -106,11 +106,11 @@ Certificate certify_path(const Robot& robot, const WorldIndex& world, const Join
     if (measured <= 0) return std::nullopt;
     return BisectionLeaf{a, b, lower};
   };
-  // Once the weakest leaf is positive and within tolerance of the measured minimum, every
-  // other leaf is at least as good.
   // The leaves examined grow as 1 / tolerance where the clearance stays near its minimum over a
   // stretch of r (the bound's slack is linear in a leaf's width), hence the relative tolerance.
   auto allowed = [&] { return std::max(tolerance, options.relative_tolerance * cert.clearance_upper); };
+  // Once the weakest leaf is positive and within tolerance of the measured minimum, every
+  // other leaf is at least as good.
   auto settle = [&](const BisectionLeaf& weakest) {
     cert.clearance_lower = weakest.key;
     return weakest.key > 0 && weakest.key >= cert.clearance_upper - allowed() ? Verdict::proven : Verdict::undecided;
