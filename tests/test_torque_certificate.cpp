@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -231,6 +232,27 @@ TEST(Interval, SinAndCosHaveTheExactRangeAcrossMultiplesOfHalfPi) {
   EXPECT_EQ(cos(Interval(-0.1, 0.1)).hi, 1.0);
   EXPECT_EQ(cos(Interval(3.0, 3.3)).lo, -1.0);
   EXPECT_LT(sin(Interval(0.1, 0.2)).hi, std::sin(0.2) + 1e-15);
+}
+
+// sin_cos gives both of sin and cos to the bit, for intervals and for dual numbers over them
+// (Newton-Euler's enclosures use it, and every certificate depends on those bits), wide, narrow,
+// reversed (NaN) and exact intervals alike.
+TEST(Interval, SinCosIsSinAndCosToTheBit) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> centre(-40.0, 40.0), width(0.0, 1.0), deriv(-3.0, 3.0);
+  auto same = [](Interval a, Interval b) { return a.lo == b.lo && a.hi == b.hi; };
+  for (int i = 0; i < 20000; ++i) {
+    const double c = centre(rng), w = i % 5 == 0 ? 0.0 : std::pow(width(rng), 4) * 8.0;
+    const Interval x(c - w, c + w * width(rng));
+    const auto [s, co] = interval::sin_cos(x);
+    ASSERT_TRUE(same(s, sin(x)) && same(co, cos(x))) << "[" << x.lo << ", " << x.hi << "]";
+    const dual::Dual<Interval> d{x, Interval(deriv(rng), deriv(rng) + 1.0)};
+    const auto [ds, dc] = dual::sin_cos(d);
+    const dual::Dual<Interval> es = sin(d), ec = cos(d);
+    ASSERT_TRUE(same(ds.v, es.v) && same(ds.d, es.d) && same(dc.v, ec.v) && same(dc.d, ec.d)) << i;
+  }
+  const Interval nan(1.0, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(same(interval::sin_cos(nan).sin, sin(nan)) && same(interval::sin_cos(nan).cos, cos(nan)));
 }
 
 // ---- the generic Newton-Euler ----

@@ -46,6 +46,20 @@ Dual<T> cos(const Dual<T>& a) {
   using std::cos, std::sin;
   return {cos(a.v), -(sin(a.v) * a.d)};
 }
+// {sin a, cos a}, each as sin and cos above, from one sin_cos of v where T has one.
+template <class T>
+struct SinCos {
+  Dual<T> sin, cos;
+};
+template <class T>
+SinCos<T> sin_cos(const Dual<T>& a) {
+  if constexpr (requires { sin_cos(a.v); }) {
+    const auto [s, c] = sin_cos(a.v);
+    return {{s, c * a.d}, {c, -(s * a.d)}};
+  } else {
+    return {sin(a), cos(a)};
+  }
+}
 // v's own square where T has one (an interval's is tighter than v * v).
 template <class T>
 Dual<T> sqr(const Dual<T>& a) {

@@ -14,11 +14,10 @@ bool contains_periodic(double lo, double hi, double x0) {
   return x0 + 2.0 * pi * k <= hi;
 }
 
-// sin(x + shift) over x in [lo, hi], shift 0 (sin) or pi/2 (cos): the extremes of sin lie at
-// pi/2 and -pi/2 modulo 2 pi, those of cos at 0 and pi.
-Interval periodic(Interval x, double (*f)(double), double at_max, double at_min) {
+// sin(x + shift) over x in [lo, hi], shift 0 (sin) or pi/2 (cos), from its values a and b at
+// the ends: the extremes of sin lie at pi/2 and -pi/2 modulo 2 pi, those of cos at 0 and pi.
+Interval periodic(Interval x, double a, double b, double at_max, double at_min) {
   if (!(x.hi - x.lo < 2.0 * pi)) return {-1.0, 1.0};  // also NaN
-  const double a = f(x.lo), b = f(x.hi);
   double lo = std::min(a, b), hi = std::max(a, b);
   if (contains_periodic(x.lo, x.hi, at_max)) hi = 1.0;
   if (contains_periodic(x.lo, x.hi, at_min)) lo = -1.0;
@@ -28,13 +27,11 @@ Interval periodic(Interval x, double (*f)(double), double at_max, double at_min)
 
 }  // namespace
 
-Interval sin(Interval x) {
-  return periodic(
-      x, [](double v) { return std::sin(v); }, pi / 2, -pi / 2);
-}
-Interval cos(Interval x) {
-  return periodic(
-      x, [](double v) { return std::cos(v); }, 0.0, pi);
+Interval sin(Interval x) { return periodic(x, std::sin(x.lo), std::sin(x.hi), pi / 2, -pi / 2); }
+Interval cos(Interval x) { return periodic(x, std::cos(x.lo), std::cos(x.hi), 0.0, pi); }
+SinCos sin_cos(Interval x) {
+  const double sl = std::sin(x.lo), cl = std::cos(x.lo), sh = std::sin(x.hi), ch = std::cos(x.hi);
+  return {periodic(x, sl, sh, pi / 2, -pi / 2), periodic(x, cl, ch, 0.0, pi)};
 }
 
 }  // namespace heptaplan::interval

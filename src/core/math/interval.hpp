@@ -47,5 +47,11 @@ inline Interval intersect(Interval a, Interval b) { return {std::max(a.lo, b.lo)
 // Exact-range sin and cos: the ends, plus +-1 wherever a maximum or minimum lies inside.
 Interval sin(Interval x);
 Interval cos(Interval x);
+// Both at once, the same bits as sin(x) and cos(x) (tests/test_interval.cpp): Newton-Euler needs
+// both of every link's angle, and the ends' libm calls are shared.
+struct SinCos {
+  Interval sin, cos;
+};
+SinCos sin_cos(Interval x);
 
 }  // namespace heptaplan::interval

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <span>
+#include <utility>
 
 namespace heptaplan {
 
@@ -27,6 +28,19 @@ S square(const S& x) {
     return sqr(x);
   else
     return x * x;
+}
+
+// {sin x, cos x} by S's own sin_cos where it has one (intervals and dual numbers share the
+// work of both), else by sin and cos.
+template <class S>
+std::pair<S, S> sine_cosine(const S& x) {
+  using std::cos, std::sin;
+  if constexpr (requires { sin_cos(x); }) {
+    const auto both = sin_cos(x);
+    return {both.sin, both.cos};
+  } else {
+    return {sin(x), cos(x)};
+  }
 }
 
 }  // namespace newton_euler_detail
@@ -50,7 +64,8 @@ void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> q
     phi = phi + q[k];
     omega = omega + qd[k];
     alpha = alpha + qdd[k];
-    const S rx = link.length * cos(phi), ry = link.length * sin(phi);
+    const auto [sin_phi, cos_phi] = newton_euler_detail::sine_cosine(phi);
+    const S rx = link.length * cos_phi, ry = link.length * sin_phi;
     const S rcx = link.com * rx, rcy = link.com * ry;
     const S w2 = newton_euler_detail::square(omega);
     // a_c = a_{k-1} + alpha x r_c - omega^2 r_c, and a_k likewise with r.
