@@ -53,7 +53,6 @@ std::pair<S, S> sine_cosine(const S& x) {
 template <class S>
 void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> qd, std::span<const S> qdd,
                   const Vec2& gravity, std::span<S> tau, std::span<NewtonEulerLink<S>> links) {
-  using std::cos, std::sin;
   const std::size_t n = robot.links.size();
 
   // Forward: absolute angles, rates and accelerations accumulate from the base.
