@@ -35,7 +35,7 @@ struct WorldIndex::Tree {
   // The obstacles out of reach of `centre`: no point of their boxes is nearer to it than
   // far_floor, so a query box nearer throughout cannot meet one. Their tree is built on first need.
   // Their boxes are not kept: a plan that never needs them (the usual case) then allocates
-  // nothing for them, where 10,000 far circles' boxes were 400 KB of fresh pages a plan.
+  // nothing for them (10,000 far circles' boxes were 400 KB a plan).
   Vec2 centre = Vec2::Zero();
   double reach = inf, far_floor = inf;
   std::size_t far_count = 0;

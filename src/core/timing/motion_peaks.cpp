@@ -62,7 +62,7 @@ class GridScanner {
 
  private:
   void evaluate(int j) {
-    if (torque_[static_cast<std::size_t>(j) * n_] >= 0.0) return;
+    if (evaluated(j)) return;
     trajectory_.dynamics_at(grid_r(j), state_);
     ++points_;
     for (std::size_t k = 0; k < n_; ++k) {

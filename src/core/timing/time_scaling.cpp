@@ -242,8 +242,10 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   int certificates = 0;
   // The first round runs even after the deadline: a path that certifies quickly still gets a
   // duration, while the certificate itself gives up (undecided) soon after the deadline.
+  // The torque interval of the grid and the points added so far.
+  auto torque_now = [&] { return intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)); };
   for (int round = 0; round < kMaxCuttingRounds && (round == 0 || !deadline.expired()); ++round) {
-    const UInterval torque = intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r));
+    const UInterval torque = torque_now();
     DurationResult out = duration_interval(kin, torque, o);
     if (!out.found) return out;
     // Where torque at a sample sets the shortest T, its peak lies between samples but near it:
@@ -255,8 +257,7 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
       double peak_r = torque.binding_r;
       local_torque_peak(robot, p.path, out.feasible_min, torque.binding_joint, torque.binding_r, spacing, &peak_r);
       add_torque_points(robot, p.path, std::array{peak_r}, extra_r, extra_inertial, extra_gravity);
-      out =
-          duration_interval(kin, intersect(grid, torque_feasible_u(robot, extra_inertial, extra_gravity, extra_r)), o);
+      out = duration_interval(kin, torque_now(), o);
       if (!out.found) return out;
     }
     bool certified = true;
