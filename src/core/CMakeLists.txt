@@ -33,6 +33,7 @@ heptaplan_component(core
     path/structured_search.cpp
     path/travel_gradient.cpp
     timing/time_scaling.cpp
+    timing/grid_scan.cpp
     timing/motion_peaks.cpp
     timing/trajectory.cpp
     certify/certificate.cpp

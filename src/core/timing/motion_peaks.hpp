@@ -1,6 +1,7 @@
 // The peaks a result claims, computed once from the duration profile of its path.
 #pragma once
 
+#include "core/timing/grid_scan.hpp"
 #include "core/timing/time_scaling.hpp"
 #include "heptaplan/result.hpp"
 
@@ -17,15 +18,8 @@ inline constexpr int kPeakGrid = 1001;
 Peaks motion_peaks(const Robot& robot, const DurationProfile& profile, double duration);
 
 // The largest |torque_k| over the kPeakGrid points r_j = j / (kPeakGrid - 1) of `path` timed to
-// `duration`, and the first r_j that has it.
-struct GridMaxima {
-  std::vector<double> value, at;
-  int points = 0;  // grid points evaluated
-};
-enum class GridScan {
-  pruned,       // points only where an interval enclosure of the torque does not rule them out
-  every_point,  // the reference: all kPeakGrid points
-};
+// `duration`, and the first r_j that has it (grid_scan.hpp; GridScan::pruned skips the points an
+// interval enclosure of dtau/dr rules out).
 GridMaxima torque_grid_maxima(const Robot& robot, const JointPath& path, double duration,
                               GridScan scan = GridScan::pruned);
 
