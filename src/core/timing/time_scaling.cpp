@@ -233,6 +233,12 @@ DurationResult feasible_durations(const Robot& robot, const DurationProfile& p, 
   TorqueCertificateOptions certificate;
   certificate.deadline = &deadline;
   certificate.polish_proven = false;  // only a violation's witness is used
+  // Only the verdict, or a violation's witness (polished to its local peak), is used: a coarse
+  // first partition, refined where the bound reaches the limit. Where torque is far below it,
+  // 4 leaves prove what 16 did (free_space: 10% fewer instructions a plan, five_links and paper
+  // case 1 3%); where it binds, the first leaves are split anyway (vertical_plane +0.5%). Every
+  // golden output is the same.
+  certificate.initial_intervals = 4;
   // Without gravity |tau| = |A| u grows with u: the shortest T (the largest u) proven, so is the longest.
   const bool no_gravity = robot.gravity.squaredNorm() == 0.0;
   const KinematicBound kin = kinematic_bound(robot, p);
