@@ -55,6 +55,32 @@ TEST(Polynomial, FindsKnownSimpleRootsOfRandomPolynomials) {
   }
 }
 
+// Beyond the 16 numbers the cascade keeps in place (polynomial.cpp), its buffers move to the
+// heap: a degree-19 polynomial still has its roots found, and trailing zeros change nothing.
+TEST(Polynomial, FindsTheRootsOfAPolynomialOfHighDegree) {
+  std::vector<double> roots;
+  for (int i = 0; i < 19; ++i) roots.push_back(0.05 * i + 0.01);
+  std::vector<double> p = from_roots(roots, 1e6);
+  ASSERT_GT(p.size(), 16u);
+  const std::vector<double> found = polynomial::real_roots(p, 0.0, 1.0);
+  ASSERT_EQ(found.size(), roots.size());
+  // Evenly spaced roots are ill conditioned (Wilkinson): the rounded coefficients move them by up
+  // to ~5e-5.
+  for (std::size_t i = 0; i < roots.size(); ++i) EXPECT_NEAR(found[i], roots[i], 1e-4) << i;
+  p.insert(p.end(), 3, 0.0);
+  EXPECT_EQ(polynomial::real_roots(p, 0.0, 1.0), found);
+  const auto [lo, hi] = polynomial::extrema(p, 0.0, 1.0);
+  double sampled_lo = 0.0, sampled_hi = 0.0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double y = polynomial::evaluate(p, i / 100000.0);
+    sampled_lo = std::min(sampled_lo, y), sampled_hi = std::max(sampled_hi, y);
+  }
+  EXPECT_LE(lo, sampled_lo);
+  EXPECT_GE(hi, sampled_hi);
+  EXPECT_NEAR(lo, sampled_lo, 1e-6 * (hi - lo));
+  EXPECT_NEAR(hi, sampled_hi, 1e-6 * (hi - lo));
+}
+
 TEST(Polynomial, FindsDoubleRootAndEndpointRoots) {
   const auto p = from_roots({0.3, 0.3, 0.8});  // touches zero at 0.3
   const auto roots = polynomial::real_roots(p, 0.0, 1.0);

@@ -1,17 +1,63 @@
 #include "core/math/polynomial.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace heptaplan::polynomial {
 namespace {
 
-// Drops trailing exact zeros so the degree is the true one.
-std::vector<double> trimmed(std::span<const double> c) {
+// Coefficients or roots, in place up to kInPlace of them (a joint's polynomial has 8), on the
+// heap beyond: the cascade below made and freed a handful of vectors per level, 15-25% of its
+// instructions.
+class Small {
+ public:
+  static constexpr std::size_t kInPlace = 16;
+
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  const double* data() const { return n_ <= kInPlace ? place_.data() : heap_.data(); }
+  const double* begin() const { return data(); }
+  const double* end() const { return data() + n_; }
+  double operator[](std::size_t i) const { return data()[i]; }
+  double back() const { return data()[n_ - 1]; }
+
+  void clear() { n_ = 0, heap_.clear(); }
+  void push_back(double x) {
+    if (n_ < kInPlace) {
+      place_[n_++] = x;
+      return;
+    }
+    if (n_ == kInPlace) heap_.assign(place_.begin(), place_.end());
+    heap_.push_back(x), ++n_;
+  }
+  template <class It>
+  void assign(It first, It last) {
+    clear();
+    for (; first != last; ++first) push_back(*first);
+  }
+
+ private:
+  std::array<double, kInPlace> place_;
+  std::vector<double> heap_;
+  std::size_t n_ = 0;
+};
+
+std::span<const double> view(const Small& s) { return {s.data(), s.size()}; }
+
+// Without trailing exact zeros, so the degree is the true one.
+std::span<const double> trimmed(std::span<const double> c) {
   std::size_t n = c.size();
   while (n > 1 && c[n - 1] == 0.0) --n;
-  return {c.begin(), c.begin() + static_cast<std::ptrdiff_t>(n)};
+  return c.first(n);
+}
+
+// The derivative's coefficients into d (a constant's derivative is {0}).
+void derivative_of(std::span<const double> c, Small& d) {
+  d.clear();
+  if (c.size() <= 1) return d.push_back(0.0);
+  for (std::size_t i = 1; i < c.size(); ++i) d.push_back(static_cast<double>(i) * c[i]);
 }
 
 // Sum of |c_i x^i|: the size of the rounding error of evaluate() at x, up to a few ulps.
@@ -41,40 +87,21 @@ double bisect(std::span<const double> p, double a, double b, double fa) {
   return 0.5 * (a + b);
 }
 
-}  // namespace
-
-double evaluate(std::span<const double> c, double x) {
-  double y = 0.0;
-  for (std::size_t i = c.size(); i-- > 0;) y = y * x + c[i];
-  return y;
-}
-
-std::vector<double> derivative(std::span<const double> c) {
-  if (c.size() <= 1) return {0.0};
-  std::vector<double> d(c.size() - 1);
-  for (std::size_t i = 1; i < c.size(); ++i) d[i - 1] = static_cast<double>(i) * c[i];
-  return d;
-}
-
-namespace {
-
 // Derivative cascade: between consecutive roots of p' (and the interval's ends) p is
 // monotone, so each such piece holds at most one root, found by bisection. A root of even
 // multiplicity is a root of p' where p vanishes to rounding error.
 //
-// real_roots(coefficients, lo, hi); when `levels` is given, it also receives the roots of each
-// derivative the cascade finds on the way: (*levels)[j] = real_roots(p^(j), lo, hi), for as
-// many j as the cascade goes down (it stops at a line).
-std::vector<double> roots_of(std::span<const double> coefficients, double lo, double hi,
-                             std::vector<std::vector<double>>* levels, std::size_t depth) {
-  const std::vector<double> p = trimmed(coefficients);
-  std::vector<double> roots;
-  const auto done = [&]() -> std::vector<double> {
-    if (levels) {
-      if (levels->size() <= depth) levels->resize(depth + 1);
-      (*levels)[depth] = roots;
-    }
-    return roots;
+// roots_of(coefficients, lo, hi) = real_roots(coefficients, lo, hi); when `levels` is given, it
+// also receives the roots of each derivative the cascade finds on the way: (*levels)[j] =
+// real_roots(p^(j), lo, hi), for as many j as the cascade goes down (it stops at a line).
+void roots_of(std::span<const double> coefficients, double lo, double hi, std::vector<Small>* levels, std::size_t depth,
+              Small& roots) {
+  const std::span<const double> p = trimmed(coefficients);
+  roots.clear();
+  const auto done = [&] {
+    if (!levels) return;
+    if (levels->size() <= depth) levels->resize(depth + 1);
+    (*levels)[depth].assign(roots.begin(), roots.end());
   };
   if (p.size() <= 1) return done();
   if (p.size() == 2) {
@@ -82,18 +109,18 @@ std::vector<double> roots_of(std::span<const double> coefficients, double lo, do
     if (x >= lo && x <= hi) roots.push_back(x);
     return done();
   }
-  const std::vector<double> dp = derivative(p);
-  std::vector<double> knots{lo};
-  for (double c : roots_of(dp, lo, hi, levels, depth + 1)) knots.push_back(c);
-  knots.push_back(hi);
+  Small dp, critical;
+  derivative_of(p, dp);
+  roots_of(view(dp), lo, hi, levels, depth + 1, critical);
 
   constexpr double eps = std::numeric_limits<double>::epsilon();
   auto is_zero = [&](double x, double fx) { return std::abs(fx) <= 16 * eps * magnitude(p, x); };
   auto add = [&](double x) {
     if (roots.empty() || x > roots.back()) roots.push_back(x);
   };
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const double a = knots[i], b = knots[i + 1];
+  // The pieces [lo, c_1], [c_1, c_2], ..., [c_m, hi].
+  for (std::size_t i = 0; i <= critical.size(); ++i) {
+    const double a = i == 0 ? lo : critical[i - 1], b = i == critical.size() ? hi : critical[i];
     const double fa = evaluate(p, a), fb = evaluate(p, b);
     if (is_zero(a, fa)) {
       add(a);
@@ -102,7 +129,7 @@ std::vector<double> roots_of(std::span<const double> coefficients, double lo, do
     }
   }
   if (is_zero(hi, evaluate(p, hi))) add(hi);
-  return done();
+  done();
 }
 
 // The least and greatest of p at lo, hi and the given points.
@@ -119,28 +146,47 @@ std::pair<double, double> extrema_at(std::span<const double> p, std::span<const 
 
 }  // namespace
 
+double evaluate(std::span<const double> c, double x) {
+  double y = 0.0;
+  for (std::size_t i = c.size(); i-- > 0;) y = y * x + c[i];
+  return y;
+}
+
+std::vector<double> derivative(std::span<const double> c) {
+  Small d;
+  derivative_of(c, d);
+  return {d.begin(), d.end()};
+}
+
 std::vector<double> real_roots(std::span<const double> coefficients, double lo, double hi) {
-  return roots_of(coefficients, lo, hi, nullptr, 0);
+  Small roots;
+  roots_of(coefficients, lo, hi, nullptr, 0, roots);
+  return {roots.begin(), roots.end()};
 }
 
 std::pair<double, double> extrema(std::span<const double> coefficients, double lo, double hi) {
-  return extrema_at(coefficients, real_roots(derivative(coefficients), lo, hi), lo, hi);
+  Small d, roots;
+  derivative_of(coefficients, d);
+  roots_of(view(d), lo, hi, nullptr, 0, roots);
+  return extrema_at(coefficients, view(roots), lo, hi);
 }
 
 std::vector<std::pair<double, double>> extrema_of_derivatives(std::span<const double> coefficients, int first, int last,
                                                               double lo, double hi) {
   if (first < 0 || last < first) return {};
-  std::vector<std::vector<double>> rows{std::vector<double>(coefficients.begin(), coefficients.end())};
-  for (int j = 1; j <= last + 1; ++j) rows.push_back(derivative(rows.back()));
+  std::vector<Small> rows(static_cast<std::size_t>(last) + 2);
+  rows[0].assign(coefficients.begin(), coefficients.end());
+  for (std::size_t j = 1; j < rows.size(); ++j) derivative_of(view(rows[j - 1]), rows[j]);
   // levels[i] = the roots of rows[first + 1 + i], as extrema(rows[first + i]) would find them.
-  std::vector<std::vector<double>> levels;
-  roots_of(rows[static_cast<std::size_t>(first + 1)], lo, hi, &levels, 0);
+  std::vector<Small> levels;
+  Small roots;
+  roots_of(view(rows[static_cast<std::size_t>(first + 1)]), lo, hi, &levels, 0, roots);
   std::vector<std::pair<double, double>> out;
   for (int j = first; j <= last; ++j) {
     const auto level = static_cast<std::size_t>(j - first);
-    const std::vector<double> roots =
-        level < levels.size() ? levels[level] : real_roots(rows[static_cast<std::size_t>(j + 1)], lo, hi);
-    out.push_back(extrema_at(rows[static_cast<std::size_t>(j)], roots, lo, hi));
+    const auto row = static_cast<std::size_t>(j);
+    if (level >= levels.size()) roots_of(view(rows[row + 1]), lo, hi, nullptr, 0, roots);
+    out.push_back(extrema_at(view(rows[row]), view(level < levels.size() ? levels[level] : roots), lo, hi));
   }
   return out;
 }
