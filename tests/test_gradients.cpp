@@ -646,6 +646,29 @@ TEST(GeneScaling, MakesEq9sHessianTheIdentityWhereTheJointsStandStill) {
   }
 }
 
+// The structured search works the chromosome's scaling out once per process and reuses it for
+// every problem (structured_search.cpp): that holds only while it does not depend on the problem.
+TEST(GeneScaling, TheChromosomesScalingIsTheSameForEveryProblem) {
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Options options;
+  const Problem first = crowded_problem(3);
+  const GeneScaling once(*chromosome_family(first, options));
+  for (int links : {1, 3, 6}) {
+    Problem problem = crowded_problem(links);
+    for (double& q : problem.goal) q += 0.7 * u(rng);
+    const auto family = chromosome_family(problem, options);
+    const GeneScaling fresh(*family), reused = once.with_dof(static_cast<std::size_t>(links));
+    ASSERT_EQ(reused.genes(), fresh.genes());
+    std::vector<double> x(fresh.genes()), a(fresh.genes()), b(fresh.genes());
+    for (double& v : x) v = u(rng);
+    fresh.to_genes(x, a), reused.to_genes(x, b);
+    EXPECT_EQ(a, b) << links;
+    fresh.to_scaled(x, a), reused.to_scaled(x, b);
+    EXPECT_EQ(a, b) << links;
+  }
+}
+
 TEST(GeneScaling, MapsGenesRowsAndTheGeneRangeAsOneLinearMap) {
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -19,6 +19,13 @@ namespace heptaplan {
 class GeneScaling {
  public:
   explicit GeneScaling(const LinearFamily& family);
+  // The same blocks for `dof` joints: for families whose shapes do not depend on the problem
+  // (the paper's chromosome), so the blocks are worked out once.
+  GeneScaling with_dof(std::size_t dof) const {
+    GeneScaling out = *this;
+    out.dof_ = dof;
+    return out;
+  }
 
   std::size_t genes() const { return dof_ * m_; }
   // g = M u.

@@ -79,6 +79,14 @@ std::optional<double> cap_witness(const JointPath& path, const DerivativeCaps& c
   return witness;
 }
 
+// The paper's chromosome has the same two shapes on every joint of every problem (s6 and s7 of
+// linear_family.hpp), so their scaling is worked out once per process (7% of a plan in free
+// space, 257 evaluations of the shapes and a Cholesky factorisation).
+GeneScaling chromosome_scaling(const LinearFamily& family) {
+  static const GeneScaling once(family);
+  return once.with_dof(family.dof());
+}
+
 // An NLopt problem, destroyed with its scope.
 class Solver {
  public:
@@ -111,7 +119,7 @@ class Search {
         polish_(family != nullptr),
         model_(problem, options, options.path.min_clearance + kBand * reach_ + 2 * kDelta * reach_,
                polish_ ? std::move(family) : chromosome_family(problem, options), caps_.empty() ? 0 : 3),
-        scaling_(model_.family()),
+        scaling_(polish_ ? GeneScaling(model_.family()) : chromosome_scaling(model_.family())),
         index_(world),
         n_(model_.genes()),
         budget_(options.path.evaluations > 0 ? options.path.evaluations : kDefaultEvaluations),
