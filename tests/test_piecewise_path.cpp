@@ -104,6 +104,28 @@ TEST(PiecewisePath, ARandomChainIsC3AndValid) {
   }
 }
 
+// The one-pass angles, velocities and accelerations (Trajectory's inverse dynamics read them) are
+// evaluate()'s with each derivative, to the bit, on chains of one to five pieces and at knots.
+TEST(PiecewisePath, OnePassEvaluationGivesEachDerivativesBits) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const JointPath p = random_chain(rng, 1 + trial % 5, 3);
+    std::vector<double> rs{0.0, 1.0};
+    for (double knot : p.knots()) rs.push_back(knot);
+    for (int i = 0; i < 20; ++i) rs.push_back(u(rng));
+    for (double r : rs) {
+      std::vector<double> q(3), qd(3), qdd(3), expected(3);
+      p.evaluate(r, q, qd, qdd);
+      int d = 0;
+      for (const std::vector<double>* got : {&q, &qd, &qdd}) {
+        p.evaluate(r, d++, expected);
+        EXPECT_EQ(*got, expected) << trial << " r " << r << " d " << d - 1;
+      }
+    }
+  }
+}
+
 TEST(PiecewisePath, PeaksAndRangesAreExactAgainstDenseSampling) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 30; ++trial) {

@@ -50,6 +50,9 @@ struct JointPath {
   double value(int joint, double r, int derivative = 0) const;
   // All joints at r; out.size() == dof().
   void evaluate(double r, int derivative, std::span<double> out) const;
+  // Angles, velocities and accelerations (derivatives 0, 1, 2) of all joints at r in one pass:
+  // the same values as evaluate() with each derivative.
+  void evaluate(double r, std::span<double> angle, std::span<double> velocity, std::span<double> acceleration) const;
   // Exact largest |d-th derivative| of joint k over r in [0, 1] (0 <= d).
   double peak(int joint, int derivative) const;
   // peak(joint, d) for d = first, ..., last (none unless 0 <= first <= last): the same values,

@@ -98,6 +98,32 @@ void JointPath::evaluate(double r, int d, std::span<double> out) const {
   for (int k = 0; k < dof(); ++k) out[static_cast<std::size_t>(k)] = value(k, r, d);
 }
 
+void JointPath::evaluate(double r, std::span<double> angle, std::span<double> velocity,
+                         std::span<double> acceleration) const {
+  // horner() for d = 0, 1, 2 in one loop over the coefficients, each with its own operations in
+  // their order, and value()'s chain factors: the same bits as three calls of evaluate().
+  const bool one = !piecewise();
+  const PathPiece& p = one ? pieces[0] : pieces[piece_at(r)];
+  const double u = one ? r : (r - p.begin) / (p.end - p.begin);
+  for (std::size_t k = 0; k < p.joints.size(); ++k) {
+    const Coefficients& c = p.joints[k];
+    double y0 = 0.0, y1 = 0.0, y2 = 0.0;
+    for (std::size_t i = 8; i-- > 2;) {
+      y0 = y0 * u + kFalling[0][i] * c[i];
+      y1 = y1 * u + kFalling[1][i] * c[i];
+      y2 = y2 * u + kFalling[2][i] * c[i];
+    }
+    y0 = y0 * u + kFalling[0][1] * c[1];
+    y1 = y1 * u + kFalling[1][1] * c[1];
+    y0 = y0 * u + kFalling[0][0] * c[0];
+    if (one) {
+      angle[k] = y0, velocity[k] = y1, acceleration[k] = y2;
+    } else {
+      angle[k] = y0 * chain(p, 0), velocity[k] = y1 * chain(p, 1), acceleration[k] = y2 * chain(p, 2);
+    }
+  }
+}
+
 double JointPath::peak(int joint, int d) const { return peaks(joint, d, d).front(); }
 
 std::vector<double> JointPath::peaks(int joint, int first, int last) const {

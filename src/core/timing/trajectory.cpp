@@ -30,9 +30,7 @@ State Trajectory::state(double t) const {
 void Trajectory::dynamics_at(double r, State& out) const {
   const auto n = static_cast<std::size_t>(dof());
   for (auto* v : {&out.angle, &out.velocity, &out.acceleration, &out.torque}) v->resize(n);
-  path_.evaluate(r, 0, out.angle);
-  path_.evaluate(r, 1, out.velocity);
-  path_.evaluate(r, 2, out.acceleration);
+  path_.evaluate(r, out.angle, out.velocity, out.acceleration);
   const double t = duration_;
   for (std::size_t k = 0; k < n; ++k) {
     out.velocity[k] /= t;
