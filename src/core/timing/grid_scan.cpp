@@ -61,14 +61,15 @@ class Scanner {
     evaluate(last);
     if (last - first < 2) return;
     source_.rate_bounds(r(first), r(last), rate_);
-    int left = first;  // the nearest evaluated point at or before j
+    int left = first;   // the nearest evaluated point at or before j
+    int right = first;  // ... after j, once sought: the points between are not evaluated
     for (int j = first + 1; j < last; ++j) {
       if (evaluated(j)) {
         left = j;
         continue;
       }
-      int right = j + 1;
-      while (right < last && !evaluated(right)) ++right;
+      if (right <= j)
+        for (right = j + 1; right < last && !evaluated(right);) ++right;
       if (!skippable(j, left, right)) evaluate(j), left = j;
     }
   }
