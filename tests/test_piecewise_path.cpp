@@ -105,7 +105,8 @@ TEST(PiecewisePath, ARandomChainIsC3AndValid) {
 }
 
 // The one-pass angles, velocities and accelerations (Trajectory's inverse dynamics read them) are
-// evaluate()'s with each derivative, to the bit, on chains of one to five pieces and at knots.
+// evaluate()'s with each derivative, and evaluate()'s are value()'s, to the bit, on chains of one
+// to five pieces and at knots.
 TEST(PiecewisePath, OnePassEvaluationGivesEachDerivativesBits) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -119,8 +120,10 @@ TEST(PiecewisePath, OnePassEvaluationGivesEachDerivativesBits) {
       p.evaluate(r, q, qd, qdd);
       int d = 0;
       for (const std::vector<double>* got : {&q, &qd, &qdd}) {
-        p.evaluate(r, d++, expected);
-        EXPECT_EQ(*got, expected) << trial << " r " << r << " d " << d - 1;
+        p.evaluate(r, d, expected);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(expected[static_cast<std::size_t>(k)], p.value(k, r, d)) << k;
+        EXPECT_EQ(*got, expected) << trial << " r " << r << " d " << d;
+        ++d;
       }
     }
   }

@@ -25,8 +25,12 @@ constexpr auto kFalling = [] {
 // The d-th derivative of c at x, by Horner.
 double horner(const Coefficients& c, double x, int d) {
   assert(d >= 0 && d <= 7);
-  const auto& factor = kFalling[static_cast<std::size_t>(d)];
   double y = 0.0;
+  if (d == 0) {  // the factors are 1: the same bits without the products
+    for (std::size_t i = 8; i-- > 0;) y = y * x + c[i];
+    return y;
+  }
+  const auto& factor = kFalling[static_cast<std::size_t>(d)];
   for (int i = 7; i >= d; --i) y = y * x + factor[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(i)];
   return y;
 }
@@ -95,7 +99,14 @@ double JointPath::value(int joint, double r, int d) const {
 }
 
 void JointPath::evaluate(double r, int d, std::span<double> out) const {
-  for (int k = 0; k < dof(); ++k) out[static_cast<std::size_t>(k)] = value(k, r, d);
+  // value() for every joint, the piece and its chain factor found once.
+  if (!piecewise()) {
+    for (std::size_t k = 0; k < pieces[0].joints.size(); ++k) out[k] = horner(pieces[0].joints[k], r, d);
+    return;
+  }
+  const PathPiece& p = pieces[piece_at(r)];
+  const double u = (r - p.begin) / (p.end - p.begin), factor = chain(p, d);
+  for (std::size_t k = 0; k < p.joints.size(); ++k) out[k] = horner(p.joints[k], u, d) * factor;
 }
 
 void JointPath::evaluate(double r, std::span<double> angle, std::span<double> velocity,
