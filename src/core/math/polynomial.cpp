@@ -39,7 +39,7 @@ class Small {
   }
 
  private:
-  std::array<double, kInPlace> place_;
+  std::array<double, kInPlace> place_{};  // zeroed: a Small is copied whole (vector growth)
   std::vector<double> heap_;
   std::size_t n_ = 0;
 };
