@@ -2,6 +2,8 @@
 // derivative of its value along the direction the inputs' d were seeded with.
 #pragma once
 
+#include "core/math/sine_cosine.hpp"
+
 #include <cmath>
 
 namespace heptaplan::dual {
@@ -46,19 +48,15 @@ Dual<T> cos(const Dual<T>& a) {
   using std::cos, std::sin;
   return {cos(a.v), -(sin(a.v) * a.d)};
 }
-// {sin a, cos a}, each as sin and cos above, from one sin_cos of v where T has one.
+// {sin a, cos a}, each as sin and cos above, from one sine_cosine of v.
 template <class T>
 struct SinCos {
   Dual<T> sin, cos;
 };
 template <class T>
 SinCos<T> sin_cos(const Dual<T>& a) {
-  if constexpr (requires { sin_cos(a.v); }) {
-    const auto [s, c] = sin_cos(a.v);
-    return {{s, c * a.d}, {c, -(s * a.d)}};
-  } else {
-    return {sin(a), cos(a)};
-  }
+  const auto [s, c] = sine_cosine(a.v);
+  return {{s, c * a.d}, {c, -(s * a.d)}};
 }
 // v's own square where T has one (an interval's is tighter than v * v).
 template <class T>

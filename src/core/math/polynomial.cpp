@@ -56,8 +56,8 @@ std::span<const double> trimmed(std::span<const double> c) {
 // The derivative's coefficients into d (a constant's derivative is {0}).
 void derivative_of(std::span<const double> c, Small& d) {
   d.clear();
-  if (c.size() <= 1) return d.push_back(0.0);
   for (std::size_t i = 1; i < c.size(); ++i) d.push_back(static_cast<double>(i) * c[i]);
+  if (d.empty()) d.push_back(0.0);
 }
 
 // Sum of |c_i x^i|: the size of the rounding error of evaluate() at x, up to a few ulps.

@@ -127,11 +127,9 @@ void JointPath::evaluate(double r, std::span<double> angle, std::span<double> ve
     y0 = y0 * u + kFalling[0][1] * c[1];
     y1 = y1 * u + kFalling[1][1] * c[1];
     y0 = y0 * u + kFalling[0][0] * c[0];
-    if (one) {
-      angle[k] = y0, velocity[k] = y1, acceleration[k] = y2;
-    } else {
-      angle[k] = y0 * chain(p, 0), velocity[k] = y1 * chain(p, 1), acceleration[k] = y2 * chain(p, 2);
-    }
+    angle[k] = y0;  // chain(p, 0) is 1
+    velocity[k] = one ? y1 : y1 * chain(p, 1);
+    acceleration[k] = one ? y2 : y2 * chain(p, 2);
   }
 }
 

@@ -3,11 +3,11 @@
 // numbers over them for the torque certificate.
 #pragma once
 
+#include "core/math/sine_cosine.hpp"
 #include "heptaplan/robot.hpp"
 
 #include <cmath>
 #include <span>
-#include <utility>
 
 namespace heptaplan {
 
@@ -30,19 +30,6 @@ S square(const S& x) {
     return x * x;
 }
 
-// {sin x, cos x} by S's own sin_cos where it has one (intervals and dual numbers share the
-// work of both), else by sin and cos.
-template <class S>
-std::pair<S, S> sine_cosine(const S& x) {
-  using std::cos, std::sin;
-  if constexpr (requires { sin_cos(x); }) {
-    const auto both = sin_cos(x);
-    return {both.sin, both.cos};
-  } else {
-    return {sin(x), cos(x)};
-  }
-}
-
 }  // namespace newton_euler_detail
 
 // Joint torques tau for joint angles q, rates qd and accelerations qdd under `gravity`; every
@@ -63,7 +50,7 @@ void newton_euler(const Robot& robot, std::span<const S> q, std::span<const S> q
     phi = phi + q[k];
     omega = omega + qd[k];
     alpha = alpha + qdd[k];
-    const auto [sin_phi, cos_phi] = newton_euler_detail::sine_cosine(phi);
+    const auto [sin_phi, cos_phi] = sine_cosine(phi);
     const S rx = link.length * cos_phi, ry = link.length * sin_phi;
     const S rcx = link.com * rx, rcy = link.com * ry;
     const S w2 = newton_euler_detail::square(omega);

@@ -5,8 +5,6 @@
 #include "core/timing/time_scaling.hpp"
 #include "heptaplan/result.hpp"
 
-#include <vector>
-
 namespace heptaplan {
 
 // Without the dense grid (TorqueChecks::samples_only), torque peaks are sought on this many
